@@ -1,0 +1,36 @@
+// network.h5: a relaxed network in HDF5 (io layer). Layout, N nodes and S
+// springs, row indices into /nodes:
+//   /nodes/position            N x 2 float64, relaxed x, y
+//   /nodes/reference_position  N x 2 float64, SPEC 1 reference x, y
+//   /nodes/displacement        N x 2 float64, position - reference (exact)
+//   /nodes/lattice_index       N x 2 int32,   i, j
+//   /nodes/fixed               N     uint8,   1 for row 0
+//   /springs/nodes             S x 2 int32,   a, b
+//   /springs/image_shift       S     int8,    s of r_b - r_a + (s lx, 0)
+//   /springs/rest_length       S     float64
+//   /springs/stiffness         S     float64
+//   root attributes: lx, ly, seed, vacancy_concentration, gamma, vacancies,
+//   discarded_nodes, format ("gelnet-network-1").
+#ifndef GELNET_EXPERIMENT_NETWORK_FILE_H_
+#define GELNET_EXPERIMENT_NETWORK_FILE_H_
+
+#include <string>
+#include <vector>
+
+#include "network/network.h"
+
+namespace gelnet {
+
+// Writes the network with displacements u (2 per node) to `path`, through a
+// temporary file. Throws std::runtime_error on failure.
+void WriteNetworkFile(const std::string& path, const Network& network,
+                      const std::vector<double>& u);
+
+// Reads a file written by WriteNetworkFile back into *network and *u.
+// Throws std::runtime_error naming the file and the dataset on failure.
+void ReadNetworkFile(const std::string& path, Network* network,
+                     std::vector<double>* u);
+
+}  // namespace gelnet
+
+#endif  // GELNET_EXPERIMENT_NETWORK_FILE_H_

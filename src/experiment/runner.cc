@@ -1,0 +1,183 @@
+#include "experiment/runner.h"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include "experiment/files.h"
+#include "experiment/network_file.h"
+#include "network/network.h"
+#include "relax/relaxer.h"
+
+namespace gelnet {
+namespace {
+
+bool Exists(const std::string& path) {
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+// mkdir -p.
+void MakeDirectories(const std::string& path) {
+  std::string partial;
+  size_t start = 0;
+  while (start <= path.size()) {
+    const size_t slash = path.find('/', start);
+    partial = path.substr(0, slash == std::string::npos ? path.size() : slash);
+    if (!partial.empty() && !Exists(partial) &&
+        ::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
+      throw std::runtime_error("cannot create directory " + partial + ": " +
+                               std::strerror(errno));
+    }
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+}
+
+std::string Join(const std::string& a, const std::string& b) {
+  if (a.empty()) return b;
+  return a.back() == '/' ? a + b : a + "/" + b;
+}
+
+void Log(std::ostream* log, const std::string& line) {
+  if (log != nullptr) *log << line << std::endl;
+}
+
+}  // namespace
+
+std::string ConcentrationDirectory(double vacancy_concentration) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "c%.3f", vacancy_concentration);
+  return name;
+}
+
+std::string RealizationDirectory(int realization) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "r%03d", realization);
+  return name;
+}
+
+RunReport RunExperiment(const ExperimentConfig& config,
+                        const RunOptions& options) {
+  for (size_t i = 0; i < config.vacancy_concentrations.size(); ++i) {
+    for (size_t k = 0; k < i; ++k) {
+      if (ConcentrationDirectory(config.vacancy_concentrations[i]) ==
+          ConcentrationDirectory(config.vacancy_concentrations[k])) {
+        throw RunSetupError(
+            "vacancy concentrations " +
+            std::to_string(config.vacancy_concentrations[k]) + " and " +
+            std::to_string(config.vacancy_concentrations[i]) +
+            " share the output directory " +
+            ConcentrationDirectory(config.vacancy_concentrations[i]) +
+            " (three decimals)");
+      }
+    }
+  }
+  const std::string resolved = ResolvedConfigYaml(config);
+  const std::string config_path = Join(options.out_dir, "config.yaml");
+  if (Exists(config_path) && !options.overwrite) {
+    const ExperimentConfig previous =
+        ParseExperimentConfig(ReadFile(config_path), config_path);
+    // Settings that only affect printing may change between resumed runs.
+    ExperimentConfig comparable = previous;
+    comparable.relax.quiet = config.relax.quiet;
+    comparable.relax.progress_interval_seconds =
+        config.relax.progress_interval_seconds;
+    if (ResolvedConfigYaml(comparable) != resolved) {
+      throw RunSetupError(
+          options.out_dir +
+          " already holds results of a different configuration (see " +
+          config_path +
+          "); choose another --out, or pass --overwrite to recompute");
+    }
+  }
+  MakeDirectories(options.out_dir);
+  WriteFileAtomically(config_path, resolved);
+
+  RunReport report;
+  const int num_tasks = static_cast<int>(config.vacancy_concentrations.size()) *
+                        config.realizations;
+  const ProgressSink progress = [&options](const std::string& line) {
+    Log(options.log, line);
+  };
+  for (double c : config.vacancy_concentrations) {
+    for (int r = 0; r < config.realizations; ++r) {
+      ++report.tasks;
+      const std::string task_dir =
+          Join(Join(options.out_dir, ConcentrationDirectory(c)),
+               RealizationDirectory(r));
+      const std::string summary_path = Join(task_dir, "summary.yaml");
+      char header[128];
+      std::snprintf(header, sizeof(header), "[%d/%d] c=%.3f r=%03d",
+                    report.tasks, num_tasks, c, r);
+      if (Exists(summary_path) && !options.overwrite) {
+        report.results.push_back(
+            ParseSummaryYaml(ReadFile(summary_path), summary_path));
+        ++report.skipped;
+        report.converged += report.results.back().relax.converged ? 1 : 0;
+        Log(options.log, std::string(header) + ": done earlier, skipped (" +
+                             summary_path + ")");
+        continue;
+      }
+      MakeDirectories(task_dir);
+
+      RealizationResult result;
+      result.experiment_seed = config.seed;
+      result.seed = RealizationSeed(config, c, r);
+      result.vacancy_concentration = c;
+      result.realization = r;
+      result.lx = config.network.lx;
+      result.ly = config.network.ly;
+      result.threads = config.relax.threads;
+      result.lbfgs_rank = config.relax.lbfgs_rank;
+
+      NetworkOptions network_options = config.network;
+      network_options.vacancy_concentration = c;
+      const auto build_start = std::chrono::steady_clock::now();
+      const Network network = BuildNetwork(network_options, result.seed);
+      result.network_build_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                        build_start)
+              .count();
+      result.vacancies = network.vacancies;
+      result.discarded_nodes = network.discarded_nodes;
+      result.nodes = network.num_nodes();
+      result.free_nodes = network.num_free_nodes();
+      result.springs = network.num_springs();
+      char counts[256];
+      std::snprintf(counts, sizeof(counts),
+                    "%s: seed %llu, %lld vacancies, %lld nodes discarded, "
+                    "%lld nodes, %lld springs",
+                    header, static_cast<unsigned long long>(result.seed),
+                    static_cast<long long>(result.vacancies),
+                    static_cast<long long>(result.discarded_nodes),
+                    static_cast<long long>(result.nodes),
+                    static_cast<long long>(result.springs));
+      Log(options.log, counts);
+
+      std::vector<double> displacement;
+      result.relax = Relax(network, config.relax, &displacement, progress);
+      Log(options.log, std::string(header) + ": " + result.relax.BriefReport());
+
+      if (config.output.network) {
+        WriteNetworkFile(Join(task_dir, "network.h5"), network, displacement);
+      }
+      // summary.yaml last: its presence marks the task complete.
+      WriteFileAtomically(summary_path, SummaryYaml(result));
+      report.converged += result.relax.converged ? 1 : 0;
+      report.results.push_back(result);
+      WriteFileAtomically(Join(options.out_dir, "runs.csv"),
+                          RunsCsv(report.results));
+    }
+  }
+  WriteFileAtomically(Join(options.out_dir, "runs.csv"),
+                      RunsCsv(report.results));
+  return report;
+}
+
+}  // namespace gelnet

@@ -1,0 +1,177 @@
+#include "experiment/summary_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace gelnet {
+namespace {
+
+// Shortest text that reads back to the same double.
+std::string Exact(double value) {
+  char buffer[32];
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof(buffer), "%.*g", precision, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
+}
+
+template <typename T>
+T Field(const YAML::Node& node, const char* key, const std::string& source) {
+  const YAML::Node value = node[key];
+  if (!value) {
+    throw std::runtime_error(source + ": summary has no field '" + key + "'");
+  }
+  try {
+    return value.as<T>();
+  } catch (const YAML::Exception&) {
+    throw std::runtime_error(source + ": summary field '" + key +
+                             "' is malformed");
+  }
+}
+
+}  // namespace
+
+std::string SummaryYaml(const RealizationResult& result) {
+  const RelaxSummary& relax = result.relax;
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "seed" << YAML::Value << result.seed;
+  out << YAML::Key << "experiment_seed" << YAML::Value
+      << result.experiment_seed;
+  out << YAML::Key << "vacancy_concentration" << YAML::Value
+      << YAML::Auto << Exact(result.vacancy_concentration);
+  out << YAML::Key << "realization" << YAML::Value << result.realization;
+  out << YAML::Key << "lx" << YAML::Value << result.lx;
+  out << YAML::Key << "ly" << YAML::Value << result.ly;
+  out << YAML::Key << "vacancies" << YAML::Value << result.vacancies;
+  out << YAML::Key << "discarded_nodes" << YAML::Value
+      << result.discarded_nodes;
+  out << YAML::Key << "nodes" << YAML::Value << result.nodes;
+  out << YAML::Key << "free_nodes" << YAML::Value << result.free_nodes;
+  out << YAML::Key << "springs" << YAML::Value << result.springs;
+  out << YAML::Key << "minimizer" << YAML::Value
+      << MinimizerTypeToString(relax.minimizer);
+  out << YAML::Key << "threads" << YAML::Value << result.threads;
+  out << YAML::Key << "lbfgs_rank" << YAML::Value << result.lbfgs_rank;
+  out << YAML::Key << "iterations" << YAML::Value << relax.iterations;
+  out << YAML::Key << "evaluations" << YAML::Value << relax.evaluations;
+  out << YAML::Key << "gradient_evaluations" << YAML::Value
+      << relax.gradient_evaluations;
+  out << YAML::Key << "initial_energy" << YAML::Value
+      << Exact(relax.initial_energy);
+  out << YAML::Key << "energy" << YAML::Value << Exact(relax.energy);
+  out << YAML::Key << "energy_per_spring" << YAML::Value
+      << Exact(result.springs > 0 ? relax.energy / result.springs : 0.0);
+  out << YAML::Key << "max_force" << YAML::Value << Exact(relax.max_force);
+  out << YAML::Key << "force_tolerance" << YAML::Value
+      << Exact(relax.force_tolerance);
+  out << YAML::Key << "converged" << YAML::Value << relax.converged;
+  out << YAML::Key << "termination" << YAML::Value << relax.termination;
+  out << YAML::Key << "termination_message" << YAML::Value
+      << YAML::DoubleQuoted << relax.termination_message;
+  out << YAML::Key << "wall_seconds" << YAML::Value
+      << Exact(relax.wall_seconds);
+  out << YAML::Key << "timing" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "network_build_seconds" << YAML::Value
+      << Exact(result.network_build_seconds);
+  out << YAML::Key << "preprocessor_seconds" << YAML::Value
+      << Exact(relax.preprocessor_seconds);
+  out << YAML::Key << "evaluation_seconds" << YAML::Value
+      << Exact(relax.evaluation_seconds);
+  out << YAML::Key << "line_search_seconds" << YAML::Value
+      << Exact(relax.line_search_seconds);
+  out << YAML::Key << "minimizer_other_seconds" << YAML::Value
+      << Exact(relax.minimizer_other_seconds);
+  out << YAML::Key << "postprocessor_seconds" << YAML::Value
+      << Exact(relax.postprocessor_seconds);
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+RealizationResult ParseSummaryYaml(const std::string& text,
+                                   const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(source + ": " + e.what());
+  }
+  RealizationResult result;
+  result.seed = Field<uint64_t>(root, "seed", source);
+  result.experiment_seed = Field<uint64_t>(root, "experiment_seed", source);
+  result.vacancy_concentration =
+      Field<double>(root, "vacancy_concentration", source);
+  result.realization = Field<int>(root, "realization", source);
+  result.lx = Field<int>(root, "lx", source);
+  result.ly = Field<int>(root, "ly", source);
+  result.vacancies = Field<int64_t>(root, "vacancies", source);
+  result.discarded_nodes = Field<int64_t>(root, "discarded_nodes", source);
+  result.nodes = Field<int64_t>(root, "nodes", source);
+  result.free_nodes = Field<int64_t>(root, "free_nodes", source);
+  result.springs = Field<int64_t>(root, "springs", source);
+  result.threads = Field<int>(root, "threads", source);
+  result.lbfgs_rank = Field<int>(root, "lbfgs_rank", source);
+  RelaxSummary& relax = result.relax;
+  const std::string minimizer = Field<std::string>(root, "minimizer", source);
+  if (!StringToMinimizerType(minimizer, &relax.minimizer)) {
+    throw std::runtime_error(source + ": unknown minimizer '" + minimizer +
+                             "'");
+  }
+  relax.iterations = Field<int64_t>(root, "iterations", source);
+  relax.evaluations = Field<int64_t>(root, "evaluations", source);
+  relax.gradient_evaluations =
+      Field<int64_t>(root, "gradient_evaluations", source);
+  relax.initial_energy = Field<double>(root, "initial_energy", source);
+  relax.energy = Field<double>(root, "energy", source);
+  relax.max_force = Field<double>(root, "max_force", source);
+  relax.force_tolerance = Field<double>(root, "force_tolerance", source);
+  relax.converged = Field<bool>(root, "converged", source);
+  relax.termination = Field<std::string>(root, "termination", source);
+  relax.termination_message =
+      Field<std::string>(root, "termination_message", source);
+  relax.wall_seconds = Field<double>(root, "wall_seconds", source);
+  const YAML::Node timing = root["timing"];
+  if (!timing || !timing.IsMap()) {
+    throw std::runtime_error(source + ": summary has no map 'timing'");
+  }
+  result.network_build_seconds =
+      Field<double>(timing, "network_build_seconds", source);
+  relax.preprocessor_seconds =
+      Field<double>(timing, "preprocessor_seconds", source);
+  relax.evaluation_seconds = Field<double>(timing, "evaluation_seconds", source);
+  relax.line_search_seconds =
+      Field<double>(timing, "line_search_seconds", source);
+  relax.minimizer_other_seconds =
+      Field<double>(timing, "minimizer_other_seconds", source);
+  relax.postprocessor_seconds =
+      Field<double>(timing, "postprocessor_seconds", source);
+  return result;
+}
+
+std::string RunsCsv(const std::vector<RealizationResult>& results) {
+  std::ostringstream csv;
+  csv << "vacancy_concentration,realization,seed,lx,ly,vacancies,"
+         "discarded_nodes,nodes,springs,minimizer,iterations,evaluations,"
+         "initial_energy,energy,energy_per_spring,max_force,converged,"
+         "termination,wall_seconds\n";
+  for (const RealizationResult& r : results) {
+    csv << Exact(r.vacancy_concentration) << ',' << r.realization << ','
+        << r.seed << ',' << r.lx << ',' << r.ly << ',' << r.vacancies << ','
+        << r.discarded_nodes << ',' << r.nodes << ',' << r.springs << ','
+        << MinimizerTypeToString(r.relax.minimizer) << ','
+        << r.relax.iterations << ',' << r.relax.evaluations << ','
+        << Exact(r.relax.initial_energy) << ',' << Exact(r.relax.energy) << ','
+        << Exact(r.springs > 0 ? r.relax.energy / r.springs : 0.0) << ','
+        << Exact(r.relax.max_force) << ',' << (r.relax.converged ? 1 : 0)
+        << ',' << r.relax.termination << ',' << Exact(r.relax.wall_seconds)
+        << '\n';
+  }
+  return csv.str();
+}
+
+}  // namespace gelnet

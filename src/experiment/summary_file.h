@@ -1,0 +1,51 @@
+// summary.yaml of one realisation, and OUT/runs.csv, the table of all of them
+// (io layer).
+#ifndef GELNET_EXPERIMENT_SUMMARY_FILE_H_
+#define GELNET_EXPERIMENT_SUMMARY_FILE_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "relax/relaxer.h"
+
+namespace gelnet {
+
+// Everything recorded about one (concentration, realisation) task.
+struct RealizationResult {
+  uint64_t experiment_seed = 0;
+  // The realisation's own seed (RealizationSeed), which built the network.
+  uint64_t seed = 0;
+  double vacancy_concentration = 0.0;
+  int realization = 0;
+  int lx = 0;
+  int ly = 0;
+  int64_t vacancies = 0;
+  int64_t discarded_nodes = 0;
+  int64_t nodes = 0;
+  int64_t free_nodes = 0;
+  int64_t springs = 0;
+  int threads = 0;
+  int lbfgs_rank = 0;
+  double network_build_seconds = 0.0;
+  RelaxSummary relax;
+};
+
+// summary.yaml: the fields of RealizationResult flat at the top (relax fields
+// unprefixed: minimizer, iterations, evaluations, initial_energy, energy,
+// max_force, converged, termination, wall_seconds, ...) and the Ceres time
+// split under `timing:`.
+std::string SummaryYaml(const RealizationResult& result);
+
+// Reads summary.yaml back (for resumed runs). Throws std::runtime_error naming
+// `source` if a field is missing or malformed.
+RealizationResult ParseSummaryYaml(const std::string& text,
+                                   const std::string& source);
+
+// One header line and one row per result, comma-separated, for
+// numpy.genfromtxt(path, delimiter=",", names=True, dtype=None).
+std::string RunsCsv(const std::vector<RealizationResult>& results);
+
+}  // namespace gelnet
+
+#endif  // GELNET_EXPERIMENT_SUMMARY_FILE_H_

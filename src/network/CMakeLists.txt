@@ -1,0 +1,5 @@
+add_library(gelnet_network
+  network.cc
+  random.cc
+  vacancies.cc)
+target_include_directories(gelnet_network PUBLIC ${PROJECT_SOURCE_DIR}/src)

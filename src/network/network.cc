@@ -1,0 +1,107 @@
+#include "network/network.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "network/random.h"
+#include "network/vacancies.h"
+
+namespace gelnet {
+
+bool NetworkOptions::IsValid(std::string* error) const {
+  if (lx < 3) {
+    *error = "lx must be >= 3, got " + std::to_string(lx);
+    return false;
+  }
+  if (ly < 2) {
+    *error = "ly must be >= 2, got " + std::to_string(ly);
+    return false;
+  }
+  if (int64_t{lx} * (3 * int64_t{ly}) >= (int64_t{1} << 31)) {
+    *error = "lx * (3 ly - 2) springs must fit in 32-bit indices";
+    return false;
+  }
+  if (!(gamma > 0.0) || !std::isfinite(gamma)) {
+    *error = "gamma must be finite and > 0, got " + std::to_string(gamma);
+    return false;
+  }
+  if (!(vacancy_concentration >= 0.0 && vacancy_concentration < 1.0)) {
+    *error = "vacancy_concentration must be in [0, 1), got " +
+             std::to_string(vacancy_concentration);
+    return false;
+  }
+  return true;
+}
+
+int64_t Network::num_free_nodes() const {
+  int64_t free_nodes = 0;
+  for (uint8_t fixed : node_fixed) free_nodes += fixed ? 0 : 1;
+  return free_nodes;
+}
+
+Network BuildNetwork(const NetworkOptions& options, uint64_t seed) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+
+  const TriangularLattice lattice(options.lx, options.ly);
+  Network network;
+  network.lx = options.lx;
+  network.ly = options.ly;
+  network.gamma = options.gamma;
+  network.vacancy_concentration = options.vacancy_concentration;
+  network.seed = seed;
+
+  // Vacancies, then the clusters cut off from the substrate.
+  Xoshiro256StarStar vacancy_rng(
+      DeriveSeed(seed, 0, 0, static_cast<uint64_t>(RandomStream::kVacancies)));
+  network.vacancies =
+      VacancyCount(options.vacancy_concentration, lattice.num_sites());
+  std::vector<uint8_t> occupied =
+      PlaceVacancies(lattice.num_sites(), network.vacancies, &vacancy_rng);
+  network.discarded_nodes = RemoveFloatingClusters(lattice, &occupied);
+
+  // Surviving sites become nodes, numbered in site order.
+  std::vector<int32_t> node_of_site(lattice.num_sites(), -1);
+  const int64_t num_nodes =
+      lattice.num_sites() - network.vacancies - network.discarded_nodes;
+  network.node_site.reserve(num_nodes);
+  network.node_fixed.reserve(num_nodes);
+  for (int32_t site = 0; site < lattice.num_sites(); ++site) {
+    if (!occupied[site]) continue;
+    node_of_site[site] = static_cast<int32_t>(network.node_site.size());
+    network.node_site.push_back(site);
+    network.node_fixed.push_back(lattice.Row(site) == 0 ? 1 : 0);
+  }
+
+  // One rest-length draw per lattice bond, kept or not, so rest lengths do
+  // not depend on the vacancies.
+  Xoshiro256StarStar rest_length_rng(DeriveSeed(
+      seed, 0, 0, static_cast<uint64_t>(RandomStream::kRestLengths)));
+  const double survival =
+      static_cast<double>(num_nodes) / static_cast<double>(lattice.num_sites());
+  const auto expected_springs = static_cast<size_t>(
+      static_cast<double>(lattice.num_bonds()) * survival * survival * 1.05 +
+      16);
+  network.spring_a.reserve(expected_springs);
+  network.spring_b.reserve(expected_springs);
+  network.spring_image_shift.reserve(expected_springs);
+  network.spring_direction.reserve(expected_springs);
+  network.rest_length.reserve(expected_springs);
+  network.stiffness.reserve(expected_springs);
+  lattice.ForEachBond([&](const LatticeBond& bond) {
+    const double rest_length =
+        RayleighFromUniform(rest_length_rng.UniformDoubleOpen(), options.gamma);
+    const int32_t a = node_of_site[bond.a];
+    const int32_t b = node_of_site[bond.b];
+    if (a < 0 || b < 0) return;
+    network.spring_a.push_back(a);
+    network.spring_b.push_back(b);
+    network.spring_image_shift.push_back(bond.image_shift);
+    network.spring_direction.push_back(bond.direction);
+    network.rest_length.push_back(rest_length);
+    network.stiffness.push_back(1.0 / rest_length);
+  });
+  return network;
+}
+
+}  // namespace gelnet

@@ -1,0 +1,89 @@
+// The frustrated spring network of SPEC sections 1-3: what remains of the
+// triangular lattice after vacancies and the removal of floating clusters,
+// with a random rest length and stiffness on every spring.
+#ifndef GELNET_NETWORK_NETWORK_H_
+#define GELNET_NETWORK_NETWORK_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "network/lattice.h"
+
+namespace gelnet {
+
+// 1/pi: makes the mean force of a unit-length spring vanish (paper Eq. 3).
+inline constexpr double kDefaultGamma = 0.31830988618379067154;
+
+struct NetworkOptions {
+  // Sites per row; x is periodic with period lx. Requires lx >= 3.
+  int lx = 64;
+  // Rows; row 0 is bonded to the substrate, row ly-1 is the free top.
+  // Requires ly >= 2.
+  int ly = 48;
+  // Parameter of the Rayleigh rest-length density
+  // P(l0) = 2 gamma l0 exp(-gamma l0^2). Requires gamma > 0.
+  double gamma = kDefaultGamma;
+  // Fraction c of lattice sites removed before relaxation: exactly
+  // round(c lx ly) sites, uniformly at random. Requires 0 <= c < 1.
+  double vacancy_concentration = 0.0;
+
+  // True if every field is in range; otherwise false with the violated
+  // condition in *error.
+  bool IsValid(std::string* error) const;
+};
+
+// Structure of arrays; nodes and springs are numbered by row index
+// 0..num_nodes()-1 and 0..num_springs()-1, in lattice order.
+struct Network {
+  int lx = 0;
+  int ly = 0;
+  double gamma = kDefaultGamma;
+  double vacancy_concentration = 0.0;
+  // The seed the network was built from (rest lengths and vacancies).
+  uint64_t seed = 0;
+
+  // Sites removed as vacancies, and further sites discarded because their
+  // cluster had no site in row 0.
+  int64_t vacancies = 0;
+  int64_t discarded_nodes = 0;
+
+  // Per node: its lattice site j*lx + i, and whether it is fixed (row 0).
+  std::vector<int32_t> node_site;
+  std::vector<uint8_t> node_fixed;
+
+  // Per spring: end nodes (row indices), the image shift s of
+  // r_b - r_a + (s lx, 0), the reference orientation, rest length l0 and
+  // stiffness k = 1/l0.
+  std::vector<int32_t> spring_a;
+  std::vector<int32_t> spring_b;
+  std::vector<int8_t> spring_image_shift;
+  std::vector<BondDirection> spring_direction;
+  std::vector<double> rest_length;
+  std::vector<double> stiffness;
+
+  int64_t num_nodes() const { return static_cast<int64_t>(node_site.size()); }
+  int64_t num_springs() const {
+    return static_cast<int64_t>(spring_a.size());
+  }
+  int64_t num_free_nodes() const;
+
+  TriangularLattice lattice() const { return TriangularLattice(lx, ly); }
+  double ReferenceX(int64_t node) const {
+    return lattice().ReferenceX(node_site[node]);
+  }
+  double ReferenceY(int64_t node) const {
+    return lattice().ReferenceY(node_site[node]);
+  }
+};
+
+// Builds the network for `options` from `seed`. Rest lengths come from the
+// stream RandomStream::kRestLengths, one draw per lattice bond in canonical
+// order whether or not the bond survives; vacancies from
+// RandomStream::kVacancies. Throws std::invalid_argument if the options are
+// invalid.
+Network BuildNetwork(const NetworkOptions& options, uint64_t seed);
+
+}  // namespace gelnet
+
+#endif  // GELNET_NETWORK_NETWORK_H_

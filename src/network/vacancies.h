@@ -1,0 +1,36 @@
+// Vacancies and connectivity (SPEC section 3).
+#ifndef GELNET_NETWORK_VACANCIES_H_
+#define GELNET_NETWORK_VACANCIES_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "network/lattice.h"
+#include "network/random.h"
+
+namespace gelnet {
+
+// round(c * num_sites), the number of vacancies at concentration c.
+int64_t VacancyCount(double vacancy_concentration, int64_t num_sites);
+
+// Marks exactly `count` of `num_sites` sites vacant, uniformly at random (a
+// partial Fisher-Yates shuffle). Returns occupied[site] = 1 or 0.
+std::vector<uint8_t> PlaceVacancies(int64_t num_sites, int64_t count,
+                                    Xoshiro256StarStar* rng);
+
+// Hoshen-Kopelman cluster labelling with union-find: one raster pass over the
+// lattice bonds whose two sites are occupied (the periodic wrap included),
+// linking the sites' labels, then a pass resolving every label to its root.
+// Returns label[site], the smallest site id of the site's cluster, or -1 for a
+// vacant site.
+std::vector<int32_t> LabelClusters(const TriangularLattice& lattice,
+                                   const std::vector<uint8_t>& occupied);
+
+// Clears occupied[site] for every site whose cluster has no site in row 0.
+// Returns the number of sites cleared.
+int64_t RemoveFloatingClusters(const TriangularLattice& lattice,
+                               std::vector<uint8_t>* occupied);
+
+}  // namespace gelnet
+
+#endif  // GELNET_NETWORK_VACANCIES_H_

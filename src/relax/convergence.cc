@@ -1,0 +1,61 @@
+#include "relax/convergence.h"
+
+#include <cstdio>
+#include <utility>
+
+namespace gelnet {
+
+ConvergenceMonitor::ConvergenceMonitor(const RelaxOptions& options,
+                                       int64_t num_springs,
+                                       double energy_offset,
+                                       ProgressSink progress)
+    : force_tolerance_(options.force_tolerance),
+      progress_interval_seconds_(options.progress_interval_seconds),
+      quiet_(options.quiet || !progress),
+      num_springs_(num_springs > 0 ? num_springs : 1),
+      energy_offset_(energy_offset),
+      progress_(std::move(progress)),
+      start_(std::chrono::steady_clock::now()) {}
+
+double ConvergenceMonitor::ElapsedSeconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                       start_)
+      .count();
+}
+
+bool ConvergenceMonitor::Observe(int64_t iteration, double minimizer_energy,
+                                 double max_force) {
+  iteration_ = iteration;
+  energy_ = minimizer_energy + energy_offset_;
+  max_force_ = max_force;
+  if (!quiet_) {
+    const double elapsed = ElapsedSeconds();
+    if (iteration == 0 ||
+        elapsed - last_print_seconds_ >= progress_interval_seconds_) {
+      Print("");
+    }
+  }
+  return max_force < force_tolerance_;
+}
+
+void ConvergenceMonitor::Finish() {
+  if (!quiet_ && last_print_iteration_ != iteration_) Print(" (final)");
+}
+
+void ConvergenceMonitor::Print(const char* tag) {
+  const double elapsed = ElapsedSeconds();
+  const double interval = elapsed - last_print_seconds_;
+  const double rate =
+      interval > 0.0 ? (iteration_ - last_print_iteration_) / interval : 0.0;
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "  iter %8lld  E/spring %.12e  max force %.3e  elapsed %8.1f s"
+                "  rate %7.1f it/s%s",
+                static_cast<long long>(iteration_), energy_ / num_springs_,
+                max_force_, elapsed, rate, tag);
+  progress_(line);
+  last_print_seconds_ = elapsed;
+  last_print_iteration_ = iteration_;
+}
+
+}  // namespace gelnet

@@ -1,0 +1,51 @@
+// The convergence criterion and progress reporting shared by every minimiser
+// (SPEC section 4): converged when max |dE/dx| over free coordinates is below
+// RelaxOptions::force_tolerance.
+#ifndef GELNET_RELAX_CONVERGENCE_H_
+#define GELNET_RELAX_CONVERGENCE_H_
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "relax/relaxer.h"
+
+namespace gelnet {
+
+class ConvergenceMonitor {
+ public:
+  // energy_offset is added to the energies the minimiser reports (e.g. the
+  // constant energy of springs with both ends fixed, which the minimiser never
+  // sees); num_springs normalises the printed energy.
+  ConvergenceMonitor(const RelaxOptions& options, int64_t num_springs,
+                     double energy_offset, ProgressSink progress);
+
+  // Records the state after `iteration`; prints a progress line when the
+  // progress interval has passed. Returns true once the force criterion holds.
+  bool Observe(int64_t iteration, double minimizer_energy, double max_force);
+
+  // Prints a last progress line for the final state (unless quiet).
+  void Finish();
+
+  double ElapsedSeconds() const;
+
+ private:
+  void Print(const char* tag);
+
+  double force_tolerance_;
+  double progress_interval_seconds_;
+  bool quiet_;
+  int64_t num_springs_;
+  double energy_offset_;
+  ProgressSink progress_;
+  std::chrono::steady_clock::time_point start_;
+  double last_print_seconds_ = 0.0;
+  int64_t last_print_iteration_ = 0;
+  int64_t iteration_ = 0;
+  double energy_ = 0.0;
+  double max_force_ = 0.0;
+};
+
+}  // namespace gelnet
+
+#endif  // GELNET_RELAX_CONVERGENCE_H_

@@ -1,0 +1,230 @@
+#include "relax/relaxer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "relax/convergence.h"
+#include "relax/energy.h"
+#include "relax/lbfgs_relaxer.h"
+
+namespace gelnet {
+namespace {
+
+template <typename Enum>
+struct EnumName {
+  Enum value;
+  const char* name;
+};
+
+constexpr EnumName<MinimizerType> kMinimizerNames[] = {
+    {MinimizerType::kLbfgs, "lbfgs"},
+};
+constexpr EnumName<LineSearchType> kLineSearchNames[] = {
+    {LineSearchType::kWolfe, "wolfe"},
+    {LineSearchType::kArmijo, "armijo"},
+};
+constexpr EnumName<LineSearchInterpolation> kInterpolationNames[] = {
+    {LineSearchInterpolation::kCubic, "cubic"},
+    {LineSearchInterpolation::kQuadratic, "quadratic"},
+    {LineSearchInterpolation::kBisection, "bisection"},
+};
+
+template <typename Enum, size_t M>
+const char* ToName(const EnumName<Enum> (&table)[M], Enum value) {
+  for (const auto& entry : table) {
+    if (entry.value == value) return entry.name;
+  }
+  return "unknown";
+}
+
+template <typename Enum, size_t M>
+bool FromName(const EnumName<Enum> (&table)[M], const std::string& name,
+              Enum* value) {
+  for (const auto& entry : table) {
+    if (name == entry.name) {
+      *value = entry.value;
+      return true;
+    }
+  }
+  return false;
+}
+
+template <typename Enum, size_t M>
+std::vector<std::string> Names(const EnumName<Enum> (&table)[M]) {
+  std::vector<std::string> names;
+  for (const auto& entry : table) names.emplace_back(entry.name);
+  return names;
+}
+
+std::string Format(const char* format, double a, double b = 0.0) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer), format, a, b);
+  return buffer;
+}
+
+}  // namespace
+
+const char* MinimizerTypeToString(MinimizerType type) {
+  return ToName(kMinimizerNames, type);
+}
+bool StringToMinimizerType(const std::string& name, MinimizerType* type) {
+  return FromName(kMinimizerNames, name, type);
+}
+std::vector<std::string> MinimizerTypeNames() { return Names(kMinimizerNames); }
+
+const char* LineSearchTypeToString(LineSearchType type) {
+  return ToName(kLineSearchNames, type);
+}
+bool StringToLineSearchType(const std::string& name, LineSearchType* type) {
+  return FromName(kLineSearchNames, name, type);
+}
+std::vector<std::string> LineSearchTypeNames() {
+  return Names(kLineSearchNames);
+}
+
+const char* LineSearchInterpolationToString(LineSearchInterpolation type) {
+  return ToName(kInterpolationNames, type);
+}
+bool StringToLineSearchInterpolation(const std::string& name,
+                                     LineSearchInterpolation* type) {
+  return FromName(kInterpolationNames, name, type);
+}
+std::vector<std::string> LineSearchInterpolationNames() {
+  return Names(kInterpolationNames);
+}
+
+bool RelaxOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& message) {
+    *error = message;
+    return false;
+  };
+  if (!(force_tolerance > 0.0) || !std::isfinite(force_tolerance)) {
+    return fail(Format("force_tolerance must be > 0, got %g", force_tolerance));
+  }
+  if (max_iterations < 0) {
+    return fail(Format("max_iterations must be >= 0, got %g", max_iterations));
+  }
+  if (!(max_wall_seconds > 0.0)) {
+    return fail(
+        Format("max_wall_seconds must be > 0, got %g", max_wall_seconds));
+  }
+  if (lbfgs_rank < 1) {
+    return fail(Format("lbfgs_rank must be >= 1, got %g", lbfgs_rank));
+  }
+  if (!(sufficient_decrease > 0.0 &&
+        sufficient_decrease < sufficient_curvature_decrease &&
+        sufficient_curvature_decrease < 1.0)) {
+    return fail(Format(
+        "need 0 < sufficient_decrease < sufficient_curvature_decrease < 1, "
+        "got %g and %g",
+        sufficient_decrease, sufficient_curvature_decrease));
+  }
+  if (!(max_step_contraction > 0.0 &&
+        max_step_contraction < min_step_contraction &&
+        min_step_contraction < 1.0)) {
+    return fail(
+        Format("need 0 < max_step_contraction < min_step_contraction < 1, "
+               "got %g and %g",
+               max_step_contraction, min_step_contraction));
+  }
+  if (!(max_step_expansion > 1.0)) {
+    return fail(
+        Format("max_step_expansion must be > 1, got %g", max_step_expansion));
+  }
+  if (!(min_step_size > 0.0)) {
+    return fail(Format("min_step_size must be > 0, got %g", min_step_size));
+  }
+  if (max_line_search_iterations < 1) {
+    return fail(Format("max_line_search_iterations must be >= 1, got %g",
+                       max_line_search_iterations));
+  }
+  if (max_direction_restarts < 0) {
+    return fail(Format("max_direction_restarts must be >= 0, got %g",
+                       max_direction_restarts));
+  }
+  if (!(function_tolerance >= 0.0)) {
+    return fail(
+        Format("function_tolerance must be >= 0, got %g", function_tolerance));
+  }
+  if (!(parameter_tolerance >= 0.0)) {
+    return fail(Format("parameter_tolerance must be >= 0, got %g",
+                       parameter_tolerance));
+  }
+  if (threads < 1) return fail(Format("threads must be >= 1, got %g", threads));
+  if (!(progress_interval_seconds >= 0.0)) {
+    return fail(Format("progress_interval_seconds must be >= 0, got %g",
+                       progress_interval_seconds));
+  }
+  return true;
+}
+
+std::string RelaxSummary::BriefReport() const {
+  char buffer[512];
+  std::snprintf(buffer, sizeof(buffer),
+                "%s: %s after %lld iterations (%lld evaluations), E %.12e -> "
+                "%.12e, max force %.3e (tolerance %.1e), %.2f s",
+                MinimizerTypeToString(minimizer),
+                converged ? "converged" : termination.c_str(),
+                static_cast<long long>(iterations),
+                static_cast<long long>(evaluations), initial_energy, energy,
+                max_force, force_tolerance, wall_seconds);
+  return buffer;
+}
+
+RelaxSummary Relax(const Network& network, const RelaxOptions& options,
+                   std::vector<double>* displacement,
+                   const ProgressSink& progress) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  const size_t size = 2 * static_cast<size_t>(network.num_nodes());
+  if (displacement->empty()) displacement->assign(size, 0.0);
+  if (displacement->size() != size) {
+    throw std::invalid_argument(
+        "displacement has " + std::to_string(displacement->size()) +
+        " entries, the network needs 2 per node = " + std::to_string(size));
+  }
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.node_fixed[n]) {
+      (*displacement)[2 * n] = 0.0;
+      (*displacement)[2 * n + 1] = 0.0;
+    }
+  }
+
+  RelaxSummary summary;
+  summary.minimizer = options.minimizer;
+  summary.force_tolerance = options.force_tolerance;
+  std::vector<double> gradient;
+  summary.initial_energy = NetworkEnergy(network, *displacement, &gradient);
+
+  ConvergenceMonitor monitor(options, network.num_springs(),
+                             FixedSpringEnergy(network), progress);
+  if (network.num_free_nodes() == 0) {
+    summary.termination = "force_tolerance";
+    summary.termination_message = "no free nodes";
+  } else {
+    switch (options.minimizer) {
+      case MinimizerType::kLbfgs:
+        RelaxWithCeresProblem(network, options, &monitor, displacement,
+                              &summary);
+        break;
+    }
+  }
+  monitor.Finish();
+
+  summary.energy = NetworkEnergy(network, *displacement, &gradient);
+  summary.max_force = MaxFreeForce(network, gradient);
+  summary.converged = summary.max_force < options.force_tolerance;
+  if (summary.termination == "force_tolerance" && !summary.converged) {
+    // The minimiser's own gradient said converged, gelnet's evaluation does
+    // not: report the disagreement rather than a false convergence.
+    summary.termination = "stalled";
+    summary.termination_message +=
+        " (minimiser's gradient met the tolerance, the recomputed force did "
+        "not)";
+  }
+  summary.wall_seconds = monitor.ElapsedSeconds();
+  return summary;
+}
+
+}  // namespace gelnet

@@ -1,0 +1,182 @@
+// Relaxation of a spring network to a local energy minimum (SPEC section 4).
+//
+// The public face of the relax layer: options, the run summary and Relax().
+// Ceres is used behind it and never appears in this header.
+#ifndef GELNET_RELAX_RELAXER_H_
+#define GELNET_RELAX_RELAXER_H_
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "network/network.h"
+
+namespace gelnet {
+
+// The minimisers. Each has a YAML spelling (relax.minimizer) given by
+// MinimizerTypeToString.
+enum class MinimizerType {
+  // Ceres Problem with one analytic residual block per spring,
+  // r = sqrt(k) (l - l0), minimised by Ceres' LINE_SEARCH / LBFGS: the
+  // reference implementation.
+  kLbfgs,
+};
+
+// Ceres' line-search types (ceres::LineSearchType).
+enum class LineSearchType { kWolfe, kArmijo };
+
+// Ceres' step-size interpolation (ceres::LineSearchInterpolationType).
+enum class LineSearchInterpolation { kCubic, kQuadratic, kBisection };
+
+const char* MinimizerTypeToString(MinimizerType type);
+bool StringToMinimizerType(const std::string& name, MinimizerType* type);
+const char* LineSearchTypeToString(LineSearchType type);
+bool StringToLineSearchType(const std::string& name, LineSearchType* type);
+const char* LineSearchInterpolationToString(LineSearchInterpolation type);
+bool StringToLineSearchInterpolation(const std::string& name,
+                                     LineSearchInterpolation* type);
+// Every accepted spelling, for error messages and documentation.
+std::vector<std::string> MinimizerTypeNames();
+std::vector<std::string> LineSearchTypeNames();
+std::vector<std::string> LineSearchInterpolationNames();
+
+struct RelaxOptions {
+  MinimizerType minimizer = MinimizerType::kLbfgs;
+
+  // The convergence criterion shared by every minimiser: the run has converged
+  // when max_i |dE/dx_i| over the free coordinates is below force_tolerance
+  // (an absolute force in units of k l). Requires > 0.
+  double force_tolerance = 1e-6;
+
+  // Ceres max_num_iterations: the run stops unconverged after this many
+  // iterations. Requires >= 0.
+  int max_iterations = 200000;
+
+  // Ceres max_solver_time_in_seconds: wall-clock cap on one relaxation.
+  // Requires > 0.
+  double max_wall_seconds = 1e9;
+
+  // Ceres max_lbfgs_rank: number of (step, gradient change) pairs kept by
+  // L-BFGS to approximate the inverse Hessian. Requires >= 1.
+  int lbfgs_rank = 20;
+
+  // Ceres use_approximate_eigenvalue_bfgs_scaling: scale the initial inverse
+  // Hessian of each L-BFGS step by s'y / y'y (Nocedal & Wright Eq. 7.20)
+  // instead of using the identity. Without it the first trial step of every
+  // iteration ignores the network's stiffness scale.
+  bool approximate_eigenvalue_scaling = true;
+
+  // Ceres line_search_type. WOLFE enforces both the sufficient-decrease and
+  // the curvature condition; ARMIJO only the first.
+  LineSearchType line_search = LineSearchType::kWolfe;
+
+  // Ceres line_search_interpolation_type.
+  LineSearchInterpolation line_search_interpolation =
+      LineSearchInterpolation::kCubic;
+
+  // Ceres line_search_sufficient_function_decrease, the Armijo constant c1:
+  // accept a step a when f(x + a p) <= f(x) + c1 a g'p. Requires 0 < c1 < c2.
+  double sufficient_decrease = 1e-4;
+
+  // Ceres line_search_sufficient_curvature_decrease, the strong-Wolfe
+  // constant c2: |g(x + a p)'p| <= c2 |g'p|. Requires c1 < c2 < 1.
+  double sufficient_curvature_decrease = 0.9;
+
+  // Ceres max_line_search_step_contraction: a backtracking step shrinks by at
+  // least this factor... (0 < value < min_step_contraction).
+  double max_step_contraction = 1e-3;
+
+  // Ceres min_line_search_step_contraction: ...and at most this factor
+  // (max_step_contraction < value < 1).
+  double min_step_contraction = 0.6;
+
+  // Ceres max_line_search_step_expansion: growth factor of the Wolfe bracket
+  // search. Requires > 1.
+  double max_step_expansion = 10.0;
+
+  // Ceres min_line_search_step_size: the line search fails below this step.
+  // Requires > 0.
+  double min_step_size = 1e-9;
+
+  // Ceres max_num_line_search_step_size_iterations. Requires >= 1.
+  int max_line_search_iterations = 20;
+
+  // Ceres max_num_line_search_direction_restarts: how often L-BFGS may fall
+  // back to steepest descent when it fails to produce a descent direction
+  // before the run ends in failure. Requires >= 0.
+  int max_direction_restarts = 5;
+
+  // Ceres function_tolerance: Ceres stops ("function tolerance reached") when
+  // |dE| / E falls below this. 0 disables the test, so only the force
+  // criterion ends a healthy run. Requires >= 0.
+  double function_tolerance = 0.0;
+
+  // Ceres parameter_tolerance: Ceres stops when the step is below
+  // parameter_tolerance (|x| + parameter_tolerance). 0 disables it.
+  // Requires >= 0.
+  double parameter_tolerance = 0.0;
+
+  // Ceres num_threads for residual and Jacobian evaluation. Requires >= 1.
+  int threads = 2;
+
+  // Seconds between progress lines (iteration, energy per spring, max force,
+  // elapsed, rate). 0 prints every iteration. Requires >= 0.
+  double progress_interval_seconds = 10.0;
+
+  // No progress lines at all.
+  bool quiet = false;
+
+  bool IsValid(std::string* error) const;
+};
+
+// What one relaxation did. Energies are totals over all springs, including
+// springs whose both ends are fixed.
+struct RelaxSummary {
+  MinimizerType minimizer = MinimizerType::kLbfgs;
+  int64_t iterations = 0;
+  // Energy evaluations and gradient evaluations, as counted by the minimiser.
+  int64_t evaluations = 0;
+  int64_t gradient_evaluations = 0;
+  double initial_energy = 0.0;
+  double energy = 0.0;
+  // max_i |dE/dx_i| over the free coordinates at the final configuration,
+  // recomputed by gelnet's own compensated evaluation.
+  double max_force = 0.0;
+  double force_tolerance = 0.0;
+  // True only if max_force < force_tolerance.
+  bool converged = false;
+  // Why the run ended, one of: "force_tolerance" (converged), "max_iterations",
+  // "max_wall_seconds", or "stalled" (the minimiser gave up before the force
+  // criterion was met: a line-search failure, Ceres' function or parameter
+  // tolerance, ...). A stall is never reported as convergence.
+  std::string termination;
+  // The minimiser's own words, e.g. Ceres' Solver::Summary::message.
+  std::string termination_message;
+  double wall_seconds = 0.0;
+  // Ceres' split of the time: preprocessing (building the program),
+  // energy and gradient evaluation, line-search polynomial work, the rest of
+  // the minimiser (L-BFGS vector algebra), postprocessing.
+  double preprocessor_seconds = 0.0;
+  double evaluation_seconds = 0.0;
+  double line_search_seconds = 0.0;
+  double minimizer_other_seconds = 0.0;
+  double postprocessor_seconds = 0.0;
+
+  std::string BriefReport() const;
+};
+
+// Called with each progress line, already formatted.
+using ProgressSink = std::function<void(const std::string& line)>;
+
+// Relaxes `network` from the displacements in *displacement (2 per node, x
+// then y, zero for the reference configuration; resized and zeroed if empty)
+// and leaves the final displacements there. Fixed nodes keep zero
+// displacement. Throws std::invalid_argument if the options are invalid.
+RelaxSummary Relax(const Network& network, const RelaxOptions& options,
+                   std::vector<double>* displacement,
+                   const ProgressSink& progress = nullptr);
+
+}  // namespace gelnet
+
+#endif  // GELNET_RELAX_RELAXER_H_
