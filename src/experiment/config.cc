@@ -1,0 +1,919 @@
+// Experiment configuration: YAML -> validated ExperimentConfig.
+//
+// Every configurable key is one line of KeyTable(): its dotted path, an
+// accessor into ExperimentConfig and, for numbers, its allowed range. Parsing,
+// the "did you mean" suggestions and ResolvedConfigYaml are all driven by that
+// table, so adding a key is one line there. Defaults are never written here:
+// they are the in-class initialisers of the option structs.
+#include "experiment/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "network/random.h"
+
+namespace gelnet {
+
+namespace {
+
+constexpr char kOverrideSource[] = "--set";
+
+std::string FormatConfigError(const std::string& source, int line,
+                              const std::string& key,
+                              const std::string& problem) {
+  std::string message = source;
+  if (line > 0) message += ":" + std::to_string(line);
+  message += ": ";
+  if (!key.empty()) message += "key '" + key + "': ";
+  message += problem;
+  return message;
+}
+
+// Where a value is being read from: the source, the 1-based line (0 for
+// none) and the dotted key. Fail() throws the ConfigError for it.
+struct Site {
+  std::string source;
+  int line = 0;
+  std::string key;
+
+  [[noreturn]] void Fail(const std::string& problem) const {
+    throw ConfigError(source, line, key, problem);
+  }
+};
+
+// 1-based line of a node, 0 when it has no position.
+int LineOf(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() || mark.line < 0 ? 0 : mark.line + 1;
+}
+
+// The shortest representation that reads back to the same double: fixed
+// notation for magnitudes in [1e-4, 1e7) ("10", "0.0001"), scientific
+// otherwise ("1e-06", "1e+09").
+std::string FormatDouble(double value) {
+  char buffer[64];
+  const double magnitude = std::fabs(value);
+  const bool fixed = magnitude == 0.0 || (magnitude >= 1e-4 && magnitude < 1e7);
+  const std::to_chars_result result = std::to_chars(
+      buffer, buffer + sizeof(buffer), value,
+      fixed ? std::chars_format::fixed : std::chars_format::scientific);
+  return std::string(buffer, result.ptr);
+}
+
+// What a node is, for "expected X, got Y" messages.
+std::string DescribeNode(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Undefined:
+    case YAML::NodeType::Null:
+      return "null (no value)";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Scalar:
+      if (node.Tag() == "!") return "the quoted string '" + node.Scalar() + "'";
+      return "'" + node.Scalar() + "'";
+  }
+  return "an unknown node";
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string joined;
+  for (const std::string& name : names) {
+    if (!joined.empty()) joined += ", ";
+    joined += name;
+  }
+  return joined;
+}
+
+// ---------------------------------------------------------------------------
+// Ranges of numeric keys.
+
+struct Bounds {
+  std::optional<double> lower;
+  bool lower_inclusive = true;
+  std::optional<double> upper;
+  bool upper_inclusive = true;
+
+  bool Contains(double value) const {
+    if (lower && (lower_inclusive ? value < *lower : value <= *lower)) {
+      return false;
+    }
+    if (upper && (upper_inclusive ? value > *upper : value >= *upper)) {
+      return false;
+    }
+    return true;
+  }
+
+  // "must be >= 3", "must be in [0, 1)".
+  std::string Requirement() const {
+    if (lower && upper) {
+      return std::string("must be in ") + (lower_inclusive ? "[" : "(") +
+             FormatDouble(*lower) + ", " + FormatDouble(*upper) +
+             (upper_inclusive ? "]" : ")");
+    }
+    if (lower) {
+      return std::string("must be ") + (lower_inclusive ? ">= " : "> ") +
+             FormatDouble(*lower);
+    }
+    if (upper) {
+      return std::string("must be ") + (upper_inclusive ? "<= " : "< ") +
+             FormatDouble(*upper);
+    }
+    return "";
+  }
+};
+
+Bounds Unbounded() { return Bounds{}; }
+Bounds AtLeast(double lower) { return Bounds{lower, true, std::nullopt, true}; }
+Bounds GreaterThan(double lower) {
+  return Bounds{lower, false, std::nullopt, true};
+}
+// [lower, upper)
+Bounds ClosedOpen(double lower, double upper) {
+  return Bounds{lower, true, upper, false};
+}
+// (lower, upper)
+Bounds Open(double lower, double upper) {
+  return Bounds{lower, false, upper, false};
+}
+
+void CheckBounds(const Site& site, const Bounds& bounds, double value,
+                 const std::string& value_text,
+                 const std::string& prefix = "") {
+  if (!bounds.Contains(value)) {
+    site.Fail(prefix + bounds.Requirement() + ", got " + value_text);
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Strict scalar parsing.
+
+// The text of a plain (unquoted) scalar; anything else is a type error
+// naming `expected`.
+const std::string& PlainScalar(const YAML::Node& node, const Site& site,
+                               const std::string& expected) {
+  if (!node.IsScalar() || node.Tag() == "!") {
+    site.Fail("expected " + expected + ", got " + DescribeNode(node));
+  }
+  return node.Scalar();
+}
+
+// Strips one leading '+' (YAML allows it, from_chars does not); returns
+// false if what remains does not start with a digit or (if allowed) '-'.
+bool StripPlus(std::string* text, bool allow_minus) {
+  if (!text->empty() && (*text)[0] == '+') text->erase(0, 1);
+  if (text->empty()) return false;
+  const char first = (*text)[0];
+  return (first >= '0' && first <= '9') || first == '.' ||
+         (allow_minus && first == '-');
+}
+
+int64_t ParseInt64(const YAML::Node& node, const Site& site,
+                   const std::string& expected) {
+  const std::string& raw = PlainScalar(node, site, expected);
+  std::string text = raw;
+  int64_t value = 0;
+  if (StripPlus(&text, /*allow_minus=*/true) && text[0] != '.') {
+    const char* end = text.data() + text.size();
+    const std::from_chars_result result =
+        std::from_chars(text.data(), end, value);
+    if (result.ec == std::errc::result_out_of_range) {
+      site.Fail("integer out of range, got " + raw);
+    }
+    if (result.ec == std::errc() && result.ptr == end) return value;
+  }
+  site.Fail("expected " + expected + ", got " + DescribeNode(node));
+}
+
+uint64_t ParseUint64(const YAML::Node& node, const Site& site,
+                     const std::string& expected) {
+  const std::string& raw = PlainScalar(node, site, expected);
+  std::string text = raw;
+  uint64_t value = 0;
+  if (StripPlus(&text, /*allow_minus=*/false) && text[0] != '.') {
+    const char* end = text.data() + text.size();
+    const std::from_chars_result result =
+        std::from_chars(text.data(), end, value);
+    if (result.ec == std::errc::result_out_of_range) {
+      site.Fail(
+          "must be <= " + std::to_string(std::numeric_limits<uint64_t>::max()) +
+          ", got " + raw);
+    }
+    if (result.ec == std::errc() && result.ptr == end) return value;
+  }
+  site.Fail("expected " + expected + ", got " + DescribeNode(node));
+}
+
+double ParseDouble(const YAML::Node& node, const Site& site,
+                   const std::string& expected,
+                   const std::string& prefix = "") {
+  const std::string& raw = PlainScalar(node, site, expected);
+  std::string text = raw;
+  // YAML's .inf / .nan and their relatives.
+  std::string word;
+  for (const char ch : raw) {
+    if (ch != '+' && ch != '-' && ch != '.') {
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    }
+  }
+  if (word == "inf" || word == "infinity" || word == "nan") {
+    site.Fail(prefix + "must be a finite number, got " + raw);
+  }
+  double value = 0.0;
+  if (StripPlus(&text, /*allow_minus=*/true)) {
+    const char* end = text.data() + text.size();
+    const std::from_chars_result result =
+        std::from_chars(text.data(), end, value, std::chars_format::general);
+    if (result.ptr == end && result.ec == std::errc::result_out_of_range) {
+      site.Fail(prefix + "number out of the range of a double, got " + raw);
+    }
+    if (result.ec == std::errc() && result.ptr == end) {
+      if (!std::isfinite(value)) {
+        site.Fail(prefix + "must be a finite number, got " + raw);
+      }
+      return value;
+    }
+  }
+  site.Fail(prefix + "expected " + expected + ", got " + DescribeNode(node));
+}
+
+// ---------------------------------------------------------------------------
+// Enums: their spellings come from the relax layer.
+
+template <typename E>
+struct EnumSpelling;
+
+template <>
+struct EnumSpelling<MinimizerType> {
+  static const char* ToString(MinimizerType v) {
+    return MinimizerTypeToString(v);
+  }
+  static bool FromString(const std::string& s, MinimizerType* v) {
+    return StringToMinimizerType(s, v);
+  }
+  static std::vector<std::string> Names() { return MinimizerTypeNames(); }
+};
+
+template <>
+struct EnumSpelling<LineSearchType> {
+  static const char* ToString(LineSearchType v) {
+    return LineSearchTypeToString(v);
+  }
+  static bool FromString(const std::string& s, LineSearchType* v) {
+    return StringToLineSearchType(s, v);
+  }
+  static std::vector<std::string> Names() { return LineSearchTypeNames(); }
+};
+
+template <>
+struct EnumSpelling<LineSearchInterpolation> {
+  static const char* ToString(LineSearchInterpolation v) {
+    return LineSearchInterpolationToString(v);
+  }
+  static bool FromString(const std::string& s, LineSearchInterpolation* v) {
+    return StringToLineSearchInterpolation(s, v);
+  }
+  static std::vector<std::string> Names() {
+    return LineSearchInterpolationNames();
+  }
+};
+
+// ---------------------------------------------------------------------------
+// Codecs: how a value of each C++ type is read from and written to YAML.
+
+template <typename T, typename Enable = void>
+struct Codec;
+
+template <>
+struct Codec<int> {
+  static int Parse(const YAML::Node& node, const Site& site,
+                   const Bounds& bounds) {
+    const int64_t value = ParseInt64(node, site, "an integer");
+    CheckBounds(site, bounds, static_cast<double>(value),
+                std::to_string(value));
+    if (value > std::numeric_limits<int>::max()) {
+      site.Fail(
+          "must be <= " + std::to_string(std::numeric_limits<int>::max()) +
+          ", got " + std::to_string(value));
+    }
+    if (value < std::numeric_limits<int>::min()) {
+      site.Fail(
+          "must be >= " + std::to_string(std::numeric_limits<int>::min()) +
+          ", got " + std::to_string(value));
+    }
+    return static_cast<int>(value);
+  }
+  static void Emit(int value, YAML::Emitter* out) { *out << value; }
+};
+
+template <>
+struct Codec<uint64_t> {
+  static uint64_t Parse(const YAML::Node& node, const Site& site,
+                        const Bounds& /*bounds*/) {
+    return ParseUint64(
+        node, site,
+        "a non-negative integer (at most " +
+            std::to_string(std::numeric_limits<uint64_t>::max()) + ")");
+  }
+  static void Emit(uint64_t value, YAML::Emitter* out) {
+    *out << std::to_string(value);
+  }
+};
+
+template <>
+struct Codec<double> {
+  static double Parse(const YAML::Node& node, const Site& site,
+                      const Bounds& bounds) {
+    const double value = ParseDouble(node, site, "a number");
+    CheckBounds(site, bounds, value, FormatDouble(value));
+    return value;
+  }
+  static void Emit(double value, YAML::Emitter* out) {
+    *out << FormatDouble(value);
+  }
+};
+
+template <>
+struct Codec<bool> {
+  static bool Parse(const YAML::Node& node, const Site& site,
+                    const Bounds& /*bounds*/) {
+    static constexpr char kExpected[] = "a boolean (true or false)";
+    const std::string& text = PlainScalar(node, site, kExpected);
+    if (text == "true" || text == "True" || text == "TRUE") return true;
+    if (text == "false" || text == "False" || text == "FALSE") return false;
+    site.Fail(std::string("expected ") + kExpected + ", got " +
+              DescribeNode(node));
+  }
+  static void Emit(bool value, YAML::Emitter* out) { *out << value; }
+};
+
+// A label: a non-empty string of [A-Za-z0-9_.-].
+template <>
+struct Codec<std::string> {
+  static std::string Parse(const YAML::Node& node, const Site& site,
+                           const Bounds& /*bounds*/) {
+    if (!node.IsScalar()) {
+      site.Fail("expected a string, got " + DescribeNode(node));
+    }
+    const std::string& text = node.Scalar();
+    if (text.empty()) site.Fail("must not be empty");
+    for (const char ch : text) {
+      const bool ok = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') ||
+                      (ch >= '0' && ch <= '9') || ch == '_' || ch == '.' ||
+                      ch == '-';
+      if (!ok) {
+        site.Fail("must consist of the characters [A-Za-z0-9_.-], got '" +
+                  text + "'");
+      }
+    }
+    return text;
+  }
+  static void Emit(const std::string& value, YAML::Emitter* out) {
+    *out << value;
+  }
+};
+
+// A list of concentrations: a sequence of numbers (or one number) within the
+// bounds, distinct by ConcentrationKey.
+template <>
+struct Codec<std::vector<double>> {
+  static std::vector<double> Parse(const YAML::Node& node, const Site& site,
+                                   const Bounds& bounds) {
+    static constexpr char kExpected[] = "a number or a list of numbers";
+    if (node.IsScalar()) {
+      const double value = ParseDouble(node, site, kExpected);
+      CheckBounds(site, bounds, value, FormatDouble(value));
+      return {value};
+    }
+    if (!node.IsSequence()) {
+      site.Fail(std::string("expected ") + kExpected + ", got " +
+                DescribeNode(node));
+    }
+    if (node.size() == 0) site.Fail("must not be empty");
+    std::vector<double> values;
+    std::map<int64_t, size_t> index_of_key;
+    for (size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node element = node[i];
+      Site element_site = site;
+      if (site.line > 0 && LineOf(element) > 0) {
+        element_site.line = LineOf(element);
+      }
+      const std::string prefix = "element " + std::to_string(i) + ": ";
+      const double value =
+          ParseDouble(element, element_site, "a number", prefix);
+      CheckBounds(element_site, bounds, value, FormatDouble(value), prefix);
+      const auto [it, inserted] =
+          index_of_key.emplace(ConcentrationKey(value), i);
+      if (!inserted) {
+        element_site.Fail(prefix + "duplicate concentration " +
+                          FormatDouble(value) + " (same as element " +
+                          std::to_string(it->second) + ", " +
+                          FormatDouble(values[it->second]) + ")");
+      }
+      values.push_back(value);
+    }
+    return values;
+  }
+  static void Emit(const std::vector<double>& values, YAML::Emitter* out) {
+    *out << YAML::Flow << YAML::BeginSeq;
+    for (const double value : values) *out << FormatDouble(value);
+    *out << YAML::EndSeq;
+  }
+};
+
+template <typename E>
+struct Codec<E, std::enable_if_t<std::is_enum_v<E>>> {
+  static E Parse(const YAML::Node& node, const Site& site,
+                 const Bounds& /*bounds*/) {
+    const std::string allowed = JoinNames(EnumSpelling<E>::Names());
+    if (!node.IsScalar()) {
+      site.Fail("expected one of " + allowed + ", got " + DescribeNode(node));
+    }
+    E value{};
+    if (!EnumSpelling<E>::FromString(node.Scalar(), &value)) {
+      site.Fail("unknown value '" + node.Scalar() +
+                "'; allowed values: " + allowed);
+    }
+    return value;
+  }
+  static void Emit(E value, YAML::Emitter* out) {
+    *out << std::string(EnumSpelling<E>::ToString(value));
+  }
+};
+
+// ---------------------------------------------------------------------------
+// The key table.
+
+struct KeySpec {
+  // Dotted path, e.g. "relax.lbfgs_rank".
+  std::string path;
+  // Reads `node` into the field; throws ConfigError through `site`.
+  std::function<void(const YAML::Node& node, const Site& site,
+                     ExperimentConfig* config)>
+      parse;
+  // Writes the field's value.
+  std::function<void(const ExperimentConfig& config, YAML::Emitter* out)> emit;
+};
+
+// `access` is a generic lambda [](auto& c) -> auto& { return c.field; }, so
+// it serves both the parser (mutable) and the emitter (const).
+template <typename Access>
+KeySpec Key(std::string path, Access access, Bounds bounds = Unbounded()) {
+  using T = std::decay_t<decltype(access(std::declval<ExperimentConfig&>()))>;
+  KeySpec spec;
+  spec.path = std::move(path);
+  spec.parse = [access, bounds](const YAML::Node& node, const Site& site,
+                                ExperimentConfig* config) {
+    access(*config) = Codec<T>::Parse(node, site, bounds);
+  };
+  spec.emit = [access](const ExperimentConfig& config, YAML::Emitter* out) {
+    Codec<T>::Emit(access(config), out);
+  };
+  return spec;
+}
+
+// clang-format off
+const std::vector<KeySpec>& KeyTable() {
+  static const auto* const kTable = new std::vector<KeySpec>{
+    Key("name", [](auto& c) -> auto& { return c.name; }),
+    Key("seed", [](auto& c) -> auto& { return c.seed; }),
+    Key("network.lx", [](auto& c) -> auto& { return c.network.lx; }, AtLeast(3)),
+    Key("network.ly", [](auto& c) -> auto& { return c.network.ly; }, AtLeast(2)),
+    Key("network.gamma", [](auto& c) -> auto& { return c.network.gamma; }, GreaterThan(0)),
+    Key("network.vacancy_concentrations", [](auto& c) -> auto& { return c.vacancy_concentrations; }, ClosedOpen(0, 1)),
+    Key("network.realizations", [](auto& c) -> auto& { return c.realizations; }, AtLeast(1)),
+    Key("relax.minimizer", [](auto& c) -> auto& { return c.relax.minimizer; }),
+    Key("relax.force_tolerance", [](auto& c) -> auto& { return c.relax.force_tolerance; }, GreaterThan(0)),
+    Key("relax.max_iterations", [](auto& c) -> auto& { return c.relax.max_iterations; }, AtLeast(0)),
+    Key("relax.max_wall_seconds", [](auto& c) -> auto& { return c.relax.max_wall_seconds; }, GreaterThan(0)),
+    Key("relax.lbfgs_rank", [](auto& c) -> auto& { return c.relax.lbfgs_rank; }, AtLeast(1)),
+    Key("relax.approximate_eigenvalue_scaling", [](auto& c) -> auto& { return c.relax.approximate_eigenvalue_scaling; }),
+    Key("relax.line_search", [](auto& c) -> auto& { return c.relax.line_search; }),
+    Key("relax.line_search_interpolation", [](auto& c) -> auto& { return c.relax.line_search_interpolation; }),
+    Key("relax.sufficient_decrease", [](auto& c) -> auto& { return c.relax.sufficient_decrease; }, Open(0, 1)),
+    Key("relax.sufficient_curvature_decrease", [](auto& c) -> auto& { return c.relax.sufficient_curvature_decrease; }, Open(0, 1)),
+    Key("relax.max_step_contraction", [](auto& c) -> auto& { return c.relax.max_step_contraction; }, Open(0, 1)),
+    Key("relax.min_step_contraction", [](auto& c) -> auto& { return c.relax.min_step_contraction; }, Open(0, 1)),
+    Key("relax.max_step_expansion", [](auto& c) -> auto& { return c.relax.max_step_expansion; }, GreaterThan(1)),
+    Key("relax.min_step_size", [](auto& c) -> auto& { return c.relax.min_step_size; }, GreaterThan(0)),
+    Key("relax.max_line_search_iterations", [](auto& c) -> auto& { return c.relax.max_line_search_iterations; }, AtLeast(1)),
+    Key("relax.max_direction_restarts", [](auto& c) -> auto& { return c.relax.max_direction_restarts; }, AtLeast(0)),
+    Key("relax.function_tolerance", [](auto& c) -> auto& { return c.relax.function_tolerance; }, AtLeast(0)),
+    Key("relax.parameter_tolerance", [](auto& c) -> auto& { return c.relax.parameter_tolerance; }, AtLeast(0)),
+    Key("relax.threads", [](auto& c) -> auto& { return c.relax.threads; }, AtLeast(1)),
+    Key("relax.progress_interval_seconds", [](auto& c) -> auto& { return c.relax.progress_interval_seconds; }, AtLeast(0)),
+    Key("relax.quiet", [](auto& c) -> auto& { return c.relax.quiet; }),
+    Key("output.network", [](auto& c) -> auto& { return c.output.network; }),
+  };
+  return *kTable;
+}
+
+// Cross-field constraints: the value at `smaller` must be < the one at
+// `larger`. Reported at whichever of the two keys was set last.
+struct OrderConstraint {
+  const char* smaller;
+  const char* larger;
+  double (*get_smaller)(const ExperimentConfig&);
+  double (*get_larger)(const ExperimentConfig&);
+};
+
+const std::vector<OrderConstraint>& OrderConstraints() {
+  static const auto* const kConstraints = new std::vector<OrderConstraint>{
+    {"relax.sufficient_decrease", "relax.sufficient_curvature_decrease",
+     [](const ExperimentConfig& c) { return c.relax.sufficient_decrease; },
+     [](const ExperimentConfig& c) { return c.relax.sufficient_curvature_decrease; }},
+    {"relax.max_step_contraction", "relax.min_step_contraction",
+     [](const ExperimentConfig& c) { return c.relax.max_step_contraction; },
+     [](const ExperimentConfig& c) { return c.relax.min_step_contraction; }},
+  };
+  return *kConstraints;
+}
+// clang-format on
+
+// ---------------------------------------------------------------------------
+// The key tree implied by the table.
+
+std::string JoinPath(const std::string& prefix, const std::string& name) {
+  return prefix.empty() ? name : prefix + "." + name;
+}
+
+std::string LastComponent(const std::string& path) {
+  const size_t dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+const KeySpec* FindKey(const std::string& path) {
+  for (const KeySpec& spec : KeyTable()) {
+    if (spec.path == path) return &spec;
+  }
+  return nullptr;
+}
+
+// True for "" (the top level) and every proper prefix of a table path.
+bool IsSection(const std::string& path) {
+  if (path.empty()) return true;
+  const std::string prefix = path + ".";
+  for (const KeySpec& spec : KeyTable()) {
+    if (spec.path.compare(0, prefix.size(), prefix) == 0) return true;
+  }
+  return false;
+}
+
+bool IsKnown(const std::string& path) {
+  return FindKey(path) != nullptr || IsSection(path);
+}
+
+// The names allowed directly under `section`, in table order.
+std::vector<std::string> ChildNames(const std::string& section) {
+  const std::string prefix = section.empty() ? "" : section + ".";
+  std::vector<std::string> names;
+  for (const KeySpec& spec : KeyTable()) {
+    if (spec.path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = spec.path.substr(prefix.size());
+    const std::string name = rest.substr(0, rest.find('.'));
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      names.push_back(name);
+    }
+  }
+  return names;
+}
+
+size_t Levenshtein(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + cost});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The best suggestion for the unknown `name` under `section`, or "".
+std::string Suggestion(const std::string& section, const std::string& name) {
+  constexpr size_t kMaxDistance = 3;
+  std::string best;
+  size_t best_distance = kMaxDistance + 1;
+  std::string prefix_match;
+  for (const std::string& candidate : ChildNames(section)) {
+    const size_t distance = Levenshtein(name, candidate);
+    if (distance < best_distance) {
+      best = candidate;
+      best_distance = distance;
+    }
+    if (prefix_match.empty() && !name.empty() &&
+        candidate.compare(0, name.size(), name) == 0) {
+      prefix_match = candidate;
+    }
+  }
+  // A key of another section with exactly this name ("lx" at the top level
+  // means "network.lx") beats a distant local match.
+  if (best_distance > 1) {
+    for (const KeySpec& spec : KeyTable()) {
+      if (LastComponent(spec.path) == name && spec.path != name) {
+        return spec.path;
+      }
+    }
+  }
+  if (!best.empty()) return best;
+  return prefix_match;
+}
+
+[[noreturn]] void FailUnknownKey(const std::string& section,
+                                 const std::string& name, const Site& site) {
+  const std::string suggestion = Suggestion(section, name);
+  if (!suggestion.empty()) {
+    site.Fail("unknown key; did you mean '" + suggestion + "'?");
+  }
+  site.Fail("unknown key; allowed " +
+            (section.empty() ? std::string("top-level keys")
+                             : "keys in '" + section + "'") +
+            ": " + JoinNames(ChildNames(section)));
+}
+
+std::string Trim(const std::string& text) {
+  const char* kSpace = " \t\r\n";
+  const size_t begin = text.find_first_not_of(kSpace);
+  if (begin == std::string::npos) return "";
+  const size_t end = text.find_last_not_of(kSpace);
+  return text.substr(begin, end - begin + 1);
+}
+
+// ---------------------------------------------------------------------------
+// Applying YAML to a configuration.
+
+class ConfigBuilder {
+ public:
+  ConfigBuilder(std::string source, ExperimentConfig* config)
+      : source_(std::move(source)), config_(config) {}
+
+  void ApplyDocument(const YAML::Node& root) {
+    if (root.IsNull()) return;  // An empty file: all defaults.
+    if (!root.IsMap()) {
+      throw ConfigError(
+          source_, LineOf(root), "",
+          "the top level must be a map of keys, got " + DescribeNode(root));
+    }
+    ApplyValue("", root, Site{source_, LineOf(root), ""},
+               /*use_lines=*/true);
+  }
+
+  void ApplyOverride(const std::string& assignment) {
+    const size_t equals = assignment.find('=');
+    if (equals == std::string::npos) {
+      throw ConfigError(kOverrideSource, 0, "",
+                        "expected KEY=VALUE, got '" + assignment + "'");
+    }
+    const std::string key = Trim(assignment.substr(0, equals));
+    const Site site{kOverrideSource, 0, key};
+    if (key.empty()) site.Fail("empty key in '" + assignment + "'");
+
+    std::string path;
+    size_t begin = 0;
+    while (true) {
+      const size_t dot = key.find('.', begin);
+      const std::string name = key.substr(
+          begin, dot == std::string::npos ? std::string::npos : dot - begin);
+      if (name.empty()) site.Fail("empty component in the dotted key");
+      if (FindKey(path) != nullptr) {
+        site.Fail("'" + path + "' is a value, not a map of keys");
+      }
+      const std::string child = JoinPath(path, name);
+      if (!IsKnown(child)) FailUnknownKey(path, name, site);
+      path = child;
+      if (dot == std::string::npos) break;
+      begin = dot + 1;
+    }
+
+    YAML::Node value;
+    try {
+      value = YAML::Load(assignment.substr(equals + 1));
+    } catch (const YAML::ParserException& e) {
+      site.Fail("malformed YAML value '" + assignment.substr(equals + 1) +
+                "': " + e.msg);
+    }
+    ApplyValue(path, value, site, /*use_lines=*/false);
+  }
+
+  void Validate() const {
+    for (const OrderConstraint& constraint : OrderConstraints()) {
+      const double smaller = constraint.get_smaller(*config_);
+      const double larger = constraint.get_larger(*config_);
+      if (smaller < larger) continue;
+      const Assignment* smaller_set = FindAssignment(constraint.smaller);
+      const Assignment* larger_set = FindAssignment(constraint.larger);
+      const bool blame_smaller =
+          smaller_set != nullptr &&
+          (larger_set == nullptr || smaller_set->order > larger_set->order);
+      if (blame_smaller) {
+        throw ConfigError(
+            smaller_set->source, smaller_set->line, constraint.smaller,
+            std::string("must be < ") + constraint.larger + " (" +
+                FormatDouble(larger) + "), got " + FormatDouble(smaller));
+      }
+      throw ConfigError(larger_set ? larger_set->source : source_,
+                        larger_set ? larger_set->line : 0, constraint.larger,
+                        std::string("must be > ") + constraint.smaller + " (" +
+                            FormatDouble(smaller) + "), got " +
+                            FormatDouble(larger));
+    }
+
+    // Backstops: the lower layers' own validation (e.g. the network's size
+    // limit, which no single key's range expresses).
+    std::string error;
+    for (const double c : config_->vacancy_concentrations) {
+      NetworkOptions network = config_->network;
+      network.vacancy_concentration = c;
+      if (!network.IsValid(&error)) FailSection("network", error);
+    }
+    if (!config_->relax.IsValid(&error)) FailSection("relax", error);
+  }
+
+ private:
+  struct Assignment {
+    std::string source;
+    int line = 0;
+    int order = 0;
+  };
+
+  // Reports `problem` about a whole section at the key of it set last.
+  [[noreturn]] void FailSection(const std::string& section,
+                                const std::string& problem) const {
+    const Assignment* latest = nullptr;
+    const std::string prefix = section + ".";
+    for (const auto& [path, assignment] : assigned_) {
+      if (path.compare(0, prefix.size(), prefix) == 0 &&
+          (latest == nullptr || assignment.order > latest->order)) {
+        latest = &assignment;
+      }
+    }
+    if (latest == nullptr) throw ConfigError(source_, 0, section, problem);
+    throw ConfigError(latest->source, latest->line, section, problem);
+  }
+
+  const Assignment* FindAssignment(const std::string& path) const {
+    const auto it = assigned_.find(path);
+    return it == assigned_.end() ? nullptr : &it->second;
+  }
+
+  // Applies `value` at `path` (a key of the table or a section); `site` names
+  // the source and the line of the key that introduced it.
+  void ApplyValue(const std::string& path, const YAML::Node& value,
+                  const Site& site, bool use_lines) {
+    if (const KeySpec* spec = FindKey(path)) {
+      spec->parse(value, site, config_);
+      assigned_[path] = Assignment{site.source, site.line, ++order_};
+      return;
+    }
+    if (!value.IsMap()) {
+      site.Fail("expected a map of keys, got " + DescribeNode(value));
+    }
+    std::map<std::string, int> seen;
+    for (const auto& entry : value) {
+      const YAML::Node& key_node = entry.first;
+      const int line = use_lines ? LineOf(key_node) : 0;
+      if (!key_node.IsScalar()) {
+        Site{site.source, line, path}.Fail("keys must be strings, got " +
+                                           DescribeNode(key_node));
+      }
+      const std::string& name = key_node.Scalar();
+      const std::string child = JoinPath(path, name);
+      const Site child_site{site.source, line, child};
+      const auto [it, inserted] = seen.emplace(name, line);
+      if (!inserted) {
+        child_site.Fail(it->second > 0 ? "duplicate key (first given at line " +
+                                             std::to_string(it->second) + ")"
+                                       : "duplicate key");
+      }
+      if (name.empty() || name.find('.') != std::string::npos ||
+          !IsKnown(child)) {
+        FailUnknownKey(path, name, child_site);
+      }
+      ApplyValue(child, entry.second, child_site, use_lines);
+    }
+  }
+
+  std::string source_;
+  ExperimentConfig* config_;
+  std::map<std::string, Assignment> assigned_;
+  int order_ = 0;
+};
+
+void EmitSection(const std::string& section, const ExperimentConfig& config,
+                 YAML::Emitter* out) {
+  *out << YAML::BeginMap;
+  for (const std::string& name : ChildNames(section)) {
+    const std::string path = JoinPath(section, name);
+    *out << YAML::Key << name << YAML::Value;
+    if (const KeySpec* spec = FindKey(path)) {
+      spec->emit(config, out);
+    } else {
+      EmitSection(path, config, out);
+    }
+  }
+  *out << YAML::EndMap;
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::string source, int line, std::string key,
+                         std::string problem)
+    : std::runtime_error(FormatConfigError(source, line, key, problem)),
+      source_(std::move(source)),
+      line_(line),
+      key_(std::move(key)),
+      problem_(std::move(problem)) {}
+
+ExperimentConfig LoadExperimentConfig(
+    const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError(path, 0, "", "cannot read file: it is a directory");
+  }
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw ConfigError(path, 0, "",
+                      std::string("cannot read file") +
+                          (error != 0 ? std::string(": ") + std::strerror(error)
+                                      : std::string()));
+  }
+  std::string text((std::istreambuf_iterator<char>(in)),
+                   std::istreambuf_iterator<char>());
+  if (in.bad()) throw ConfigError(path, 0, "", "cannot read file");
+  return ParseExperimentConfig(text, path, overrides);
+}
+
+ExperimentConfig ParseExperimentConfig(
+    const std::string& yaml_text, const std::string& source,
+    const std::vector<std::string>& overrides) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "",
+                      "malformed YAML: " + e.msg);
+  }
+  if (documents.size() > 1) {
+    throw ConfigError(source, LineOf(documents[1]), "",
+                      "expected a single YAML document, got " +
+                          std::to_string(documents.size()));
+  }
+
+  ExperimentConfig config;
+  ConfigBuilder builder(source, &config);
+  try {
+    if (!documents.empty()) builder.ApplyDocument(documents[0]);
+    for (const std::string& assignment : overrides) {
+      builder.ApplyOverride(assignment);
+    }
+  } catch (const YAML::Exception& e) {
+    // Not expected: every node access above is type-checked first.
+    throw ConfigError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "",
+                      std::string("YAML error: ") + e.msg);
+  }
+  builder.Validate();
+  return config;
+}
+
+std::string ResolvedConfigYaml(const ExperimentConfig& config) {
+  YAML::Emitter out;
+  EmitSection("", config, &out);
+  return std::string(out.c_str()) + "\n";
+}
+
+int64_t ConcentrationKey(double vacancy_concentration) {
+  return std::llround(vacancy_concentration * 1e6);
+}
+
+uint64_t RealizationSeed(const ExperimentConfig& config, double c,
+                         int realization) {
+  return DeriveSeed(config.seed, static_cast<uint64_t>(ConcentrationKey(c)),
+                    static_cast<uint64_t>(realization), 0);
+}
+
+}  // namespace gelnet

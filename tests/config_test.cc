@@ -1,0 +1,793 @@
+// Tests of the experiment configuration layer (src/experiment/config.h).
+#include "experiment/config.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "network/random.h"
+
+namespace gelnet {
+namespace {
+
+constexpr char kSource[] = "test.yaml";
+
+// The example configuration of the documentation.
+constexpr char kExampleYaml[] = R"(name: default
+seed: 12345
+network:
+  lx: 64
+  ly: 48
+  gamma: 0.3183098861837907
+  vacancy_concentrations: [0.0, 0.4]
+  realizations: 2
+relax:
+  minimizer: lbfgs
+  force_tolerance: 1.0e-6
+  max_iterations: 200000
+  max_wall_seconds: 1e9
+  lbfgs_rank: 20
+  approximate_eigenvalue_scaling: true
+  line_search: wolfe
+  line_search_interpolation: cubic
+  sufficient_decrease: 1e-4
+  sufficient_curvature_decrease: 0.9
+  max_step_contraction: 1e-3
+  min_step_contraction: 0.6
+  max_step_expansion: 10
+  min_step_size: 1e-9
+  max_line_search_iterations: 20
+  max_direction_restarts: 5
+  function_tolerance: 0
+  parameter_tolerance: 0
+  threads: 2
+  progress_interval_seconds: 10
+  quiet: false
+output:
+  network: true
+)";
+
+::testing::AssertionResult Contains(const std::string& text,
+                                    const std::string& part) {
+  if (text.find(part) != std::string::npos) {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure()
+         << "'" << text << "' does not contain '" << part << "'";
+}
+
+// The ConfigError that parsing `yaml` (then `overrides`) throws.
+ConfigError ErrorOf(const std::string& yaml,
+                    const std::vector<std::string>& overrides = {}) {
+  try {
+    ParseExperimentConfig(yaml, kSource, overrides);
+  } catch (const ConfigError& error) {
+    return error;
+  }
+  ADD_FAILURE() << "no ConfigError for:\n" << yaml;
+  return ConfigError("", 0, "", "");
+}
+
+// Asserts the error's source is the test source with line `line`, its key is
+// `key`, and what() contains `phrase`.
+void ExpectError(const ConfigError& error, int line, const std::string& key,
+                 const std::string& phrase) {
+  EXPECT_EQ(error.source(), kSource) << error.what();
+  EXPECT_EQ(error.line(), line) << error.what();
+  EXPECT_EQ(error.key(), key) << error.what();
+  EXPECT_TRUE(Contains(error.what(), kSource));
+  EXPECT_TRUE(Contains(error.what(), phrase));
+}
+
+void ExpectConfigsEqual(const ExperimentConfig& a, const ExperimentConfig& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.network.lx, b.network.lx);
+  EXPECT_EQ(a.network.ly, b.network.ly);
+  EXPECT_EQ(a.network.gamma, b.network.gamma);
+  EXPECT_EQ(a.network.vacancy_concentration, b.network.vacancy_concentration);
+  EXPECT_EQ(a.vacancy_concentrations, b.vacancy_concentrations);
+  EXPECT_EQ(a.realizations, b.realizations);
+  const RelaxOptions& r = a.relax;
+  const RelaxOptions& s = b.relax;
+  EXPECT_EQ(r.minimizer, s.minimizer);
+  EXPECT_EQ(r.force_tolerance, s.force_tolerance);
+  EXPECT_EQ(r.max_iterations, s.max_iterations);
+  EXPECT_EQ(r.max_wall_seconds, s.max_wall_seconds);
+  EXPECT_EQ(r.lbfgs_rank, s.lbfgs_rank);
+  EXPECT_EQ(r.approximate_eigenvalue_scaling, s.approximate_eigenvalue_scaling);
+  EXPECT_EQ(r.line_search, s.line_search);
+  EXPECT_EQ(r.line_search_interpolation, s.line_search_interpolation);
+  EXPECT_EQ(r.sufficient_decrease, s.sufficient_decrease);
+  EXPECT_EQ(r.sufficient_curvature_decrease, s.sufficient_curvature_decrease);
+  EXPECT_EQ(r.max_step_contraction, s.max_step_contraction);
+  EXPECT_EQ(r.min_step_contraction, s.min_step_contraction);
+  EXPECT_EQ(r.max_step_expansion, s.max_step_expansion);
+  EXPECT_EQ(r.min_step_size, s.min_step_size);
+  EXPECT_EQ(r.max_line_search_iterations, s.max_line_search_iterations);
+  EXPECT_EQ(r.max_direction_restarts, s.max_direction_restarts);
+  EXPECT_EQ(r.function_tolerance, s.function_tolerance);
+  EXPECT_EQ(r.parameter_tolerance, s.parameter_tolerance);
+  EXPECT_EQ(r.threads, s.threads);
+  EXPECT_EQ(r.progress_interval_seconds, s.progress_interval_seconds);
+  EXPECT_EQ(r.quiet, s.quiet);
+  EXPECT_EQ(a.output.network, b.output.network);
+}
+
+// Writes `text` to a file in the test temp directory and returns its path.
+std::string WriteTempFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  return path;
+}
+
+// ---------------------------------------------------------------------------
+// Valid input.
+
+TEST(Config, ParsesExampleConfig) {
+  const ExperimentConfig c = ParseExperimentConfig(kExampleYaml, kSource);
+  EXPECT_EQ(c.name, "default");
+  EXPECT_EQ(c.seed, 12345u);
+  EXPECT_EQ(c.network.lx, 64);
+  EXPECT_EQ(c.network.ly, 48);
+  EXPECT_EQ(c.network.gamma, 0.3183098861837907);
+  EXPECT_EQ(c.vacancy_concentrations, (std::vector<double>{0.0, 0.4}));
+  EXPECT_EQ(c.realizations, 2);
+  EXPECT_EQ(c.relax.minimizer, MinimizerType::kLbfgs);
+  EXPECT_EQ(c.relax.force_tolerance, 1e-6);
+  EXPECT_EQ(c.relax.max_iterations, 200000);
+  EXPECT_EQ(c.relax.max_wall_seconds, 1e9);
+  EXPECT_EQ(c.relax.lbfgs_rank, 20);
+  EXPECT_TRUE(c.relax.approximate_eigenvalue_scaling);
+  EXPECT_EQ(c.relax.line_search, LineSearchType::kWolfe);
+  EXPECT_EQ(c.relax.line_search_interpolation, LineSearchInterpolation::kCubic);
+  EXPECT_EQ(c.relax.sufficient_decrease, 1e-4);
+  EXPECT_EQ(c.relax.sufficient_curvature_decrease, 0.9);
+  EXPECT_EQ(c.relax.max_step_contraction, 1e-3);
+  EXPECT_EQ(c.relax.min_step_contraction, 0.6);
+  EXPECT_EQ(c.relax.max_step_expansion, 10.0);
+  EXPECT_EQ(c.relax.min_step_size, 1e-9);
+  EXPECT_EQ(c.relax.max_line_search_iterations, 20);
+  EXPECT_EQ(c.relax.max_direction_restarts, 5);
+  EXPECT_EQ(c.relax.function_tolerance, 0.0);
+  EXPECT_EQ(c.relax.parameter_tolerance, 0.0);
+  EXPECT_EQ(c.relax.threads, 2);
+  EXPECT_EQ(c.relax.progress_interval_seconds, 10.0);
+  EXPECT_FALSE(c.relax.quiet);
+  EXPECT_TRUE(c.output.network);
+}
+
+TEST(Config, EmptyDocumentGivesDefaults) {
+  ExpectConfigsEqual(ParseExperimentConfig("", kSource), ExperimentConfig{});
+  ExpectConfigsEqual(ParseExperimentConfig("# nothing\n", kSource),
+                     ExperimentConfig{});
+}
+
+TEST(Config, OmittedKeysKeepStructDefaults) {
+  const ExperimentConfig c = ParseExperimentConfig(
+      "name: run1\nnetwork:\n  lx: 16\nrelax:\n  threads: 1\n", kSource);
+  ExperimentConfig expected;
+  expected.name = "run1";
+  expected.network.lx = 16;
+  expected.relax.threads = 1;
+  ExpectConfigsEqual(c, expected);
+  // And the untouched fields really are the struct defaults.
+  EXPECT_EQ(c.network.ly, NetworkOptions{}.ly);
+  EXPECT_EQ(c.network.gamma, NetworkOptions{}.gamma);
+  EXPECT_EQ(c.relax.lbfgs_rank, RelaxOptions{}.lbfgs_rank);
+  EXPECT_EQ(c.output.network, OutputOptions{}.network);
+}
+
+TEST(Config, AcceptsScalarConcentrationAsOneElementList) {
+  const ExperimentConfig c = ParseExperimentConfig(
+      "network:\n  vacancy_concentrations: 0.25\n", kSource);
+  EXPECT_EQ(c.vacancy_concentrations, (std::vector<double>{0.25}));
+}
+
+TEST(Config, AcceptsBlockSequenceOfConcentrations) {
+  const ExperimentConfig c = ParseExperimentConfig(
+      "network:\n  vacancy_concentrations:\n    - 0.1\n    - 0.495\n", kSource);
+  EXPECT_EQ(c.vacancy_concentrations, (std::vector<double>{0.1, 0.495}));
+}
+
+TEST(Config, AcceptsLargestSeed) {
+  const ExperimentConfig c =
+      ParseExperimentConfig("seed: 18446744073709551615\n", kSource);
+  EXPECT_EQ(c.seed, std::numeric_limits<uint64_t>::max());
+}
+
+// ---------------------------------------------------------------------------
+// Resolved YAML.
+
+TEST(Config, ResolvedYamlRoundTripsDefaults) {
+  const ExperimentConfig defaults;
+  ExpectConfigsEqual(
+      ParseExperimentConfig(ResolvedConfigYaml(defaults), "resolved"),
+      defaults);
+}
+
+TEST(Config, ResolvedYamlRoundTripsNonDefaultValues) {
+  ExperimentConfig c;
+  c.name = "run-2.b_x";
+  c.seed = std::numeric_limits<uint64_t>::max() - 7;
+  c.network.lx = 1024;
+  c.network.ly = 768;
+  c.network.gamma = 1.0 / 3.0;
+  c.vacancy_concentrations = {0.0, 0.1, 0.3, 0.495, 1.0 / 7.0};
+  c.realizations = 13;
+  c.relax.minimizer = MinimizerType::kLbfgs;
+  c.relax.force_tolerance = 3.3e-9;
+  c.relax.max_iterations = 0;
+  c.relax.max_wall_seconds = 3600.5;
+  c.relax.lbfgs_rank = 7;
+  c.relax.approximate_eigenvalue_scaling = false;
+  c.relax.line_search = LineSearchType::kArmijo;
+  c.relax.line_search_interpolation = LineSearchInterpolation::kBisection;
+  c.relax.sufficient_decrease = 1.0 / 3000.0;
+  c.relax.sufficient_curvature_decrease = 0.1 + 0.2;
+  c.relax.max_step_contraction = 0.01;
+  c.relax.min_step_contraction = 0.7;
+  c.relax.max_step_expansion = 2.5;
+  c.relax.min_step_size = 1e-12;
+  c.relax.max_line_search_iterations = 40;
+  c.relax.max_direction_restarts = 0;
+  c.relax.function_tolerance = 1e-15;
+  c.relax.parameter_tolerance = 2e-300;
+  c.relax.threads = 8;
+  c.relax.progress_interval_seconds = 0.0;
+  c.relax.quiet = true;
+  c.output.network = false;
+  const std::string yaml = ResolvedConfigYaml(c);
+  ExpectConfigsEqual(ParseExperimentConfig(yaml, "resolved"), c);
+}
+
+TEST(Config, ResolvedYamlRoundTripsNameThatLooksLikeNull) {
+  ExperimentConfig c;
+  c.name = "null";
+  EXPECT_EQ(ParseExperimentConfig(ResolvedConfigYaml(c), "resolved").name,
+            "null");
+  c.name = "1e5";
+  EXPECT_EQ(ParseExperimentConfig(ResolvedConfigYaml(c), "resolved").name,
+            "1e5");
+}
+
+TEST(Config, ResolvedYamlListsEveryKeyInOrder) {
+  const std::string yaml = ResolvedConfigYaml(ExperimentConfig{});
+  const std::vector<std::string> keys = {
+      "name:",
+      "seed:",
+      "network:",
+      "  lx:",
+      "  ly:",
+      "  gamma:",
+      "  vacancy_concentrations: [",
+      "  realizations:",
+      "relax:",
+      "  minimizer: lbfgs",
+      "  force_tolerance:",
+      "  max_iterations:",
+      "  max_wall_seconds:",
+      "  lbfgs_rank:",
+      "  approximate_eigenvalue_scaling:",
+      "  line_search:",
+      "  line_search_interpolation:",
+      "  sufficient_decrease:",
+      "  sufficient_curvature_decrease:",
+      "  max_step_contraction:",
+      "  min_step_contraction:",
+      "  max_step_expansion:",
+      "  min_step_size:",
+      "  max_line_search_iterations:",
+      "  max_direction_restarts:",
+      "  function_tolerance:",
+      "  parameter_tolerance:",
+      "  threads:",
+      "  progress_interval_seconds:",
+      "  quiet:",
+      "output:",
+      "  network:",
+  };
+  size_t position = 0;
+  for (const std::string& key : keys) {
+    const size_t found = yaml.find(key, position);
+    ASSERT_NE(found, std::string::npos)
+        << key << " not after " << position << " in:\n"
+        << yaml;
+    position = found + key.size();
+  }
+}
+
+// ---------------------------------------------------------------------------
+// ConfigError.
+
+TEST(Config, ConfigErrorFormatsMessage) {
+  EXPECT_STREQ(ConfigError("a.yaml", 3, "relax.threads", "bad").what(),
+               "a.yaml:3: key 'relax.threads': bad");
+  EXPECT_STREQ(ConfigError("a.yaml", 0, "relax.threads", "bad").what(),
+               "a.yaml: key 'relax.threads': bad");
+  EXPECT_STREQ(ConfigError("a.yaml", 0, "", "bad").what(), "a.yaml: bad");
+  const ConfigError error("--set", 0, "k", "p");
+  EXPECT_EQ(error.source(), "--set");
+  EXPECT_EQ(error.line(), 0);
+  EXPECT_EQ(error.key(), "k");
+  EXPECT_EQ(error.problem(), "p");
+}
+
+// ---------------------------------------------------------------------------
+// Structure errors.
+
+TEST(Config, RejectsUnknownKeyWithSuggestion) {
+  ExpectError(ErrorOf("relax:\n  threads: 1\n  lbfgs_rnk: 5\n"), 3,
+              "relax.lbfgs_rnk", "did you mean 'lbfgs_rank'?");
+  ExpectError(ErrorOf("network:\n  realisations: 3\n"), 2,
+              "network.realisations", "did you mean 'realizations'?");
+  ExpectError(ErrorOf("relx:\n  threads: 1\n"), 1, "relx",
+              "did you mean 'relax'?");
+  ExpectError(ErrorOf("output:\n  net: false\n"), 2, "output.net",
+              "did you mean 'network'?");
+}
+
+TEST(Config, SuggestsKeyOfAnotherSection) {
+  ExpectError(ErrorOf("lx: 10\n"), 1, "lx", "did you mean 'network.lx'?");
+}
+
+TEST(Config, RejectsUnknownKeyListingAllowedKeys) {
+  ExpectError(ErrorOf("seed: 1\ncompletely_different: 1\n"), 2,
+              "completely_different", "name, seed, network, relax, output");
+  ExpectError(ErrorOf("network:\n  qqqqqqqq: 1\n"), 2, "network.qqqqqqqq",
+              "lx, ly, gamma, vacancy_concentrations, realizations");
+}
+
+TEST(Config, RejectsScalarWhereMapExpected) {
+  ExpectError(ErrorOf("relax: 3\n"), 1, "relax", "expected a map");
+  ExpectError(ErrorOf("name: a\nnetwork: [1, 2]\n"), 2, "network",
+              "expected a map");
+}
+
+TEST(Config, RejectsTopLevelNotAMap) {
+  ExpectError(ErrorOf("- a\n- b\n"), 1, "", "top level must be a map");
+  ExpectError(ErrorOf("42\n"), 1, "", "top level must be a map");
+}
+
+TEST(Config, RejectsMalformedYaml) {
+  const ConfigError error = ErrorOf("name: x\nnetwork: [1, 2\n");
+  EXPECT_EQ(error.source(), kSource);
+  EXPECT_GE(error.line(), 1);
+  EXPECT_EQ(error.key(), "");
+  EXPECT_TRUE(Contains(error.what(), "malformed YAML"));
+  EXPECT_TRUE(Contains(error.what(), kSource));
+
+  const ConfigError bad_indent = ErrorOf("relax:\n  threads: 1\n bad: [\n");
+  EXPECT_TRUE(Contains(bad_indent.what(), "malformed YAML"));
+}
+
+TEST(Config, RejectsDuplicateKey) {
+  ExpectError(ErrorOf("relax:\n  threads: 1\n  threads: 2\n"), 3,
+              "relax.threads", "duplicate key (first given at line 2)");
+}
+
+TEST(Config, RejectsSeveralDocuments) {
+  const ConfigError error = ErrorOf("seed: 1\n---\nseed: 2\n");
+  EXPECT_TRUE(Contains(error.what(), "single YAML document"));
+}
+
+// ---------------------------------------------------------------------------
+// Type errors.
+
+TEST(Config, RejectsWrongTypes) {
+  ExpectError(ErrorOf("network:\n  lx: 6.5\n"), 2, "network.lx",
+              "expected an integer, got '6.5'");
+  ExpectError(ErrorOf("network:\n  lx: abc\n"), 2, "network.lx",
+              "expected an integer");
+  ExpectError(ErrorOf("network:\n  lx: 3.0\n"), 2, "network.lx",
+              "expected an integer");
+  ExpectError(ErrorOf("network:\n  lx: \"64\"\n"), 2, "network.lx",
+              "expected an integer");
+  ExpectError(ErrorOf("network:\n  lx: 1e3\n"), 2, "network.lx",
+              "expected an integer");
+  ExpectError(ErrorOf("relax:\n  quiet: maybe\n"), 2, "relax.quiet",
+              "expected a boolean");
+  ExpectError(ErrorOf("relax:\n  quiet: 1\n"), 2, "relax.quiet",
+              "expected a boolean");
+  ExpectError(ErrorOf("relax:\n  force_tolerance: [1]\n"), 2,
+              "relax.force_tolerance", "expected a number, got a sequence");
+  ExpectError(ErrorOf("relax:\n  force_tolerance: {a: 1}\n"), 2,
+              "relax.force_tolerance", "expected a number, got a map");
+  ExpectError(ErrorOf("relax:\n  force_tolerance: 1e-6x\n"), 2,
+              "relax.force_tolerance", "expected a number, got '1e-6x'");
+  ExpectError(ErrorOf("relax:\n  force_tolerance: 0x10\n"), 2,
+              "relax.force_tolerance", "expected a number");
+  ExpectError(ErrorOf("seed: -1\n"), 1, "seed",
+              "expected a non-negative integer");
+  ExpectError(ErrorOf("seed: 1.5\n"), 1, "seed",
+              "expected a non-negative integer");
+  ExpectError(ErrorOf("name: [a]\n"), 1, "name", "expected a string");
+  ExpectError(ErrorOf("name: a b\n"), 1, "name", "[A-Za-z0-9_.-]");
+  ExpectError(ErrorOf("name: \"\"\n"), 1, "name", "must not be empty");
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations: [0.1, x]\n"), 2,
+              "network.vacancy_concentrations",
+              "element 1: expected a number, got 'x'");
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations: {a: 1}\n"), 2,
+              "network.vacancy_concentrations",
+              "expected a number or a list of numbers");
+}
+
+TEST(Config, AcceptsStrictNumberSpellings) {
+  const ExperimentConfig c = ParseExperimentConfig(
+      "network:\n  lx: +12\nrelax:\n  force_tolerance: 1e-6\n"
+      "  max_wall_seconds: 100\n  min_step_size: .5e-9\n",
+      kSource);
+  EXPECT_EQ(c.network.lx, 12);
+  EXPECT_EQ(c.relax.force_tolerance, 1e-6);
+  EXPECT_EQ(c.relax.max_wall_seconds, 100.0);
+  EXPECT_EQ(c.relax.min_step_size, 0.5e-9);
+}
+
+TEST(Config, RejectsNullValue) {
+  ExpectError(ErrorOf("network:\n  lx:\n  ly: 4\n"), 2, "network.lx",
+              "expected an integer, got null");
+  ExpectError(ErrorOf("relax:\n  quiet: ~\n"), 2, "relax.quiet",
+              "expected a boolean (true or false), got null");
+  ExpectError(ErrorOf("name:\n"), 1, "name", "expected a string, got null");
+  ExpectError(ErrorOf("relax:\n"), 1, "relax", "expected a map");
+}
+
+TEST(Config, RejectsIntegerOverflow) {
+  ExpectError(ErrorOf("network:\n  lx: 99999999999999999999999\n"), 2,
+              "network.lx", "out of range");
+  ExpectError(ErrorOf("network:\n  lx: 3000000000\n"), 2, "network.lx",
+              "must be <= 2147483647, got 3000000000");
+  ExpectError(ErrorOf("seed: 18446744073709551616\n"), 1, "seed",
+              "must be <= 18446744073709551615");
+}
+
+TEST(Config, RejectsNonFiniteNumbers) {
+  ExpectError(ErrorOf("network:\n  gamma: inf\n"), 2, "network.gamma",
+              "finite");
+  ExpectError(ErrorOf("network:\n  gamma: .nan\n"), 2, "network.gamma",
+              "must be a finite number, got .nan");
+  ExpectError(ErrorOf("network:\n  gamma: -.inf\n"), 2, "network.gamma",
+              "must be a finite number");
+  ExpectError(ErrorOf("network:\n  gamma: 1e400\n"), 2, "network.gamma",
+              "out of the range");
+}
+
+// ---------------------------------------------------------------------------
+// Range errors.
+
+TEST(Config, RejectsValuesOutOfRange) {
+  ExpectError(ErrorOf("network:\n  lx: 2\n"), 2, "network.lx",
+              "must be >= 3, got 2");
+  ExpectError(ErrorOf("network:\n  ly: 1\n"), 2, "network.ly",
+              "must be >= 2, got 1");
+  ExpectError(ErrorOf("network:\n  realizations: 0\n"), 2,
+              "network.realizations", "must be >= 1, got 0");
+  ExpectError(ErrorOf("network:\n  gamma: 0\n"), 2, "network.gamma",
+              "must be > 0, got 0");
+  ExpectError(ErrorOf("relax:\n  force_tolerance: 0\n"), 2,
+              "relax.force_tolerance", "must be > 0, got 0");
+  ExpectError(ErrorOf("relax:\n  force_tolerance: -1\n"), 2,
+              "relax.force_tolerance", "must be > 0, got -1");
+  ExpectError(ErrorOf("relax:\n  threads: 0\n"), 2, "relax.threads",
+              "must be >= 1, got 0");
+  ExpectError(ErrorOf("relax:\n  max_iterations: -1\n"), 2,
+              "relax.max_iterations", "must be >= 0, got -1");
+  ExpectError(ErrorOf("relax:\n  max_step_expansion: 1\n"), 2,
+              "relax.max_step_expansion", "must be > 1, got 1");
+  ExpectError(ErrorOf("relax:\n  sufficient_curvature_decrease: 1\n"), 2,
+              "relax.sufficient_curvature_decrease",
+              "must be in (0, 1), got 1");
+  ExpectError(ErrorOf("relax:\n  progress_interval_seconds: -0.5\n"), 2,
+              "relax.progress_interval_seconds", "must be >= 0, got -0.5");
+}
+
+TEST(Config, RejectsConcentrationOutOfRange) {
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations: [0.1, 1.0]\n"), 2,
+              "network.vacancy_concentrations",
+              "element 1: must be in [0, 1), got 1");
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations: -0.1\n"), 2,
+              "network.vacancy_concentrations", "must be in [0, 1), got -0.1");
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations:\n"
+                      "    - 0.1\n    - -0.1\n"),
+              4, "network.vacancy_concentrations",
+              "element 1: must be in [0, 1), got -0.1");
+}
+
+TEST(Config, RejectsDuplicateConcentrations) {
+  ExpectError(
+      ErrorOf("network:\n  vacancy_concentrations: [0.1, 0.2, 0.1000000001]\n"),
+      2, "network.vacancy_concentrations",
+      "element 2: duplicate concentration");
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations:\n"
+                      "    - 0.4\n    - 0.3\n    - 0.4\n"),
+              5, "network.vacancy_concentrations", "same as element 0");
+}
+
+TEST(Config, RejectsEmptyConcentrationList) {
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations: []\n"), 2,
+              "network.vacancy_concentrations", "must not be empty");
+}
+
+TEST(Config, RejectsUnknownEnumListingAllowed) {
+  const ConfigError error = ErrorOf("relax:\n  minimizer: bfgs_typo\n");
+  ExpectError(error, 2, "relax.minimizer", "unknown value 'bfgs_typo'");
+  for (const std::string& name : MinimizerTypeNames()) {
+    EXPECT_TRUE(Contains(error.what(), name));
+  }
+  const ConfigError line_search = ErrorOf("relax:\n  line_search: strong\n");
+  ExpectError(line_search, 2, "relax.line_search", "unknown value 'strong'");
+  for (const std::string& name : LineSearchTypeNames()) {
+    EXPECT_TRUE(Contains(line_search.what(), name));
+  }
+  const ConfigError interpolation =
+      ErrorOf("relax:\n  line_search_interpolation: [cubic]\n");
+  ExpectError(interpolation, 2, "relax.line_search_interpolation",
+              "got a sequence");
+  for (const std::string& name : LineSearchInterpolationNames()) {
+    EXPECT_TRUE(Contains(interpolation.what(), name));
+  }
+}
+
+TEST(Config, RejectsLineSearchConstantsOutOfOrder) {
+  // Reported at the key given later.
+  ExpectError(ErrorOf("relax:\n  sufficient_decrease: 0.5\n"
+                      "  sufficient_curvature_decrease: 0.4\n"),
+              3, "relax.sufficient_curvature_decrease",
+              "must be > relax.sufficient_decrease (0.5), got 0.4");
+  ExpectError(ErrorOf("relax:\n  sufficient_curvature_decrease: 0.4\n"
+                      "  sufficient_decrease: 0.5\n"),
+              3, "relax.sufficient_decrease",
+              "must be < relax.sufficient_curvature_decrease (0.4), got 0.5");
+  // Against the default of the other.
+  ExpectError(ErrorOf("relax:\n  sufficient_decrease: 0.95\n"), 2,
+              "relax.sufficient_decrease",
+              "must be < relax.sufficient_curvature_decrease");
+}
+
+TEST(Config, RejectsStepContractionsOutOfOrder) {
+  ExpectError(ErrorOf("relax:\n  min_step_contraction: 0.1\n"
+                      "  max_step_contraction: 0.2\n"),
+              3, "relax.max_step_contraction",
+              "must be < relax.min_step_contraction (0.1), got 0.2");
+  ExpectError(ErrorOf("relax:\n  min_step_contraction: 0.0001\n"), 2,
+              "relax.min_step_contraction",
+              "must be > relax.max_step_contraction (0.001), got 0.0001");
+}
+
+// ---------------------------------------------------------------------------
+// Files.
+
+TEST(Config, LoadsFile) {
+  const std::string path =
+      WriteTempFile("config_test_example.yaml", kExampleYaml);
+  ExpectConfigsEqual(LoadExperimentConfig(path),
+                     ParseExperimentConfig(kExampleYaml, kSource));
+}
+
+TEST(Config, RejectsMissingFile) {
+  const std::string path =
+      ::testing::TempDir() + "/config_test_does_not_exist.yaml";
+  try {
+    LoadExperimentConfig(path);
+    FAIL() << "no ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.source(), path);
+    EXPECT_EQ(error.line(), 0);
+    EXPECT_EQ(error.key(), "");
+    EXPECT_TRUE(Contains(error.what(), path));
+    EXPECT_TRUE(Contains(error.what(), "cannot read file"));
+  }
+}
+
+TEST(Config, RejectsDirectoryAsFile) {
+  try {
+    LoadExperimentConfig(::testing::TempDir());
+    FAIL() << "no ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.line(), 0);
+    EXPECT_TRUE(Contains(error.what(), "cannot read file"));
+  }
+}
+
+TEST(Config, FileErrorsNameThePathAndLine) {
+  const std::string malformed =
+      WriteTempFile("config_test_malformed.yaml", "name: x\nnetwork: [1, 2\n");
+  try {
+    LoadExperimentConfig(malformed);
+    FAIL() << "no ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.source(), malformed);
+    EXPECT_GE(error.line(), 1);
+    EXPECT_TRUE(Contains(error.what(), malformed + ":"));
+    EXPECT_TRUE(Contains(error.what(), "malformed YAML"));
+  }
+  const std::string typo =
+      WriteTempFile("config_test_typo.yaml",
+                    "seed: 3\nrelax:\n  quiet: true\n  lbfgs_rnk: 5\n");
+  try {
+    LoadExperimentConfig(typo);
+    FAIL() << "no ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.source(), typo);
+    EXPECT_EQ(error.line(), 4);
+    EXPECT_EQ(error.key(), "relax.lbfgs_rnk");
+    EXPECT_TRUE(Contains(error.what(), typo + ":4: key 'relax.lbfgs_rnk': "));
+    EXPECT_TRUE(Contains(error.what(), "did you mean 'lbfgs_rank'"));
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Overrides.
+
+// The ConfigError of `overrides` applied to the example.
+ConfigError OverrideErrorOf(const std::vector<std::string>& overrides) {
+  try {
+    ParseExperimentConfig(kExampleYaml, kSource, overrides);
+  } catch (const ConfigError& error) {
+    return error;
+  }
+  ADD_FAILURE() << "no ConfigError";
+  return ConfigError("", 0, "", "");
+}
+
+TEST(Config, AppliesOverrides) {
+  const ExperimentConfig c = ParseExperimentConfig(
+      kExampleYaml, kSource,
+      {"relax.threads=1", "network.vacancy_concentrations=[0.1, 0.2]",
+       "name=other", "seed=7", "relax.line_search=armijo",
+       "output.network=false", "network.lx = 32"});
+  ExperimentConfig expected = ParseExperimentConfig(kExampleYaml, kSource);
+  expected.relax.threads = 1;
+  expected.vacancy_concentrations = {0.1, 0.2};
+  expected.name = "other";
+  expected.seed = 7;
+  expected.relax.line_search = LineSearchType::kArmijo;
+  expected.output.network = false;
+  expected.network.lx = 32;
+  ExpectConfigsEqual(c, expected);
+}
+
+TEST(Config, LaterOverrideWins) {
+  const ExperimentConfig c = ParseExperimentConfig(
+      "", kSource, {"relax.threads=3", "relax.threads=4"});
+  EXPECT_EQ(c.relax.threads, 4);
+}
+
+TEST(Config, AppliesOverrideOfWholeSection) {
+  const ExperimentConfig c = ParseExperimentConfig(
+      kExampleYaml, kSource, {"relax={lbfgs_rank: 5, quiet: true}"});
+  EXPECT_EQ(c.relax.lbfgs_rank, 5);
+  EXPECT_TRUE(c.relax.quiet);
+  EXPECT_EQ(c.relax.threads, 2);  // Untouched keys of the section stay.
+}
+
+TEST(Config, AppliesOverridesToFile) {
+  const std::string path =
+      WriteTempFile("config_test_overrides.yaml", kExampleYaml);
+  const ExperimentConfig c = LoadExperimentConfig(path, {"network.ly=10"});
+  EXPECT_EQ(c.network.ly, 10);
+}
+
+TEST(Config, RejectsOverrideWithoutEquals) {
+  const ConfigError error = OverrideErrorOf({"relax.threads"});
+  EXPECT_EQ(error.source(), "--set");
+  EXPECT_EQ(error.line(), 0);
+  EXPECT_TRUE(Contains(error.what(), "--set"));
+  EXPECT_TRUE(Contains(error.what(), "'relax.threads'"));
+  EXPECT_TRUE(Contains(error.what(), "KEY=VALUE"));
+}
+
+TEST(Config, RejectsOverrideOfUnknownKeyWithSuggestion) {
+  const ConfigError error = OverrideErrorOf({"relax.lbfgs_rnk=3"});
+  EXPECT_EQ(error.source(), "--set");
+  EXPECT_EQ(error.line(), 0);
+  EXPECT_EQ(error.key(), "relax.lbfgs_rnk");
+  EXPECT_TRUE(Contains(error.what(), "--set: key 'relax.lbfgs_rnk': "));
+  EXPECT_TRUE(Contains(error.what(), "did you mean 'lbfgs_rank'?"));
+
+  const ConfigError top = OverrideErrorOf({"relaxx.threads=3"});
+  EXPECT_EQ(top.key(), "relaxx.threads");
+  EXPECT_TRUE(Contains(top.what(), "did you mean 'relax'?"));
+
+  const ConfigError too_deep = OverrideErrorOf({"relax.threads.x=3"});
+  EXPECT_EQ(too_deep.key(), "relax.threads.x");
+  EXPECT_TRUE(Contains(too_deep.what(), "not a map"));
+}
+
+TEST(Config, RejectsOverrideOutOfRange) {
+  const ConfigError error = OverrideErrorOf({"network.lx=2"});
+  EXPECT_EQ(error.source(), "--set");
+  EXPECT_EQ(error.line(), 0);
+  EXPECT_EQ(error.key(), "network.lx");
+  EXPECT_TRUE(Contains(error.what(), "--set: key 'network.lx': "));
+  EXPECT_TRUE(Contains(error.what(), "must be >= 3, got 2"));
+
+  const ConfigError concentration =
+      OverrideErrorOf({"network.vacancy_concentrations=[0.1,1.5]"});
+  EXPECT_EQ(concentration.key(), "network.vacancy_concentrations");
+  EXPECT_EQ(concentration.line(), 0);
+  EXPECT_TRUE(Contains(concentration.what(), "must be in [0, 1), got 1.5"));
+}
+
+TEST(Config, RejectsOverrideWithBadValue) {
+  const ConfigError type = OverrideErrorOf({"relax.threads=many"});
+  EXPECT_EQ(type.source(), "--set");
+  EXPECT_EQ(type.key(), "relax.threads");
+  EXPECT_TRUE(Contains(type.what(), "expected an integer, got 'many'"));
+
+  const ConfigError empty = OverrideErrorOf({"relax.threads="});
+  EXPECT_EQ(empty.key(), "relax.threads");
+  EXPECT_TRUE(Contains(empty.what(), "got null"));
+
+  const ConfigError malformed = OverrideErrorOf({"relax.threads=[1,"});
+  EXPECT_EQ(malformed.source(), "--set");
+  EXPECT_EQ(malformed.key(), "relax.threads");
+  EXPECT_TRUE(Contains(malformed.what(), "malformed YAML"));
+
+  const ConfigError section = OverrideErrorOf({"relax=3"});
+  EXPECT_EQ(section.key(), "relax");
+  EXPECT_TRUE(Contains(section.what(), "expected a map"));
+
+  const ConfigError nested = OverrideErrorOf({"relax={thread: 1}"});
+  EXPECT_EQ(nested.source(), "--set");
+  EXPECT_EQ(nested.key(), "relax.thread");
+  EXPECT_TRUE(Contains(nested.what(), "did you mean 'threads'?"));
+}
+
+TEST(Config, OverrideIsCheckedAgainstFileValues) {
+  // The file sets c2 = 0.9; the override's c1 = 0.95 is the later key.
+  const ConfigError error = OverrideErrorOf({"relax.sufficient_decrease=0.95"});
+  EXPECT_EQ(error.source(), "--set");
+  EXPECT_EQ(error.line(), 0);
+  EXPECT_EQ(error.key(), "relax.sufficient_decrease");
+  EXPECT_TRUE(
+      Contains(error.what(), "must be < relax.sufficient_curvature_decrease"));
+  // An override can also repair a file value before the cross-field check.
+  const ExperimentConfig c =
+      ParseExperimentConfig("relax:\n  sufficient_decrease: 0.95\n", kSource,
+                            {"relax.sufficient_curvature_decrease=0.99"});
+  EXPECT_EQ(c.relax.sufficient_decrease, 0.95);
+  EXPECT_EQ(c.relax.sufficient_curvature_decrease, 0.99);
+}
+
+// ---------------------------------------------------------------------------
+// Seeds.
+
+TEST(Config, ConcentrationKeyRoundsToMillionths) {
+  EXPECT_EQ(ConcentrationKey(0.0), 0);
+  EXPECT_EQ(ConcentrationKey(0.4), 400000);
+  EXPECT_EQ(ConcentrationKey(0.495), 495000);
+  EXPECT_EQ(ConcentrationKey(0.1 + 0.2), 300000);
+  EXPECT_EQ(ConcentrationKey(0.0000004), 0);
+  EXPECT_EQ(ConcentrationKey(0.0000006), 1);
+}
+
+TEST(Config, RealizationSeedIsStableAndDistinct) {
+  ExperimentConfig config;
+  config.seed = 987654321;
+  EXPECT_EQ(RealizationSeed(config, 0.4, 3),
+            DeriveSeed(987654321, 400000, 3, 0));
+  EXPECT_EQ(RealizationSeed(config, 0.0, 0), DeriveSeed(987654321, 0, 0, 0));
+  EXPECT_EQ(RealizationSeed(config, 0.4, 3), RealizationSeed(config, 0.4, 3));
+
+  std::vector<uint64_t> seeds;
+  for (const double c : {0.0, 0.1, 0.4, 0.495}) {
+    for (int r = 0; r < 4; ++r) seeds.push_back(RealizationSeed(config, c, r));
+  }
+  for (size_t i = 0; i < seeds.size(); ++i) {
+    for (size_t j = i + 1; j < seeds.size(); ++j) {
+      EXPECT_NE(seeds[i], seeds[j]) << i << " " << j;
+    }
+  }
+  ExperimentConfig other = config;
+  other.seed = 987654322;
+  EXPECT_NE(RealizationSeed(other, 0.4, 3), RealizationSeed(config, 0.4, 3));
+}
+
+}  // namespace
+}  // namespace gelnet
