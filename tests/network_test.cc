@@ -1,1 +1,455 @@
-int main() { return 0; }
+// Tests of the triangular lattice (src/network/lattice.h) and of BuildNetwork
+// (src/network/network.h) against SPEC sections 1-3, with every expectation
+// derived independently of the code under test.
+#include "network/network.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <queue>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "network/lattice.h"
+
+namespace gelnet {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+const std::vector<std::pair<int, int>>& Sizes() {
+  static const std::vector<std::pair<int, int>> sizes = {
+      {3, 2}, {3, 3}, {4, 2}, {4, 3}, {5, 4}, {6, 5}, {7, 2}, {8, 8}, {11, 6}};
+  return sizes;
+}
+
+std::pair<int32_t, int32_t> Unordered(int32_t a, int32_t b) {
+  return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+}
+
+std::vector<LatticeBond> AllBonds(const TriangularLattice& lattice) {
+  std::vector<LatticeBond> bonds;
+  lattice.ForEachBond([&](const LatticeBond& bond) { bonds.push_back(bond); });
+  return bonds;
+}
+
+// The bond set of SPEC section 1, written out from the rules.
+std::set<std::pair<int32_t, int32_t>> SpecBondSet(int lx, int ly) {
+  std::set<std::pair<int32_t, int32_t>> bonds;
+  auto id = [lx](int i, int j) { return j * lx + ((i % lx) + lx) % lx; };
+  for (int j = 0; j < ly; ++j) {
+    for (int i = 0; i < lx; ++i) {
+      bonds.insert(Unordered(id(i, j), id(i + 1, j)));
+      if (j < ly - 1) {
+        bonds.insert(Unordered(id(i, j), id(i, j + 1)));
+        bonds.insert(Unordered(id(i, j), id(j % 2 == 0 ? i - 1 : i + 1, j + 1)));
+      }
+    }
+  }
+  return bonds;
+}
+
+// ---------------------------------------------------------------------------
+// TriangularLattice
+
+TEST(Lattice, CountsLxTimesThreeLyMinusTwoBonds) {
+  for (const auto& [lx, ly] : Sizes()) {
+    const TriangularLattice lattice(lx, ly);
+    const int64_t expected = int64_t{lx} * (3 * ly - 2);
+    EXPECT_EQ(lattice.num_bonds(), expected) << lx << "x" << ly;
+    EXPECT_EQ(static_cast<int64_t>(AllBonds(lattice).size()), expected)
+        << lx << "x" << ly;
+    EXPECT_EQ(lattice.num_sites(), int64_t{lx} * ly);
+  }
+  // 3 x 2 by hand: 3 + 3 in-row bonds and 2 * 3 between the rows.
+  EXPECT_EQ(TriangularLattice(3, 2).num_bonds(), 12);
+}
+
+TEST(Lattice, VisitsEachUnorderedSitePairAtMostOnce) {
+  for (const auto& [lx, ly] : Sizes()) {
+    std::set<std::pair<int32_t, int32_t>> seen;
+    for (const LatticeBond& bond : AllBonds(TriangularLattice(lx, ly))) {
+      EXPECT_NE(bond.a, bond.b);
+      EXPECT_TRUE(seen.insert(Unordered(bond.a, bond.b)).second)
+          << "bond " << bond.a << "-" << bond.b << " twice in " << lx << "x"
+          << ly;
+    }
+  }
+}
+
+TEST(Lattice, BondSetEqualsTheSpecRules) {
+  for (const auto& [lx, ly] : Sizes()) {
+    std::set<std::pair<int32_t, int32_t>> visited;
+    for (const LatticeBond& bond : AllBonds(TriangularLattice(lx, ly))) {
+      ASSERT_GE(bond.a, 0);
+      ASSERT_GE(bond.b, 0);
+      ASSERT_LT(bond.a, lx * ly);
+      ASSERT_LT(bond.b, lx * ly);
+      visited.insert(Unordered(bond.a, bond.b));
+    }
+    EXPECT_EQ(visited, SpecBondSet(lx, ly)) << lx << "x" << ly;
+  }
+}
+
+TEST(Lattice, CoordinationIsSixExceptFourInBottomAndTopRows) {
+  for (const auto& [lx, ly] : Sizes()) {
+    const TriangularLattice lattice(lx, ly);
+    std::vector<int> degree(lattice.num_sites(), 0);
+    for (const LatticeBond& bond : AllBonds(lattice)) {
+      ++degree[bond.a];
+      ++degree[bond.b];
+    }
+    for (int j = 0; j < ly; ++j) {
+      const int expected = (j == 0 || j == ly - 1) ? 4 : 6;
+      for (int i = 0; i < lx; ++i) {
+        EXPECT_EQ(degree[j * lx + i], expected)
+            << "site (" << i << ", " << j << ") of " << lx << "x" << ly;
+      }
+    }
+  }
+}
+
+TEST(Lattice, SiteIdsAndReferencePositionsFollowSpec) {
+  const TriangularLattice lattice(5, 4);
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 5; ++i) {
+      const int32_t site = lattice.Site(i, j);
+      EXPECT_EQ(site, j * 5 + i);
+      EXPECT_EQ(lattice.Column(site), i);
+      EXPECT_EQ(lattice.Row(site), j);
+      EXPECT_EQ(lattice.ReferenceX(site), i + 0.5 * (j % 2));
+      EXPECT_NEAR(lattice.ReferenceY(site), j * std::sqrt(3.0) / 2.0, 1e-15);
+    }
+  }
+}
+
+TEST(Lattice, ReferenceBondVectorWithImageShiftIsItsUnitDirection) {
+  for (const auto& [lx, ly] : Sizes()) {
+    const TriangularLattice lattice(lx, ly);
+    for (const LatticeBond& bond : AllBonds(lattice)) {
+      ASSERT_GE(bond.image_shift, -1);
+      ASSERT_LE(bond.image_shift, 1);
+      const double vx = lattice.ReferenceX(bond.b) - lattice.ReferenceX(bond.a) +
+                        bond.image_shift * lx;
+      const double vy = lattice.ReferenceY(bond.b) - lattice.ReferenceY(bond.a);
+      double dx = 0.0, dy = 0.0;
+      ReferenceBondVector(bond.direction, &dx, &dy);
+      // x coordinates are half-integers, so vx is exact; vy is a difference
+      // of two multiples of sqrt(3)/2 below ~10: a few ulps of 10.
+      EXPECT_EQ(vx, dx) << bond.a << "-" << bond.b << " in " << lx << "x" << ly;
+      EXPECT_NEAR(vy, dy, 1e-14) << bond.a << "-" << bond.b;
+      EXPECT_NEAR(std::hypot(vx, vy), 1.0, 1e-14);
+    }
+  }
+}
+
+TEST(Lattice, ReferenceBondVectorsAreTheThreeUnitDirections) {
+  double dx = 0.0, dy = 0.0;
+  ReferenceBondVector(BondDirection::kRight, &dx, &dy);
+  EXPECT_EQ(dx, 1.0);
+  EXPECT_EQ(dy, 0.0);
+  ReferenceBondVector(BondDirection::kUpRight, &dx, &dy);
+  EXPECT_EQ(dx, 0.5);
+  EXPECT_NEAR(dy, std::sqrt(3.0) / 2.0, 1e-16);
+  ReferenceBondVector(BondDirection::kUpLeft, &dx, &dy);
+  EXPECT_EQ(dx, -0.5);
+  EXPECT_NEAR(dy, std::sqrt(3.0) / 2.0, 1e-16);
+}
+
+TEST(Lattice, ImageShiftsAreNonZeroExactlyForTheTwoLyMinusOneWrappingBonds) {
+  // By the SPEC rules a bond wraps when a neighbour index is taken mod Lx:
+  // the in-row bond (Lx-1, j)-(0, j) in each of the Ly rows (shift +1); in
+  // each of the Ly-1 gaps between rows exactly one up-bond: (0, j)-(Lx-1, j+1)
+  // for even j (shift -1) and (Lx-1, j)-(0, j+1) for odd j (shift +1).
+  // Total 2 Ly - 1.
+  for (const auto& [lx, ly] : Sizes()) {
+    const TriangularLattice lattice(lx, ly);
+    int wraps = 0;
+    for (const LatticeBond& bond : AllBonds(lattice)) {
+      const int ia = lattice.Column(bond.a), ja = lattice.Row(bond.a);
+      const int ib = lattice.Column(bond.b), jb = lattice.Row(bond.b);
+      int expected_shift = 0;
+      if (ja == jb && ia == lx - 1 && ib == 0) expected_shift = 1;
+      if (jb == ja + 1 && ja % 2 == 0 && ia == 0 && ib == lx - 1) {
+        expected_shift = -1;
+      }
+      if (jb == ja + 1 && ja % 2 == 1 && ia == lx - 1 && ib == 0) {
+        expected_shift = 1;
+      }
+      EXPECT_EQ(bond.image_shift, expected_shift)
+          << "bond (" << ia << "," << ja << ")-(" << ib << "," << jb << ")";
+      wraps += (bond.image_shift != 0) ? 1 : 0;
+    }
+    EXPECT_EQ(wraps, 2 * ly - 1) << lx << "x" << ly;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// BuildNetwork
+
+NetworkOptions Options(int lx, int ly, double c, double gamma = kDefaultGamma) {
+  NetworkOptions options;
+  options.lx = lx;
+  options.ly = ly;
+  options.vacancy_concentration = c;
+  options.gamma = gamma;
+  return options;
+}
+
+TEST(BuildNetwork, FullLatticeHasEveryNodeAndSpring) {
+  for (const auto& [lx, ly] : Sizes()) {
+    const Network net = BuildNetwork(Options(lx, ly, 0.0), 11);
+    EXPECT_EQ(net.lx, lx);
+    EXPECT_EQ(net.ly, ly);
+    EXPECT_EQ(net.seed, 11u);
+    EXPECT_EQ(net.num_nodes(), int64_t{lx} * ly);
+    EXPECT_EQ(net.num_springs(), int64_t{lx} * (3 * ly - 2));
+    EXPECT_EQ(net.vacancies, 0);
+    EXPECT_EQ(net.discarded_nodes, 0);
+    EXPECT_EQ(net.num_free_nodes(), int64_t{lx} * (ly - 1));
+    for (int64_t n = 0; n < net.num_nodes(); ++n) {
+      EXPECT_EQ(net.node_site[n], n);
+      EXPECT_EQ(net.node_fixed[n], n < lx ? 1 : 0) << "node " << n;
+    }
+    // Springs connect exactly the SPEC bond pairs.
+    std::set<std::pair<int32_t, int32_t>> pairs;
+    for (int64_t s = 0; s < net.num_springs(); ++s) {
+      pairs.insert(Unordered(net.node_site[net.spring_a[s]],
+                             net.node_site[net.spring_b[s]]));
+    }
+    EXPECT_EQ(pairs, SpecBondSet(lx, ly));
+  }
+}
+
+TEST(BuildNetwork, StiffnessIsReciprocalRestLengthAndArraysAgree) {
+  for (double c : {0.0, 0.3}) {
+    const Network net = BuildNetwork(Options(20, 15, c), 5);
+    const size_t m = net.spring_a.size();
+    ASSERT_EQ(net.spring_b.size(), m);
+    ASSERT_EQ(net.spring_image_shift.size(), m);
+    ASSERT_EQ(net.spring_direction.size(), m);
+    ASSERT_EQ(net.rest_length.size(), m);
+    ASSERT_EQ(net.stiffness.size(), m);
+    ASSERT_EQ(net.node_fixed.size(), net.node_site.size());
+    for (size_t s = 0; s < m; ++s) {
+      ASSERT_TRUE(std::isfinite(net.rest_length[s]));
+      ASSERT_GT(net.rest_length[s], 0.0);
+      EXPECT_EQ(net.stiffness[s], 1.0 / net.rest_length[s]) << s;
+    }
+  }
+}
+
+TEST(BuildNetwork, SpringGeometryMatchesReferencePositionsOfItsNodes) {
+  for (double c : {0.0, 0.2, 0.4}) {
+    const Network net = BuildNetwork(Options(9, 7, c), 21);
+    for (int64_t s = 0; s < net.num_springs(); ++s) {
+      const int32_t a = net.spring_a[s], b = net.spring_b[s];
+      ASSERT_GE(a, 0);
+      ASSERT_LT(a, net.num_nodes());
+      ASSERT_GE(b, 0);
+      ASSERT_LT(b, net.num_nodes());
+      const double vx = net.ReferenceX(b) - net.ReferenceX(a) +
+                        net.spring_image_shift[s] * net.lx;
+      const double vy = net.ReferenceY(b) - net.ReferenceY(a);
+      double dx = 0.0, dy = 0.0;
+      ReferenceBondVector(net.spring_direction[s], &dx, &dy);
+      EXPECT_EQ(vx, dx) << "spring " << s;
+      EXPECT_NEAR(vy, dy, 1e-14) << "spring " << s;
+    }
+  }
+}
+
+TEST(BuildNetwork, SameSeedGivesBitIdenticalNetworks) {
+  for (double c : {0.0, 0.35}) {
+    const Network x = BuildNetwork(Options(17, 13, c), 123456789);
+    const Network y = BuildNetwork(Options(17, 13, c), 123456789);
+    EXPECT_EQ(x.vacancies, y.vacancies);
+    EXPECT_EQ(x.discarded_nodes, y.discarded_nodes);
+    EXPECT_EQ(x.node_site, y.node_site);
+    EXPECT_EQ(x.node_fixed, y.node_fixed);
+    EXPECT_EQ(x.spring_a, y.spring_a);
+    EXPECT_EQ(x.spring_b, y.spring_b);
+    EXPECT_EQ(x.spring_image_shift, y.spring_image_shift);
+    EXPECT_TRUE(x.spring_direction == y.spring_direction);
+    EXPECT_EQ(x.rest_length, y.rest_length);
+    EXPECT_EQ(x.stiffness, y.stiffness);
+    ASSERT_EQ(x.rest_length.size(), y.rest_length.size());
+    EXPECT_EQ(std::memcmp(x.rest_length.data(), y.rest_length.data(),
+                          x.rest_length.size() * sizeof(double)),
+              0);
+    EXPECT_EQ(std::memcmp(x.stiffness.data(), y.stiffness.data(),
+                          x.stiffness.size() * sizeof(double)),
+              0);
+  }
+}
+
+TEST(BuildNetwork, DifferentSeedsGiveDifferentRestLengths) {
+  const Network x = BuildNetwork(Options(10, 8, 0.0), 1);
+  const Network y = BuildNetwork(Options(10, 8, 0.0), 2);
+  ASSERT_EQ(x.rest_length.size(), y.rest_length.size());
+  // Two independent continuous draws coincide with probability ~2^-53.
+  int equal = 0;
+  for (size_t s = 0; s < x.rest_length.size(); ++s) {
+    equal += (x.rest_length[s] == y.rest_length[s]) ? 1 : 0;
+  }
+  EXPECT_EQ(equal, 0);
+}
+
+TEST(BuildNetwork, DifferentSeedsPlaceDifferentVacancies) {
+  const Network x = BuildNetwork(Options(12, 10, 0.3), 1);
+  const Network y = BuildNetwork(Options(12, 10, 0.3), 2);
+  EXPECT_NE(x.node_site, y.node_site);
+}
+
+TEST(BuildNetwork, RestLengthsDoNotDependOnVacancies) {
+  for (uint64_t seed : {3u, 77u, 2024u}) {
+    const Network full = BuildNetwork(Options(14, 11, 0.0), seed);
+    std::map<std::pair<int32_t, int32_t>, double> full_rest;
+    for (int64_t s = 0; s < full.num_springs(); ++s) {
+      full_rest[Unordered(full.node_site[full.spring_a[s]],
+                          full.node_site[full.spring_b[s]])] = full.rest_length[s];
+    }
+    for (double c : {0.1, 0.3, 0.45}) {
+      const Network holed = BuildNetwork(Options(14, 11, c), seed);
+      ASSERT_GT(holed.num_springs(), 0);
+      for (int64_t s = 0; s < holed.num_springs(); ++s) {
+        const auto key = Unordered(holed.node_site[holed.spring_a[s]],
+                                   holed.node_site[holed.spring_b[s]]);
+        const auto it = full_rest.find(key);
+        ASSERT_NE(it, full_rest.end());
+        EXPECT_EQ(std::memcmp(&it->second, &holed.rest_length[s], sizeof(double)),
+                  0)
+            << "sites " << key.first << "-" << key.second << " at c " << c;
+      }
+    }
+  }
+}
+
+TEST(BuildNetwork, RestLengthsHaveTheRayleighMean) {
+  // 64 x 48 lattice: 9088 springs, mean pi/2 for gamma = 1/pi and
+  // sqrt(pi/gamma)/2 = sqrt(pi/8) for gamma = 2; 5 standard errors.
+  for (double gamma : {kDefaultGamma, 2.0}) {
+    const Network net = BuildNetwork(Options(64, 48, 0.0, gamma), 9);
+    double sum = 0.0;
+    for (double l : net.rest_length) sum += l;
+    const double n = static_cast<double>(net.rest_length.size());
+    const double sigma = std::sqrt((4.0 - kPi) / (4.0 * gamma));
+    EXPECT_NEAR(sum / n, std::sqrt(kPi / gamma) / 2.0, 5.0 * sigma / std::sqrt(n))
+        << "gamma " << gamma;
+  }
+  EXPECT_NEAR(kDefaultGamma, 1.0 / kPi, 1e-16);
+}
+
+TEST(BuildNetwork, PlacesExactlyRoundCTimesSitesVacancies) {
+  const std::vector<std::pair<int, int>> sizes = {{3, 2}, {5, 3}, {10, 10}, {13, 7}};
+  for (const auto& [lx, ly] : sizes) {
+    const int64_t sites = int64_t{lx} * ly;
+    for (double c : {0.0, 0.05, 0.1, 0.25, 0.3, 0.45, 0.5, 0.55, 0.7, 0.9, 0.99}) {
+      const Network net = BuildNetwork(Options(lx, ly, c), 4);
+      EXPECT_EQ(net.vacancies, std::llround(c * static_cast<double>(sites)))
+          << lx << "x" << ly << " c " << c;
+      EXPECT_EQ(net.num_nodes() + net.vacancies + net.discarded_nodes, sites);
+      EXPECT_GE(net.discarded_nodes, 0);
+      EXPECT_EQ(net.vacancy_concentration, c);
+    }
+  }
+}
+
+TEST(BuildNetwork, KeepsOnlySubstrateConnectedNodesAndAllTheirSprings) {
+  // Independent checks on a network with vacancies: (1) every node reaches a
+  // fixed node through the network's springs; (2) the springs are exactly
+  // the SPEC bonds with both sites kept; (3) fixed nodes are the row-0 ones.
+  int64_t total_discarded = 0;
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    const int lx = 12, ly = 9;
+    const Network net = BuildNetwork(Options(lx, ly, 0.4), seed);
+    total_discarded += net.discarded_nodes;
+    const int64_t n = net.num_nodes();
+    std::vector<std::vector<int32_t>> adj(n);
+    for (int64_t s = 0; s < net.num_springs(); ++s) {
+      adj[net.spring_a[s]].push_back(net.spring_b[s]);
+      adj[net.spring_b[s]].push_back(net.spring_a[s]);
+    }
+    std::vector<uint8_t> reached(n, 0);
+    std::queue<int32_t> queue;
+    for (int64_t v = 0; v < n; ++v) {
+      EXPECT_EQ(net.node_fixed[v], net.node_site[v] < lx ? 1 : 0);
+      if (net.node_site[v] < lx) {
+        reached[v] = 1;
+        queue.push(static_cast<int32_t>(v));
+      }
+      if (v > 0) {
+        EXPECT_LT(net.node_site[v - 1], net.node_site[v]);
+      }
+    }
+    while (!queue.empty()) {
+      const int32_t v = queue.front();
+      queue.pop();
+      for (int32_t w : adj[v]) {
+        if (!reached[w]) {
+          reached[w] = 1;
+          queue.push(w);
+        }
+      }
+    }
+    for (int64_t v = 0; v < n; ++v) {
+      EXPECT_TRUE(reached[v]) << "floating node at site " << net.node_site[v];
+    }
+    std::set<int32_t> kept(net.node_site.begin(), net.node_site.end());
+    std::set<std::pair<int32_t, int32_t>> expected;
+    for (const auto& bond : SpecBondSet(lx, ly)) {
+      if (kept.count(bond.first) && kept.count(bond.second)) expected.insert(bond);
+    }
+    std::set<std::pair<int32_t, int32_t>> actual;
+    for (int64_t s = 0; s < net.num_springs(); ++s) {
+      actual.insert(Unordered(net.node_site[net.spring_a[s]],
+                              net.node_site[net.spring_b[s]]));
+    }
+    EXPECT_EQ(static_cast<size_t>(net.num_springs()), actual.size());
+    EXPECT_EQ(actual, expected) << "seed " << seed;
+  }
+  // At c = 0.4 on 12 x 9 floating clusters are common: the case was tested.
+  EXPECT_GT(total_discarded, 0);
+}
+
+// ---------------------------------------------------------------------------
+// NetworkOptions
+
+TEST(NetworkOptions, DefaultsAndSmallestSizeAreValid) {
+  std::string error;
+  EXPECT_TRUE(NetworkOptions().IsValid(&error)) << error;
+  EXPECT_TRUE(Options(3, 2, 0.0).IsValid(&error)) << error;
+  EXPECT_TRUE(Options(3, 2, 0.999).IsValid(&error)) << error;
+  EXPECT_TRUE(Options(3, 2, 0.0, 1e-6).IsValid(&error)) << error;
+}
+
+TEST(NetworkOptions, RejectsOutOfRangeFieldsAndBuildNetworkThrows) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<NetworkOptions> invalid = {
+      Options(2, 5, 0.0),        Options(0, 5, 0.0),
+      Options(-3, 5, 0.0),       Options(5, 1, 0.0),
+      Options(5, 0, 0.0),        Options(5, -2, 0.0),
+      Options(5, 5, 0.0, 0.0),   Options(5, 5, 0.0, -1.0),
+      Options(5, 5, 0.0, nan),   Options(5, 5, -0.1),
+      Options(5, 5, -1e-300),    Options(5, 5, 1.0),
+      Options(5, 5, 1.5),        Options(5, 5, nan),
+  };
+  for (const NetworkOptions& options : invalid) {
+    std::string error;
+    EXPECT_FALSE(options.IsValid(&error))
+        << options.lx << " " << options.ly << " " << options.gamma << " "
+        << options.vacancy_concentration;
+    EXPECT_FALSE(error.empty());
+    EXPECT_THROW(BuildNetwork(options, 1), std::invalid_argument);
+  }
+}
+
+}  // namespace
+}  // namespace gelnet

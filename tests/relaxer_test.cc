@@ -1,1 +1,206 @@
-int main() { return 0; }
+// Tests of Relax(): one body per behaviour, run over every minimiser.
+#include "relax/relaxer.h"
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "network/network.h"
+#include "relax/energy.h"
+
+namespace gelnet {
+namespace {
+
+Network MakeNetwork(int lx, int ly, double c, uint64_t seed) {
+  NetworkOptions options;
+  options.lx = lx;
+  options.ly = ly;
+  options.vacancy_concentration = c;
+  return BuildNetwork(options, seed);
+}
+
+class RelaxEveryMinimizer : public ::testing::TestWithParam<std::string> {
+ protected:
+  RelaxOptions Options() const {
+    RelaxOptions options;
+    EXPECT_TRUE(StringToMinimizerType(GetParam(), &options.minimizer));
+    options.quiet = true;
+    options.threads = 2;
+    return options;
+  }
+};
+
+TEST_P(RelaxEveryMinimizer, SmallFrustratedNetworkConvergesBelowTolerance) {
+  const Network network = MakeNetwork(12, 10, 0.0, 42);
+  RelaxOptions options = Options();
+  // At this size function-value noise stops line searches near 2e-8 (see
+  // README, "Precision"); 1e-7 is comfortably above that floor.
+  options.force_tolerance = 1e-7;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_TRUE(summary.converged) << summary.BriefReport();
+  EXPECT_EQ(summary.termination, "force_tolerance");
+  EXPECT_LT(summary.max_force, 1e-7);
+  EXPECT_LT(summary.energy, summary.initial_energy);
+  EXPECT_GT(summary.iterations, 0);
+  EXPECT_GE(summary.evaluations, summary.iterations);
+  // The recorded numbers describe the returned displacements.
+  std::vector<double> gradient;
+  EXPECT_DOUBLE_EQ(NetworkEnergy(network, u, &gradient), summary.energy);
+  EXPECT_DOUBLE_EQ(MaxFreeForce(network, gradient), summary.max_force);
+}
+
+TEST_P(RelaxEveryMinimizer, NetworkWithVacanciesAndDanglingPartsConverges) {
+  const Network network = MakeNetwork(16, 12, 0.4, 8);
+  ASSERT_GT(network.vacancies, 0);
+  RelaxOptions options = Options();
+  options.force_tolerance = 1e-7;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_TRUE(summary.converged) << summary.BriefReport();
+  EXPECT_LT(summary.energy, summary.initial_energy);
+}
+
+TEST_P(RelaxEveryMinimizer, UnfrustratedNetworkReturnsToZeroEnergy) {
+  // Every rest length 1: the reference lattice is the unique minimum (E = 0)
+  // for a substrate-bound triangular network; start from a perturbation.
+  Network network = MakeNetwork(10, 8, 0.0, 5);
+  for (double& l0 : network.rest_length) l0 = 1.0;
+  for (double& k : network.stiffness) k = 1.0;
+  std::mt19937_64 engine(3);
+  std::uniform_real_distribution<double> uniform(-0.1, 0.1);
+  std::vector<double> u(2 * network.num_nodes(), 0.0);
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.node_fixed[n]) continue;
+    u[2 * n] = uniform(engine);
+    u[2 * n + 1] = uniform(engine);
+  }
+  RelaxOptions options = Options();
+  options.force_tolerance = 1e-9;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_TRUE(summary.converged) << summary.BriefReport();
+  EXPECT_GT(summary.initial_energy, 1e-3);
+  // Near the minimum g = H u and E = u'Hu / 2 <= |g|^2 / (2 lambda_min). With
+  // 144 free coordinates |g|_2 < 1.2e-8, and the softest mode of this 10 x 8
+  // plate bound to the substrate has lambda_min = 0.022 (eigenvalues of the
+  // SPEC 1 stiffness matrix, computed with NumPy), so E < 3.3e-15 and
+  // |u| < 5.5e-7; a wrong minimum would leave E = O(1e-3).
+  EXPECT_LT(summary.energy, 1e-14);
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    EXPECT_NEAR(u[2 * n], 0.0, 1e-6);
+    EXPECT_NEAR(u[2 * n + 1], 0.0, 1e-6);
+  }
+}
+
+TEST_P(RelaxEveryMinimizer, IterationCapIsReportedAsNotConverged) {
+  const Network network = MakeNetwork(16, 12, 0.0, 1);
+  RelaxOptions options = Options();
+  options.max_iterations = 5;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_FALSE(summary.converged);
+  EXPECT_EQ(summary.termination, "max_iterations");
+  EXPECT_EQ(summary.iterations, 5);
+  EXPECT_GT(summary.max_force, options.force_tolerance);
+}
+
+TEST_P(RelaxEveryMinimizer, UnreachableToleranceIsAStallNotConvergence) {
+  // 1e-300 is far below what double precision can resolve: the minimiser must
+  // end without claiming convergence, and say why.
+  const Network network = MakeNetwork(6, 4, 0.0, 2);
+  RelaxOptions options = Options();
+  options.force_tolerance = 1e-300;
+  options.max_iterations = 20000;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_FALSE(summary.converged);
+  EXPECT_NE(summary.termination, "force_tolerance");
+  EXPECT_FALSE(summary.termination_message.empty());
+}
+
+TEST_P(RelaxEveryMinimizer, SameNetworkAndOptionsGiveTheSameMinimumOnOneThread) {
+  const Network network = MakeNetwork(10, 8, 0.2, 77);
+  RelaxOptions options = Options();
+  options.threads = 1;
+  std::vector<double> u1, u2;
+  const RelaxSummary first = Relax(network, options, &u1);
+  const RelaxSummary second = Relax(network, options, &u2);
+  EXPECT_EQ(first.iterations, second.iterations);
+  EXPECT_EQ(first.energy, second.energy);
+  EXPECT_EQ(u1, u2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Minimizers, RelaxEveryMinimizer,
+                         ::testing::ValuesIn(MinimizerTypeNames()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
+
+TEST(Relax, NetworkWithoutFreeNodesIsTriviallyConverged) {
+  // ly = 2 at a high concentration can leave only row 0; build one by hand.
+  Network network = MakeNetwork(4, 2, 0.0, 1);
+  for (uint8_t& fixed : network.node_fixed) fixed = 1;
+  RelaxOptions options;
+  options.quiet = true;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_TRUE(summary.converged);
+  EXPECT_EQ(summary.iterations, 0);
+  EXPECT_EQ(summary.energy, summary.initial_energy);
+}
+
+TEST(Relax, RejectsInvalidOptionsWithAMessage) {
+  const Network network = MakeNetwork(4, 3, 0.0, 1);
+  RelaxOptions options;
+  options.force_tolerance = -1.0;
+  std::vector<double> u;
+  try {
+    Relax(network, options, &u);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("force_tolerance"), std::string::npos);
+  }
+}
+
+TEST(Relax, RejectsDisplacementOfTheWrongSize) {
+  const Network network = MakeNetwork(4, 3, 0.0, 1);
+  RelaxOptions options;
+  std::vector<double> u(3, 0.0);
+  EXPECT_THROW(Relax(network, options, &u), std::invalid_argument);
+}
+
+TEST(Relax, ProgressLinesReportIterationEnergyAndForce) {
+  const Network network = MakeNetwork(8, 6, 0.0, 3);
+  RelaxOptions options;
+  options.progress_interval_seconds = 0.0;
+  std::vector<std::string> lines;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(
+      network, options, &u,
+      [&lines](const std::string& line) { lines.push_back(line); });
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_NE(lines.front().find("iter        0"), std::string::npos);
+  EXPECT_NE(lines.front().find("max force"), std::string::npos);
+  EXPECT_NE(lines.back().find(std::to_string(summary.iterations)),
+            std::string::npos);
+  options.quiet = true;
+  lines.clear();
+  Relax(network, options, &u,
+        [&lines](const std::string& line) { lines.push_back(line); });
+  EXPECT_TRUE(lines.empty());
+}
+
+TEST(MinimizerType, StringConvertersRoundTrip) {
+  for (const std::string& name : MinimizerTypeNames()) {
+    MinimizerType type;
+    ASSERT_TRUE(StringToMinimizerType(name, &type));
+    EXPECT_EQ(MinimizerTypeToString(type), name);
+  }
+  MinimizerType type;
+  EXPECT_FALSE(StringToMinimizerType("bfgs", &type));
+}
+
+}  // namespace
+}  // namespace gelnet

@@ -519,6 +519,7 @@ const std::vector<KeySpec>& KeyTable() {
     Key("relax.max_direction_restarts", [](auto& c) -> auto& { return c.relax.max_direction_restarts; }, AtLeast(0)),
     Key("relax.function_tolerance", [](auto& c) -> auto& { return c.relax.function_tolerance; }, AtLeast(0)),
     Key("relax.parameter_tolerance", [](auto& c) -> auto& { return c.relax.parameter_tolerance; }, AtLeast(0)),
+    Key("relax.max_restarts", [](auto& c) -> auto& { return c.relax.max_restarts; }, AtLeast(0)),
     Key("relax.threads", [](auto& c) -> auto& { return c.relax.threads; }, AtLeast(1)),
     Key("relax.progress_interval_seconds", [](auto& c) -> auto& { return c.relax.progress_interval_seconds; }, AtLeast(0)),
     Key("relax.quiet", [](auto& c) -> auto& { return c.relax.quiet; }),

@@ -43,7 +43,7 @@ double Xoshiro256StarStar::UniformDouble() {
 }
 
 double Xoshiro256StarStar::UniformDoubleOpen() {
-  return (static_cast<double>(Next() >> 11) + 0.5) * 0x1.0p-53;
+  return (static_cast<double>(Next() >> 12) + 0.5) * 0x1.0p-52;
 }
 
 uint64_t Xoshiro256StarStar::UniformInt(uint64_t bound) {

@@ -34,9 +34,9 @@ class Xoshiro256StarStar {
   // Uniform double in [0, 1): the top 53 bits of Next() times 2^-53.
   double UniformDouble();
 
-  // Uniform double in (0, 1): ((Next() >> 11) + 1/2) 2^-53, the midpoints of
-  // the 2^53 cells of UniformDouble, so never 0 (a zero rest length would give
-  // an infinite stiffness k = 1/l0).
+  // Uniform double in (0, 1): ((Next() >> 12) + 1/2) 2^-52, the midpoints of
+  // 2^52 equal cells (exact in double precision, so never 0 or 1: a zero rest
+  // length would give an infinite stiffness k = 1/l0, U = 1 an infinite l0).
   double UniformDoubleOpen();
 
   // Uniform integer in [0, bound), bound > 0, without modulo bias (Lemire,

@@ -19,8 +19,7 @@ int32_t FindRoot(std::vector<int32_t>* parent, int32_t site) {
 }  // namespace
 
 int64_t VacancyCount(double vacancy_concentration, int64_t num_sites) {
-  return static_cast<int64_t>(
-      std::floor(vacancy_concentration * static_cast<double>(num_sites) + 0.5));
+  return std::llround(vacancy_concentration * static_cast<double>(num_sites));
 }
 
 std::vector<uint8_t> PlaceVacancies(int64_t num_sites, int64_t count,

@@ -7,13 +7,11 @@ namespace gelnet {
 
 ConvergenceMonitor::ConvergenceMonitor(const RelaxOptions& options,
                                        int64_t num_springs,
-                                       double energy_offset,
                                        ProgressSink progress)
     : force_tolerance_(options.force_tolerance),
       progress_interval_seconds_(options.progress_interval_seconds),
       quiet_(options.quiet || !progress),
       num_springs_(num_springs > 0 ? num_springs : 1),
-      energy_offset_(energy_offset),
       progress_(std::move(progress)),
       start_(std::chrono::steady_clock::now()) {}
 
@@ -23,10 +21,10 @@ double ConvergenceMonitor::ElapsedSeconds() const {
       .count();
 }
 
-bool ConvergenceMonitor::Observe(int64_t iteration, double minimizer_energy,
+bool ConvergenceMonitor::Observe(int64_t iteration, double energy,
                                  double max_force) {
   iteration_ = iteration;
-  energy_ = minimizer_energy + energy_offset_;
+  energy_ = energy;
   max_force_ = max_force;
   if (!quiet_) {
     const double elapsed = ElapsedSeconds();

@@ -14,15 +14,14 @@ namespace gelnet {
 
 class ConvergenceMonitor {
  public:
-  // energy_offset is added to the energies the minimiser reports (e.g. the
-  // constant energy of springs with both ends fixed, which the minimiser never
-  // sees); num_springs normalises the printed energy.
+  // num_springs normalises the printed energy.
   ConvergenceMonitor(const RelaxOptions& options, int64_t num_springs,
-                     double energy_offset, ProgressSink progress);
+                     ProgressSink progress);
 
-  // Records the state after `iteration`; prints a progress line when the
+  // Records the state after `iteration` (the total energy, every spring
+  // included, and the max free force); prints a progress line when the
   // progress interval has passed. Returns true once the force criterion holds.
-  bool Observe(int64_t iteration, double minimizer_energy, double max_force);
+  bool Observe(int64_t iteration, double energy, double max_force);
 
   // Prints a last progress line for the final state (unless quiet).
   void Finish();
@@ -36,7 +35,6 @@ class ConvergenceMonitor {
   double progress_interval_seconds_;
   bool quiet_;
   int64_t num_springs_;
-  double energy_offset_;
   ProgressSink progress_;
   std::chrono::steady_clock::time_point start_;
   double last_print_seconds_ = 0.0;

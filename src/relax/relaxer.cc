@@ -151,6 +151,9 @@ bool RelaxOptions::IsValid(std::string* error) const {
     return fail(Format("parameter_tolerance must be >= 0, got %g",
                        parameter_tolerance));
   }
+  if (max_restarts < 0) {
+    return fail(Format("max_restarts must be >= 0, got %g", max_restarts));
+  }
   if (threads < 1) return fail(Format("threads must be >= 1, got %g", threads));
   if (!(progress_interval_seconds >= 0.0)) {
     return fail(Format("progress_interval_seconds must be >= 0, got %g",
@@ -197,8 +200,7 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& options,
   std::vector<double> gradient;
   summary.initial_energy = NetworkEnergy(network, *displacement, &gradient);
 
-  ConvergenceMonitor monitor(options, network.num_springs(),
-                             FixedSpringEnergy(network), progress);
+  ConvergenceMonitor monitor(options, network.num_springs(), progress);
   if (network.num_free_nodes() == 0) {
     summary.termination = "force_tolerance";
     summary.termination_message = "no free nodes";

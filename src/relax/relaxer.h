@@ -117,6 +117,12 @@ struct RelaxOptions {
   // Requires >= 0.
   double parameter_tolerance = 0.0;
 
+  // How often a stalled minimiser may be restarted from where it stopped, with
+  // the energy re-referenced to that point (and L-BFGS memory cleared). A
+  // restart is made only while each restart lowers the max force. Requires
+  // >= 0; 0 reports the first stall.
+  int max_restarts = 20;
+
   // Ceres num_threads for residual and Jacobian evaluation. Requires >= 1.
   int threads = 2;
 
@@ -135,6 +141,8 @@ struct RelaxOptions {
 struct RelaxSummary {
   MinimizerType minimizer = MinimizerType::kLbfgs;
   int64_t iterations = 0;
+  // Restarts after stalls (see RelaxOptions::max_restarts).
+  int restarts = 0;
   // Energy evaluations and gradient evaluations, as counted by the minimiser.
   int64_t evaluations = 0;
   int64_t gradient_evaluations = 0;
