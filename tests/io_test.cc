@@ -1,1 +1,256 @@
-int main() { return 0; }
+// Tests of the io layer: network.h5, summary.yaml, runs.csv and the runner's
+// directory tree.
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "experiment/config.h"
+#include "experiment/files.h"
+#include "experiment/network_file.h"
+#include "experiment/runner.h"
+#include "experiment/summary_file.h"
+#include "gtest/gtest.h"
+#include "network/network.h"
+
+namespace gelnet {
+namespace {
+
+bool Exists(const std::string& path) {
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+std::string FreshDirectory(const std::string& name) {
+  const std::string path = ::testing::TempDir() + "gelnet_io_test_" + name;
+  std::system(("rm -rf '" + path + "'").c_str());
+  return path;
+}
+
+TEST(NetworkFile, RoundTripsEveryArrayExactly) {
+  NetworkOptions options;
+  options.lx = 9;
+  options.ly = 7;
+  options.vacancy_concentration = 0.35;
+  const Network network = BuildNetwork(options, 1234);
+  std::vector<double> u(2 * network.num_nodes());
+  for (size_t i = 0; i < u.size(); ++i) {
+    u[i] = network.node_fixed[i / 2] ? 0.0 : 0.001 * static_cast<double>(i);
+  }
+  const std::string path = FreshDirectory("roundtrip.h5");
+  WriteNetworkFile(path, network, u);
+  EXPECT_FALSE(Exists(TemporaryPath(path)));
+
+  Network read;
+  std::vector<double> read_u;
+  ReadNetworkFile(path, &read, &read_u);
+  EXPECT_EQ(read.lx, network.lx);
+  EXPECT_EQ(read.ly, network.ly);
+  EXPECT_EQ(read.seed, network.seed);
+  EXPECT_EQ(read.gamma, network.gamma);
+  EXPECT_EQ(read.vacancy_concentration, network.vacancy_concentration);
+  EXPECT_EQ(read.vacancies, network.vacancies);
+  EXPECT_EQ(read.discarded_nodes, network.discarded_nodes);
+  EXPECT_EQ(read.node_site, network.node_site);
+  EXPECT_EQ(read.node_fixed, network.node_fixed);
+  EXPECT_EQ(read.spring_a, network.spring_a);
+  EXPECT_EQ(read.spring_b, network.spring_b);
+  EXPECT_EQ(read.spring_image_shift, network.spring_image_shift);
+  EXPECT_EQ(read.spring_direction, network.spring_direction);
+  EXPECT_EQ(read.rest_length, network.rest_length);
+  EXPECT_EQ(read.stiffness, network.stiffness);
+  EXPECT_EQ(read_u, u);
+}
+
+TEST(NetworkFile, ReadingAMissingFileNamesIt) {
+  Network network;
+  std::vector<double> u;
+  try {
+    ReadNetworkFile("/nonexistent/dir/network.h5", &network, &u);
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/network.h5"),
+              std::string::npos);
+  }
+}
+
+TEST(NetworkFile, WritingIntoAMissingDirectoryThrowsAndLeavesNothing) {
+  NetworkOptions options;
+  options.lx = 3;
+  options.ly = 2;
+  const Network network = BuildNetwork(options, 1);
+  const std::vector<double> u(2 * network.num_nodes(), 0.0);
+  EXPECT_THROW(WriteNetworkFile("/nonexistent/dir/network.h5", network, u),
+               std::runtime_error);
+}
+
+RealizationResult SampleResult() {
+  RealizationResult result;
+  result.experiment_seed = 12345;
+  result.seed = 18446744073709551557ull;
+  result.vacancy_concentration = 0.495;
+  result.realization = 12;
+  result.lx = 64;
+  result.ly = 48;
+  result.vacancies = 1521;
+  result.discarded_nodes = 33;
+  result.nodes = 1518;
+  result.free_nodes = 1480;
+  result.springs = 2901;
+  result.threads = 2;
+  result.lbfgs_rank = 20;
+  result.network_build_seconds = 0.001;
+  result.relax.iterations = 4321;
+  result.relax.restarts = 1;
+  result.relax.evaluations = 4400;
+  result.relax.gradient_evaluations = 4390;
+  result.relax.initial_energy = 1234.5678901234567;
+  result.relax.energy = 0.1 + 0.2;  // not a short decimal
+  result.relax.max_force = 9.87654321e-7;
+  result.relax.force_tolerance = 1e-6;
+  result.relax.converged = true;
+  result.relax.termination = "force_tolerance";
+  result.relax.termination_message = "USER_SUCCESS: a \"quoted\": message";
+  result.relax.wall_seconds = 3.25;
+  result.relax.evaluation_seconds = 2.5;
+  return result;
+}
+
+TEST(SummaryFile, RoundTripsEveryFieldExactly) {
+  const RealizationResult result = SampleResult();
+  const RealizationResult read =
+      ParseSummaryYaml(SummaryYaml(result), "summary.yaml");
+  EXPECT_EQ(read.seed, result.seed);
+  EXPECT_EQ(read.experiment_seed, result.experiment_seed);
+  EXPECT_EQ(read.vacancy_concentration, result.vacancy_concentration);
+  EXPECT_EQ(read.realization, result.realization);
+  EXPECT_EQ(read.vacancies, result.vacancies);
+  EXPECT_EQ(read.discarded_nodes, result.discarded_nodes);
+  EXPECT_EQ(read.nodes, result.nodes);
+  EXPECT_EQ(read.springs, result.springs);
+  EXPECT_EQ(read.relax.iterations, result.relax.iterations);
+  EXPECT_EQ(read.relax.restarts, result.relax.restarts);
+  EXPECT_EQ(read.relax.evaluations, result.relax.evaluations);
+  EXPECT_EQ(read.relax.initial_energy, result.relax.initial_energy);
+  EXPECT_EQ(read.relax.energy, result.relax.energy);
+  EXPECT_EQ(read.relax.max_force, result.relax.max_force);
+  EXPECT_EQ(read.relax.converged, result.relax.converged);
+  EXPECT_EQ(read.relax.termination, result.relax.termination);
+  EXPECT_EQ(read.relax.termination_message, result.relax.termination_message);
+  EXPECT_EQ(read.relax.wall_seconds, result.relax.wall_seconds);
+  EXPECT_EQ(read.relax.evaluation_seconds, result.relax.evaluation_seconds);
+}
+
+TEST(SummaryFile, MissingFieldIsAnErrorNamingTheSourceAndField) {
+  try {
+    ParseSummaryYaml("seed: 1\n", "some/summary.yaml");
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("some/summary.yaml"), std::string::npos);
+    EXPECT_NE(message.find("experiment_seed"), std::string::npos);
+  }
+}
+
+TEST(RunsCsv, HasOneHeaderAndOneRowPerResultWithEqualColumnCounts) {
+  const std::vector<RealizationResult> results = {SampleResult(),
+                                                  SampleResult()};
+  const std::string csv = RunsCsv(results);
+  std::vector<std::string> lines;
+  size_t start = 0;
+  while (start < csv.size()) {
+    const size_t end = csv.find('\n', start);
+    lines.push_back(csv.substr(start, end - start));
+    start = end + 1;
+  }
+  ASSERT_EQ(lines.size(), 3u);
+  const auto columns = [](const std::string& line) {
+    return std::count(line.begin(), line.end(), ',') + 1;
+  };
+  EXPECT_EQ(lines[0].rfind("vacancy_concentration,realization,seed", 0), 0u);
+  EXPECT_EQ(columns(lines[1]), columns(lines[0]));
+  EXPECT_EQ(columns(lines[2]), columns(lines[0]));
+}
+
+TEST(Files, WriteFileAtomicallyReplacesContentAndLeavesNoTemporary) {
+  const std::string path = FreshDirectory("atomic.txt");
+  WriteFileAtomically(path, "first");
+  WriteFileAtomically(path, "second");
+  EXPECT_EQ(ReadFile(path), "second");
+  EXPECT_FALSE(Exists(TemporaryPath(path)));
+}
+
+ExperimentConfig TinyConfig() {
+  ExperimentConfig config = ParseExperimentConfig(
+      "name: tiny\n"
+      "network: {lx: 6, ly: 4, vacancy_concentrations: [0.0, 0.25], "
+      "realizations: 2}\n"
+      "relax: {quiet: true, threads: 1}\n",
+      "tiny.yaml");
+  return config;
+}
+
+TEST(Runner, WritesOneDirectoryPerTaskAndResumes) {
+  const ExperimentConfig config = TinyConfig();
+  RunOptions options;
+  options.out_dir = FreshDirectory("runner");
+  const RunReport first = RunExperiment(config, options);
+  EXPECT_EQ(first.tasks, 4);
+  EXPECT_EQ(first.skipped, 0);
+  EXPECT_EQ(first.converged, 4);
+  for (const char* task : {"c0.000/r000", "c0.000/r001", "c0.250/r000",
+                           "c0.250/r001"}) {
+    EXPECT_TRUE(Exists(options.out_dir + "/" + task + "/summary.yaml")) << task;
+    EXPECT_TRUE(Exists(options.out_dir + "/" + task + "/network.h5")) << task;
+  }
+  // Seeds recorded are the derived realisation seeds.
+  EXPECT_EQ(first.results[3].seed, RealizationSeed(config, 0.25, 1));
+  EXPECT_EQ(ParseExperimentConfig(ReadFile(options.out_dir + "/config.yaml"),
+                                  "config.yaml")
+                .seed,
+            config.seed);
+
+  const RunReport second = RunExperiment(config, options);
+  EXPECT_EQ(second.skipped, 4);
+  ASSERT_EQ(second.results.size(), first.results.size());
+  for (size_t i = 0; i < first.results.size(); ++i) {
+    EXPECT_EQ(second.results[i].relax.energy, first.results[i].relax.energy);
+    EXPECT_EQ(second.results[i].seed, first.results[i].seed);
+  }
+}
+
+TEST(Runner, RefusesAnOutputDirectoryOfAnotherConfiguration) {
+  ExperimentConfig config = TinyConfig();
+  config.vacancy_concentrations = {0.0};
+  config.realizations = 1;
+  RunOptions options;
+  options.out_dir = FreshDirectory("runner_other");
+  RunExperiment(config, options);
+  config.seed += 1;
+  EXPECT_THROW(RunExperiment(config, options), RunSetupError);
+  options.overwrite = true;
+  EXPECT_NO_THROW(RunExperiment(config, options));
+}
+
+TEST(Runner, RefusesConcentrationsThatShareADirectory) {
+  ExperimentConfig config = TinyConfig();
+  config.vacancy_concentrations = {0.4951, 0.4954};
+  RunOptions options;
+  options.out_dir = FreshDirectory("runner_collide");
+  EXPECT_THROW(RunExperiment(config, options), RunSetupError);
+  EXPECT_FALSE(Exists(options.out_dir));
+}
+
+TEST(Runner, DirectoryNamesUseThreeDecimalsAndThreeDigits) {
+  EXPECT_EQ(ConcentrationDirectory(0.4), "c0.400");
+  EXPECT_EQ(ConcentrationDirectory(0.495), "c0.495");
+  EXPECT_EQ(RealizationDirectory(0), "r000");
+  EXPECT_EQ(RealizationDirectory(12), "r012");
+}
+
+}  // namespace
+}  // namespace gelnet

@@ -58,6 +58,7 @@ std::string SummaryYaml(const RealizationResult& result) {
   out << YAML::Key << "threads" << YAML::Value << result.threads;
   out << YAML::Key << "lbfgs_rank" << YAML::Value << result.lbfgs_rank;
   out << YAML::Key << "iterations" << YAML::Value << relax.iterations;
+  out << YAML::Key << "restarts" << YAML::Value << relax.restarts;
   out << YAML::Key << "evaluations" << YAML::Value << relax.evaluations;
   out << YAML::Key << "gradient_evaluations" << YAML::Value
       << relax.gradient_evaluations;
@@ -123,6 +124,7 @@ RealizationResult ParseSummaryYaml(const std::string& text,
                              "'");
   }
   relax.iterations = Field<int64_t>(root, "iterations", source);
+  relax.restarts = Field<int>(root, "restarts", source);
   relax.evaluations = Field<int64_t>(root, "evaluations", source);
   relax.gradient_evaluations =
       Field<int64_t>(root, "gradient_evaluations", source);

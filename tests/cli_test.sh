@@ -1,0 +1,165 @@
+#!/usr/bin/env bash
+# End-to-end tests of `gelnet run`: a real experiment, its outputs loaded in
+# Python, resume, a killed run, and every bad-input case (exit status 2, a
+# message naming the file, line and key, and nothing written).
+#
+#   bash tests/cli_test.sh GELNET_BINARY SOURCE_DIR
+set -uo pipefail
+gelnet=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+py=/usr/bin/python3
+
+pass() { passes=$((passes + 1)); echo "ok   $1"; }
+fail() { failures=$((failures + 1)); echo "FAIL $1"; }
+
+cat > "$work/small.yaml" <<'YAML'
+name: small
+seed: 7
+network:
+  lx: 10
+  ly: 8
+  vacancy_concentrations: [0.0, 0.3]
+  realizations: 2
+relax:
+  force_tolerance: 1.0e-6
+  threads: 2
+YAML
+
+# --- a good run --------------------------------------------------------------
+"$gelnet" run "$work/small.yaml" --out "$work/out" > "$work/run.log" 2>&1
+status=$?
+[ $status -eq 0 ] && pass "good run exits 0" || { fail "good run exits 0 (got $status)"; cat "$work/run.log"; }
+for f in config.yaml runs.csv c0.000/r000/summary.yaml c0.000/r000/network.h5 \
+         c0.300/r001/summary.yaml c0.300/r001/network.h5; do
+  [ -f "$work/out/$f" ] && pass "writes $f" || fail "writes $f"
+done
+[ -z "$(find "$work/out" -name '*.tmp')" ] && pass "no temporary files left" || fail "no temporary files left"
+grep -q "iter" "$work/run.log" && pass "prints progress lines" || fail "prints progress lines"
+
+# The outputs load in Python with one line each and agree with each other.
+if $py - "$work/out" <<'PY'
+import sys, numpy as np, h5py
+out = sys.argv[1]
+runs = np.genfromtxt(out + "/runs.csv", delimiter=",", names=True, dtype=None, encoding=None)
+assert runs.shape == (4,), runs.shape
+assert set(runs["vacancy_concentration"]) == {0.0, 0.3}
+assert all(runs["converged"] == 1), runs["termination"]
+assert all(runs["max_force"] < 1e-6)
+assert all(runs["energy"] < runs["initial_energy"])
+seeds = set(runs["seed"]); assert len(seeds) == 4, seeds
+for row in runs:
+    d = "%s/c%.3f/r%03d/" % (out, row["vacancy_concentration"], row["realization"])
+    summary = dict(l.split(": ", 1) for l in open(d + "summary.yaml") if l[0] != " " and ": " in l)
+    with h5py.File(d + "network.h5", "r") as f:
+        pos = f["/nodes/position"][...]; ref = f["/nodes/reference_position"][...]
+        disp = f["/nodes/displacement"][...]; ij = f["/nodes/lattice_index"][...]
+        fixed = f["/nodes/fixed"][...]; ends = f["/springs/nodes"][...]
+        shift = f["/springs/image_shift"][...]; l0 = f["/springs/rest_length"][...]
+        k = f["/springs/stiffness"][...]
+        assert f.attrs["lx"] == 10 and f.attrs["ly"] == 8
+        assert int(f.attrs["seed"]) == int(summary["seed"]) == row["seed"]
+        assert abs(f.attrs["vacancy_concentration"] - row["vacancy_concentration"]) < 1e-12
+        assert abs(f.attrs["gamma"] - 1 / np.pi) < 1e-15
+    n, s = len(pos), len(ends)
+    assert n == row["nodes"] and s == row["springs"], (n, s)
+    assert pos.shape == (n, 2) and ends.shape == (s, 2)
+    assert np.allclose(pos, ref + disp, atol=1e-12)
+    assert np.allclose(ref[:, 0], ij[:, 0] + 0.5 * (ij[:, 1] % 2))
+    assert np.allclose(ref[:, 1], ij[:, 1] * np.sqrt(3) / 2)
+    assert (fixed == (ij[:, 1] == 0)).all() and (disp[fixed == 1] == 0).all()
+    assert np.allclose(k, 1 / l0)
+    # Independent energy and force of the stored relaxed network (SPEC 2).
+    d_vec = pos[ends[:, 1]] - pos[ends[:, 0]]; d_vec[:, 0] += shift * 10
+    length = np.hypot(d_vec[:, 0], d_vec[:, 1])
+    energy = 0.5 * np.sum(k * (length - l0) ** 2)
+    assert abs(energy - row["energy"]) < 1e-9 * energy, (energy, row["energy"])
+    g = (k * (length - l0) / length)[:, None] * d_vec
+    grad = np.zeros_like(pos); np.add.at(grad, ends[:, 1], g); np.add.at(grad, ends[:, 0], -g)
+    assert np.abs(grad[fixed == 0]).max() < 1.01e-6, np.abs(grad[fixed == 0]).max()
+    # Unrelaxed reference bonds have length 1 (image shifts are right).
+    r_vec = ref[ends[:, 1]] - ref[ends[:, 0]]; r_vec[:, 0] += shift * 10
+    assert np.allclose(np.hypot(r_vec[:, 0], r_vec[:, 1]), 1.0)
+PY
+then pass "outputs load in NumPy/h5py and reproduce energy and force"; else fail "outputs load in NumPy/h5py and reproduce energy and force"; fi
+
+# --- resume: a second run skips finished tasks --------------------------------
+before=$(md5sum "$work/out/c0.300/r001/summary.yaml")
+"$gelnet" run "$work/small.yaml" --out "$work/out" > "$work/resume.log" 2>&1
+status=$?
+after=$(md5sum "$work/out/c0.300/r001/summary.yaml")
+[ $status -eq 0 ] && grep -q "skipped" "$work/resume.log" && [ "$before" = "$after" ] \
+  && pass "rerun resumes and skips finished tasks" || fail "rerun resumes and skips finished tasks"
+
+# --- a different configuration into the same directory is refused -------------
+"$gelnet" run "$work/small.yaml" --out "$work/out" --set seed=8 > "$work/diff.log" 2>&1
+status=$?
+[ $status -eq 2 ] && grep -q "different configuration" "$work/diff.log" \
+  && pass "refuses to mix configurations in one --out" || { fail "refuses to mix configurations in one --out ($status)"; cat "$work/diff.log"; }
+
+# --- a killed run leaves no file that looks complete ---------------------------
+cat > "$work/long.yaml" <<'YAML'
+network: {lx: 64, ly: 48, vacancy_concentrations: [0.0], realizations: 3}
+relax: {force_tolerance: 1.0e-6, threads: 1}
+YAML
+"$gelnet" run "$work/long.yaml" --out "$work/killed" -q > /dev/null 2>&1 &
+pid=$!
+sleep 3
+kill -9 $pid 2> /dev/null; wait $pid 2> /dev/null
+ok=1
+for summary in $(find "$work/killed" -name summary.yaml); do
+  $py -c "import sys; d=dict(l.split(': ',1) for l in open(sys.argv[1]) if ': ' in l and l[0]!=' '); assert 'wall_seconds' in d" "$summary" || ok=0
+done
+for h5 in $(find "$work/killed" -name network.h5); do
+  $py -c "import h5py,sys; h5py.File(sys.argv[1],'r')['/springs/stiffness'][...]" "$h5" || ok=0
+done
+[ $ok -eq 1 ] && pass "killed run leaves only complete files (and *.tmp)" || fail "killed run leaves only complete files (and *.tmp)"
+"$gelnet" run "$work/long.yaml" --out "$work/killed" -q --set network.realizations=3 > "$work/killed.log" 2>&1
+[ $? -eq 0 ] && [ "$(find "$work/killed" -name summary.yaml | wc -l)" -eq 3 ] \
+  && pass "killed run resumes to completion" || { fail "killed run resumes to completion"; cat "$work/killed.log"; }
+
+# --- bad input: exit 2, a message naming file, line and key, nothing written ---
+bad_case() {  # name expected-regex yaml-text [extra args...]
+  local name=$1 expect=$2 text=$3; shift 3
+  local file="$work/bad_$name.yaml"
+  printf '%s\n' "$text" > "$file"
+  rm -rf "$work/bad_out"
+  "$gelnet" run "$file" --out "$work/bad_out" "$@" > "$work/bad.log" 2>&1
+  local status=$?
+  if [ $status -eq 2 ] && grep -Eq -- "$expect" "$work/bad.log" && [ ! -e "$work/bad_out" ]; then
+    pass "bad input '$name' -> exit 2: $(head -1 "$work/bad.log")"
+  else
+    fail "bad input '$name' (status $status, out dir $( [ -e "$work/bad_out" ] && echo exists || echo absent))"
+    cat "$work/bad.log"
+  fi
+}
+f="$work/bad_"
+bad_case unknown_key   "bad_unknown_key.yaml:3: key 'relax.lbfgs_rnk'.*did you mean 'lbfgs_rank'" $'name: x\nrelax:\n  lbfgs_rnk: 5'
+bad_case wrong_type    "bad_wrong_type.yaml:2: key 'network.lx'.*integer"  $'network:\n  lx: abc'
+bad_case lx_small      "bad_lx_small.yaml:2: key 'network.lx'.*>= 3"        $'network:\n  lx: 2'
+bad_case ly_small      "bad_ly_small.yaml:3: key 'network.ly'.*>= 2"        $'network:\n  lx: 8\n  ly: 1'
+bad_case c_one         "bad_c_one.yaml:2: key 'network.vacancy_concentrations'.*\[0, 1\)" $'network:\n  vacancy_concentrations: [0.1, 1.0]'
+bad_case c_negative    "bad_c_negative.yaml:2: key 'network.vacancy_concentrations'.*\[0, 1\)" $'network:\n  vacancy_concentrations: [-0.1]'
+bad_case realizations  "bad_realizations.yaml:2: key 'network.realizations'.*>= 1" $'network:\n  realizations: 0'
+bad_case tolerance     "bad_tolerance.yaml:2: key 'relax.force_tolerance'.*> 0"     $'relax:\n  force_tolerance: 0'
+bad_case tolerance_neg "bad_tolerance_neg.yaml:2: key 'relax.force_tolerance'.*> 0" $'relax:\n  force_tolerance: -1e-6'
+bad_case minimizer     "bad_minimizer.yaml:2: key 'relax.minimizer'.*lbfgs"         $'relax:\n  minimizer: bfgs'
+bad_case malformed     "bad_malformed.yaml:[23]: malformed YAML"                                       $'network:\n  vacancy_concentrations: [0.1, 0.2'
+bad_case set_override  "--set: key 'relax.threads'.*>= 1"                            $'name: x' --set relax.threads=0
+bad_case set_unknown   "--set: key 'relax.tolerance': unknown key.*force_tolerance"                  $'name: x' --set relax.tolerance=1
+rm -rf "$work/bad_out"
+"$gelnet" run "$work/does_not_exist.yaml" --out "$work/bad_out" > "$work/bad.log" 2>&1
+status=$?
+[ $status -eq 2 ] && grep -q "does_not_exist.yaml.*cannot read" "$work/bad.log" && [ ! -e "$work/bad_out" ] \
+  && pass "missing file -> exit 2" || { fail "missing file -> exit 2 ($status)"; cat "$work/bad.log"; }
+"$gelnet" run "$work/small.yaml" --no-such-flag > "$work/bad.log" 2>&1
+[ $? -eq 2 ] && pass "unknown command-line flag -> exit 2" || fail "unknown command-line flag -> exit 2"
+"$gelnet" > "$work/bad.log" 2>&1
+[ $? -eq 2 ] && pass "no subcommand -> exit 2" || fail "no subcommand -> exit 2"
+"$gelnet" run --help > "$work/help.log" 2>&1
+[ $? -eq 0 ] && grep -q -- "--set" "$work/help.log" && pass "--help exits 0 and documents --set" || fail "--help exits 0 and documents --set"
+
+echo "$passes passed, $failures failed"
+[ $failures -eq 0 ]
