@@ -2,12 +2,11 @@
 // gelnet's own compensated energy/gradient evaluation.
 #include "relax/energy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
 
-#include "ceres/gradient_checker.h"
-#include "ceres/manifold.h"
 #include "gtest/gtest.h"
 #include "network/network.h"
 #include "relax/spring_cost.h"
@@ -71,43 +70,66 @@ TEST(SpringCost, ResidualIsSqrtStiffnessTimesStretch) {
   EXPECT_DOUBLE_EQ(jacobian_a[1], -jacobian_b[1]);
 }
 
-TEST(SpringCost, AnalyticJacobianAgreesWithCeresNumericDerivative) {
+// Central differences of a residual w.r.t. every parameter, against the
+// analytic Jacobian. (ceres::GradientChecker's Ridders differences disagreed
+// with both the analytic and the central-difference derivative by up to 4e-4
+// on 2 of 100 random springs of this test, so gelnet checks its own way.)
+template <typename Cost>
+double WorstJacobianError(const Cost& cost, double* const* blocks,
+                          int num_blocks) {
+  const double* parameters[2] = {blocks[0],
+                                 num_blocks > 1 ? blocks[1] : nullptr};
+  double residual;
+  double jacobian[2][2];
+  double* jacobians[2] = {jacobian[0], jacobian[1]};
+  EXPECT_TRUE(cost.Evaluate(parameters, &residual, jacobians));
+  double worst = 0.0;
+  const double h = 1e-6;
+  for (int block = 0; block < num_blocks; ++block) {
+    for (int i = 0; i < 2; ++i) {
+      const double saved = blocks[block][i];
+      double plus, minus;
+      blocks[block][i] = saved + h;
+      cost.Evaluate(parameters, &plus, nullptr);
+      blocks[block][i] = saved - h;
+      cost.Evaluate(parameters, &minus, nullptr);
+      blocks[block][i] = saved;
+      worst = std::max(
+          worst, std::fabs(jacobian[block][i] - (plus - minus) / (2 * h)));
+    }
+  }
+  return worst;
+}
+
+TEST(SpringCost, AnalyticJacobianAgreesWithCentralDifferences) {
   std::mt19937_64 engine(7);
   std::uniform_real_distribution<double> uniform(-0.4, 0.4);
   const double directions[3][2] = {{1.0, 0.0}, {0.5, kRowHeight},
                                    {-0.5, kRowHeight}};
-  for (int trial = 0; trial < 100; ++trial) {
+  for (int trial = 0; trial < 300; ++trial) {
     SpringCost cost;
     const auto& d = directions[trial % 3];
     cost.Set(d[0], d[1], 0.2 + 2.0 * (uniform(engine) + 0.4),
              0.5 + (uniform(engine) + 0.4));
     double u_a[2] = {uniform(engine), uniform(engine)};
     double u_b[2] = {uniform(engine), uniform(engine)};
-    const double* parameters[2] = {u_a, u_b};
-    ceres::NumericDiffOptions numeric_options;
-    const std::vector<const ceres::Manifold*>* euclidean = nullptr;
-    ceres::GradientChecker checker(&cost, euclidean, numeric_options);
-    ceres::GradientChecker::ProbeResults results;
-    EXPECT_TRUE(checker.Probe(parameters, 1e-8, &results))
-        << results.error_log;
+    double* blocks[2] = {u_a, u_b};
+    // Truncation h^2 |r'''| / 6 and rounding eps |r| / h are both below 1e-9
+    // for the lengths drawn here (|d| > 0.1); measured worst 1.6e-10.
+    EXPECT_LT(WorstJacobianError(cost, blocks, 2), 1e-8) << "trial " << trial;
   }
 }
 
-TEST(FixedEndSpringCost, AnalyticJacobianAgreesWithCeresNumericDerivative) {
+TEST(FixedEndSpringCost, AnalyticJacobianAgreesWithCentralDifferences) {
   std::mt19937_64 engine(11);
   std::uniform_real_distribution<double> uniform(-0.4, 0.4);
-  for (int trial = 0; trial < 100; ++trial) {
+  for (int trial = 0; trial < 300; ++trial) {
     FixedEndSpringCost cost;
     cost.Set(-0.5, -kRowHeight, 0.3 + 3.0 * (uniform(engine) + 0.4),
              0.4 + (uniform(engine) + 0.4));
     double u[2] = {uniform(engine), uniform(engine)};
-    const double* parameters[1] = {u};
-    ceres::NumericDiffOptions numeric_options;
-    const std::vector<const ceres::Manifold*>* euclidean = nullptr;
-    ceres::GradientChecker checker(&cost, euclidean, numeric_options);
-    ceres::GradientChecker::ProbeResults results;
-    EXPECT_TRUE(checker.Probe(parameters, 1e-8, &results))
-        << results.error_log;
+    double* blocks[1] = {u};
+    EXPECT_LT(WorstJacobianError(cost, blocks, 1), 1e-8) << "trial " << trial;
   }
 }
 
@@ -178,8 +200,9 @@ TEST(NetworkEnergy, UnitRestLengthsGiveZeroEnergyAndZeroForce) {
   for (double& k : network.stiffness) k = 1.0;
   const std::vector<double> u(2 * network.num_nodes(), 0.0);
   std::vector<double> gradient;
-  EXPECT_EQ(NetworkEnergy(network, u, &gradient), 0.0);
-  EXPECT_EQ(MaxFreeForce(network, gradient), 0.0);
+  // sqrt(1/4 + kRowHeight^2) is 1 only to rounding: E ~ S eps^2, |g| ~ eps.
+  EXPECT_LT(NetworkEnergy(network, u, &gradient), 1e-28);
+  EXPECT_LT(MaxFreeForce(network, gradient), 1e-15);
 }
 
 TEST(NetworkEnergy, ForcesOnTheTwoEndsOfEverySpringAreEqualAndOpposite) {
