@@ -104,8 +104,8 @@ double WorstJacobianError(const Cost& cost, double* const* blocks,
 TEST(SpringCost, AnalyticJacobianAgreesWithCentralDifferences) {
   std::mt19937_64 engine(7);
   std::uniform_real_distribution<double> uniform(-0.4, 0.4);
-  const double directions[3][2] = {{1.0, 0.0}, {0.5, kRowHeight},
-                                   {-0.5, kRowHeight}};
+  const double directions[3][2] = {
+      {1.0, 0.0}, {0.5, kRowHeight}, {-0.5, kRowHeight}};
   for (int trial = 0; trial < 300; ++trial) {
     SpringCost cost;
     const auto& d = directions[trial % 3];
@@ -144,8 +144,8 @@ TEST(SpringCost, ZeroLengthGivesZeroJacobianNotNaN) {
   double* jacobians[2] = {jacobian_a, jacobian_b};
   ASSERT_TRUE(cost.Evaluate(parameters, &residual, jacobians));
   EXPECT_DOUBLE_EQ(residual, -1.2);
-  for (double value : {jacobian_a[0], jacobian_a[1], jacobian_b[0],
-                       jacobian_b[1]}) {
+  for (double value :
+       {jacobian_a[0], jacobian_a[1], jacobian_b[0], jacobian_b[1]}) {
     EXPECT_EQ(value, 0.0);
   }
 }
@@ -165,8 +165,7 @@ TEST(NetworkEnergy, HalfSumOfSquaredResidualsOfTheSpringCosts) {
     ASSERT_TRUE(cost.Evaluate(parameters, &residual, nullptr));
     expected += 0.5 * residual * residual;
   }
-  EXPECT_NEAR(NetworkEnergy(network, u, nullptr), expected,
-              1e-12 * expected);
+  EXPECT_NEAR(NetworkEnergy(network, u, nullptr), expected, 1e-12 * expected);
 }
 
 TEST(NetworkEnergy, GradientAgreesWithCentralFiniteDifferences) {

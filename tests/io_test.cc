@@ -202,8 +202,8 @@ TEST(Runner, WritesOneDirectoryPerTaskAndResumes) {
   EXPECT_EQ(first.tasks, 4);
   EXPECT_EQ(first.skipped, 0);
   EXPECT_EQ(first.converged, 4);
-  for (const char* task : {"c0.000/r000", "c0.000/r001", "c0.250/r000",
-                           "c0.250/r001"}) {
+  for (const char* task :
+       {"c0.000/r000", "c0.000/r001", "c0.250/r000", "c0.250/r001"}) {
     EXPECT_TRUE(Exists(options.out_dir + "/" + task + "/summary.yaml")) << task;
     EXPECT_TRUE(Exists(options.out_dir + "/" + task + "/network.h5")) << task;
   }

@@ -49,7 +49,8 @@ std::set<std::pair<int32_t, int32_t>> SpecBondSet(int lx, int ly) {
       bonds.insert(Unordered(id(i, j), id(i + 1, j)));
       if (j < ly - 1) {
         bonds.insert(Unordered(id(i, j), id(i, j + 1)));
-        bonds.insert(Unordered(id(i, j), id(j % 2 == 0 ? i - 1 : i + 1, j + 1)));
+        bonds.insert(
+            Unordered(id(i, j), id(j % 2 == 0 ? i - 1 : i + 1, j + 1)));
       }
     }
   }
@@ -136,8 +137,8 @@ TEST(Lattice, ReferenceBondVectorWithImageShiftIsItsUnitDirection) {
     for (const LatticeBond& bond : AllBonds(lattice)) {
       ASSERT_GE(bond.image_shift, -1);
       ASSERT_LE(bond.image_shift, 1);
-      const double vx = lattice.ReferenceX(bond.b) - lattice.ReferenceX(bond.a) +
-                        bond.image_shift * lx;
+      const double vx = lattice.ReferenceX(bond.b) -
+                        lattice.ReferenceX(bond.a) + bond.image_shift * lx;
       const double vy = lattice.ReferenceY(bond.b) - lattice.ReferenceY(bond.a);
       double dx = 0.0, dy = 0.0;
       ReferenceBondVector(bond.direction, &dx, &dy);
@@ -314,7 +315,8 @@ TEST(BuildNetwork, RestLengthsDoNotDependOnVacancies) {
     std::map<std::pair<int32_t, int32_t>, double> full_rest;
     for (int64_t s = 0; s < full.num_springs(); ++s) {
       full_rest[Unordered(full.node_site[full.spring_a[s]],
-                          full.node_site[full.spring_b[s]])] = full.rest_length[s];
+                          full.node_site[full.spring_b[s]])] =
+          full.rest_length[s];
     }
     for (double c : {0.1, 0.3, 0.45}) {
       const Network holed = BuildNetwork(Options(14, 11, c), seed);
@@ -324,8 +326,8 @@ TEST(BuildNetwork, RestLengthsDoNotDependOnVacancies) {
                                    holed.node_site[holed.spring_b[s]]);
         const auto it = full_rest.find(key);
         ASSERT_NE(it, full_rest.end());
-        EXPECT_EQ(std::memcmp(&it->second, &holed.rest_length[s], sizeof(double)),
-                  0)
+        EXPECT_EQ(
+            std::memcmp(&it->second, &holed.rest_length[s], sizeof(double)), 0)
             << "sites " << key.first << "-" << key.second << " at c " << c;
       }
     }
@@ -341,17 +343,20 @@ TEST(BuildNetwork, RestLengthsHaveTheRayleighMean) {
     for (double l : net.rest_length) sum += l;
     const double n = static_cast<double>(net.rest_length.size());
     const double sigma = std::sqrt((4.0 - kPi) / (4.0 * gamma));
-    EXPECT_NEAR(sum / n, std::sqrt(kPi / gamma) / 2.0, 5.0 * sigma / std::sqrt(n))
+    EXPECT_NEAR(sum / n, std::sqrt(kPi / gamma) / 2.0,
+                5.0 * sigma / std::sqrt(n))
         << "gamma " << gamma;
   }
   EXPECT_NEAR(kDefaultGamma, 1.0 / kPi, 1e-16);
 }
 
 TEST(BuildNetwork, PlacesExactlyRoundCTimesSitesVacancies) {
-  const std::vector<std::pair<int, int>> sizes = {{3, 2}, {5, 3}, {10, 10}, {13, 7}};
+  const std::vector<std::pair<int, int>> sizes = {
+      {3, 2}, {5, 3}, {10, 10}, {13, 7}};
   for (const auto& [lx, ly] : sizes) {
     const int64_t sites = int64_t{lx} * ly;
-    for (double c : {0.0, 0.05, 0.1, 0.25, 0.3, 0.45, 0.5, 0.55, 0.7, 0.9, 0.99}) {
+    for (double c :
+         {0.0, 0.05, 0.1, 0.25, 0.3, 0.45, 0.5, 0.55, 0.7, 0.9, 0.99}) {
       const Network net = BuildNetwork(Options(lx, ly, c), 4);
       EXPECT_EQ(net.vacancies, std::llround(c * static_cast<double>(sites)))
           << lx << "x" << ly << " c " << c;
@@ -405,7 +410,8 @@ TEST(BuildNetwork, KeepsOnlySubstrateConnectedNodesAndAllTheirSprings) {
     std::set<int32_t> kept(net.node_site.begin(), net.node_site.end());
     std::set<std::pair<int32_t, int32_t>> expected;
     for (const auto& bond : SpecBondSet(lx, ly)) {
-      if (kept.count(bond.first) && kept.count(bond.second)) expected.insert(bond);
+      if (kept.count(bond.first) && kept.count(bond.second))
+        expected.insert(bond);
     }
     std::set<std::pair<int32_t, int32_t>> actual;
     for (int64_t s = 0; s < net.num_springs(); ++s) {
@@ -433,13 +439,13 @@ TEST(NetworkOptions, DefaultsAndSmallestSizeAreValid) {
 TEST(NetworkOptions, RejectsOutOfRangeFieldsAndBuildNetworkThrows) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<NetworkOptions> invalid = {
-      Options(2, 5, 0.0),        Options(0, 5, 0.0),
-      Options(-3, 5, 0.0),       Options(5, 1, 0.0),
-      Options(5, 0, 0.0),        Options(5, -2, 0.0),
-      Options(5, 5, 0.0, 0.0),   Options(5, 5, 0.0, -1.0),
-      Options(5, 5, 0.0, nan),   Options(5, 5, -0.1),
-      Options(5, 5, -1e-300),    Options(5, 5, 1.0),
-      Options(5, 5, 1.5),        Options(5, 5, nan),
+      Options(2, 5, 0.0),      Options(0, 5, 0.0),
+      Options(-3, 5, 0.0),     Options(5, 1, 0.0),
+      Options(5, 0, 0.0),      Options(5, -2, 0.0),
+      Options(5, 5, 0.0, 0.0), Options(5, 5, 0.0, -1.0),
+      Options(5, 5, 0.0, nan), Options(5, 5, -0.1),
+      Options(5, 5, -1e-300),  Options(5, 5, 1.0),
+      Options(5, 5, 1.5),      Options(5, 5, nan),
   };
   for (const NetworkOptions& options : invalid) {
     std::string error;

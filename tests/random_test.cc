@@ -152,7 +152,8 @@ TEST(Xoshiro256StarStar, UniformDoubleIsTopFiftyThreeBitsTimesTwoToMinus53) {
   Xoshiro256StarStar rng(7);
   ReferenceXoshiro ref = SeededReferenceXoshiro(7);
   for (int n = 0; n < 1000; ++n) {
-    const double expected = std::ldexp(static_cast<double>(ref.Next() >> 11), -53);
+    const double expected =
+        std::ldexp(static_cast<double>(ref.Next() >> 11), -53);
     ASSERT_EQ(rng.UniformDouble(), expected) << n;
   }
 }
@@ -297,8 +298,8 @@ TEST(RayleighFromUniform, InvertsTheCdfToRounding) {
   Xoshiro256StarStar rng(17);
   for (double gamma : {1.0 / kPi, 2.0, 0.01, 1.0, 100.0}) {
     for (int k = 0; k < 20000; ++k) {
-      const double u = (k < 10) ? std::ldexp(1.0, -10 * (k + 1))
-                                : rng.UniformDouble();
+      const double u =
+          (k < 10) ? std::ldexp(1.0, -10 * (k + 1)) : rng.UniformDouble();
       const double l = RayleighFromUniform(u, gamma);
       ASSERT_GE(l, 0.0);
       ASSERT_NEAR(RayleighCdf(l, gamma), u, 16 * eps * u + 1e-300)
@@ -347,10 +348,11 @@ TEST(RayleighFromUniform, PassesKolmogorovSmirnovAgainstRayleighCdf) {
     for (double& s : samples) {
       s = RayleighFromUniform(rng.UniformDoubleOpen(), gamma);
     }
-    const double d =
-        KolmogorovSmirnov(samples, [&](double l) { return RayleighCdf(l, gamma); });
+    const double d = KolmogorovSmirnov(
+        samples, [&](double l) { return RayleighCdf(l, gamma); });
     // Asymptotic 1% critical value of sqrt(n) D_n: 1.628.
-    EXPECT_LT(d, 1.628 / std::sqrt(static_cast<double>(n))) << "gamma " << gamma;
+    EXPECT_LT(d, 1.628 / std::sqrt(static_cast<double>(n)))
+        << "gamma " << gamma;
   }
 }
 
@@ -360,7 +362,8 @@ TEST(RayleighFromUniform, KolmogorovSmirnovDetectsTheWrongGamma) {
   const int n = 100000;
   Xoshiro256StarStar rng(3);
   std::vector<double> samples(n);
-  for (double& s : samples) s = RayleighFromUniform(rng.UniformDoubleOpen(), 2.0);
+  for (double& s : samples)
+    s = RayleighFromUniform(rng.UniformDoubleOpen(), 2.0);
   const double d =
       KolmogorovSmirnov(samples, [](double l) { return RayleighCdf(l, 2.1); });
   EXPECT_GT(d, 1.628 / std::sqrt(static_cast<double>(n)));
@@ -394,8 +397,9 @@ TEST(DeriveSeed, DistinctInputsGiveDistinctSeeds) {
   EXPECT_EQ(seeds.size(), static_cast<size_t>(count));
   EXPECT_NE(DeriveSeed(7, 1, 2, 3), DeriveSeed(7, 2, 1, 3));
   EXPECT_NE(DeriveSeed(7, 1, 2, 3), DeriveSeed(7, 3, 2, 1));
-  EXPECT_NE(DeriveSeed(7, 0, 0, static_cast<uint64_t>(RandomStream::kRestLengths)),
-            DeriveSeed(7, 0, 0, static_cast<uint64_t>(RandomStream::kVacancies)));
+  EXPECT_NE(
+      DeriveSeed(7, 0, 0, static_cast<uint64_t>(RandomStream::kRestLengths)),
+      DeriveSeed(7, 0, 0, static_cast<uint64_t>(RandomStream::kVacancies)));
 }
 
 TEST(DeriveSeed, StreamsFromDistinctSeedsAreUncorrelated) {

@@ -120,7 +120,8 @@ TEST_P(RelaxEveryMinimizer, UnreachableToleranceIsAStallNotConvergence) {
   EXPECT_FALSE(summary.termination_message.empty());
 }
 
-TEST_P(RelaxEveryMinimizer, SameNetworkAndOptionsGiveTheSameMinimumOnOneThread) {
+TEST_P(RelaxEveryMinimizer,
+       SameNetworkAndOptionsGiveTheSameMinimumOnOneThread) {
   const Network network = MakeNetwork(10, 8, 0.2, 77);
   RelaxOptions options = Options();
   options.threads = 1;
@@ -177,9 +178,9 @@ TEST(Relax, ProgressLinesReportIterationEnergyAndForce) {
   options.progress_interval_seconds = 0.0;
   std::vector<std::string> lines;
   std::vector<double> u;
-  const RelaxSummary summary = Relax(
-      network, options, &u,
-      [&lines](const std::string& line) { lines.push_back(line); });
+  const RelaxSummary summary =
+      Relax(network, options, &u,
+            [&lines](const std::string& line) { lines.push_back(line); });
   ASSERT_GE(lines.size(), 2u);
   EXPECT_NE(lines.front().find("iter        0"), std::string::npos);
   EXPECT_NE(lines.front().find("max force"), std::string::npos);

@@ -69,8 +69,9 @@ std::vector<int32_t> BfsComponents(const std::vector<std::vector<int32_t>>& adj,
 }
 
 // Sites reached by BFS from the occupied row-0 sites.
-std::vector<uint8_t> BfsFromRowZero(const std::vector<std::vector<int32_t>>& adj,
-                                    const std::vector<uint8_t>& occupied, int lx) {
+std::vector<uint8_t> BfsFromRowZero(
+    const std::vector<std::vector<int32_t>>& adj,
+    const std::vector<uint8_t>& occupied, int lx) {
   std::vector<uint8_t> reached(adj.size(), 0);
   std::queue<int32_t> queue;
   for (int32_t s = 0; s < lx; ++s) {
@@ -118,19 +119,19 @@ std::vector<uint8_t> Occupation(int64_t n, const std::set<int32_t>& sites) {
 
 TEST(VacancyCount, RoundsToNearestWithHalvesUp) {
   EXPECT_EQ(VacancyCount(0.0, 100), 0);
-  EXPECT_EQ(VacancyCount(0.5, 1), 1);      // 0.5  -> 1
-  EXPECT_EQ(VacancyCount(0.25, 6), 2);     // 1.5  -> 2
-  EXPECT_EQ(VacancyCount(0.125, 20), 3);   // 2.5  -> 3 (not to even)
-  EXPECT_EQ(VacancyCount(0.5, 15), 8);     // 7.5  -> 8
-  EXPECT_EQ(VacancyCount(0.3, 7), 2);      // 2.1  -> 2
-  EXPECT_EQ(VacancyCount(0.45, 9), 4);     // 4.05 -> 4
-  EXPECT_EQ(VacancyCount(0.49, 3), 1);     // 1.47 -> 1
+  EXPECT_EQ(VacancyCount(0.5, 1), 1);     // 0.5  -> 1
+  EXPECT_EQ(VacancyCount(0.25, 6), 2);    // 1.5  -> 2
+  EXPECT_EQ(VacancyCount(0.125, 20), 3);  // 2.5  -> 3 (not to even)
+  EXPECT_EQ(VacancyCount(0.5, 15), 8);    // 7.5  -> 8
+  EXPECT_EQ(VacancyCount(0.3, 7), 2);     // 2.1  -> 2
+  EXPECT_EQ(VacancyCount(0.45, 9), 4);    // 4.05 -> 4
+  EXPECT_EQ(VacancyCount(0.49, 3), 1);    // 1.47 -> 1
   EXPECT_EQ(VacancyCount(0.7, 10), 7);
   EXPECT_EQ(VacancyCount(0.0004, 1000), 0);  // 0.4 -> 0
   EXPECT_EQ(VacancyCount(0.0006, 1000), 1);  // 0.6 -> 1
   EXPECT_EQ(VacancyCount(0.999, 1000), 999);
   // Production size 1024 x 768 = 786432 sites.
-  EXPECT_EQ(VacancyCount(0.1, 786432), 78643);    // 78643.2
+  EXPECT_EQ(VacancyCount(0.1, 786432), 78643);     // 78643.2
   EXPECT_EQ(VacancyCount(0.495, 786432), 389284);  // 389283.84
   EXPECT_EQ(VacancyCount(0.5, 786432), 393216);
 }

@@ -16,8 +16,7 @@ constexpr int kExitRuntimeError = 1;
 constexpr int kExitBadInput = 2;
 
 int Run(const std::string& config_path, std::string out_dir,
-        const std::vector<std::string>& overrides, bool quiet,
-        bool overwrite) {
+        const std::vector<std::string>& overrides, bool quiet, bool overwrite) {
   gelnet::ExperimentConfig config =
       gelnet::LoadExperimentConfig(config_path, overrides);
   if (quiet) config.relax.quiet = true;
@@ -38,8 +37,8 @@ int Run(const std::string& config_path, std::string out_dir,
             << " converged; results in " << out_dir << std::endl;
   if (report.converged < report.tasks) {
     std::cout << "warning: " << report.tasks - report.converged
-              << " task(s) did not reach relax.force_tolerance; see "
-              << out_dir << "/runs.csv (termination column)" << std::endl;
+              << " task(s) did not reach relax.force_tolerance; see " << out_dir
+              << "/runs.csv (termination column)" << std::endl;
   }
   return 0;
 }
@@ -53,8 +52,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   CLI::App* run = app.add_subcommand(
-      "run", "build, relax and write every (concentration, realization) task "
-             "of a YAML experiment");
+      "run",
+      "build, relax and write every (concentration, realization) task "
+      "of a YAML experiment");
   std::string config_path;
   std::string out_dir;
   std::vector<std::string> overrides;

@@ -206,8 +206,8 @@ void ReadNetworkFile(const std::string& path, Network* network,
       // The orientation follows from the reference vector.
       const double dx = result.ReferenceX(b) - result.ReferenceX(a) +
                         result.spring_image_shift[s] * result.lx;
-      const int dj = lattice.Row(result.node_site[b]) -
-                     lattice.Row(result.node_site[a]);
+      const int dj =
+          lattice.Row(result.node_site[b]) - lattice.Row(result.node_site[a]);
       if (dj == 0 && dx == 1.0) {
         result.spring_direction[s] = BondDirection::kRight;
       } else if (dj == 1 && dx == 0.5) {

@@ -42,8 +42,8 @@ std::string SummaryYaml(const RealizationResult& result) {
   out << YAML::Key << "seed" << YAML::Value << result.seed;
   out << YAML::Key << "experiment_seed" << YAML::Value
       << result.experiment_seed;
-  out << YAML::Key << "vacancy_concentration" << YAML::Value
-      << YAML::Auto << Exact(result.vacancy_concentration);
+  out << YAML::Key << "vacancy_concentration" << YAML::Value << YAML::Auto
+      << Exact(result.vacancy_concentration);
   out << YAML::Key << "realization" << YAML::Value << result.realization;
   out << YAML::Key << "lx" << YAML::Value << result.lx;
   out << YAML::Key << "ly" << YAML::Value << result.ly;
@@ -72,8 +72,8 @@ std::string SummaryYaml(const RealizationResult& result) {
       << Exact(relax.force_tolerance);
   out << YAML::Key << "converged" << YAML::Value << relax.converged;
   out << YAML::Key << "termination" << YAML::Value << relax.termination;
-  out << YAML::Key << "termination_message" << YAML::Value
-      << YAML::DoubleQuoted << relax.termination_message;
+  out << YAML::Key << "termination_message" << YAML::Value << YAML::DoubleQuoted
+      << relax.termination_message;
   out << YAML::Key << "wall_seconds" << YAML::Value
       << Exact(relax.wall_seconds);
   out << YAML::Key << "timing" << YAML::Value << YAML::BeginMap;
@@ -145,7 +145,8 @@ RealizationResult ParseSummaryYaml(const std::string& text,
       Field<double>(timing, "network_build_seconds", source);
   relax.preprocessor_seconds =
       Field<double>(timing, "preprocessor_seconds", source);
-  relax.evaluation_seconds = Field<double>(timing, "evaluation_seconds", source);
+  relax.evaluation_seconds =
+      Field<double>(timing, "evaluation_seconds", source);
   relax.line_search_seconds =
       Field<double>(timing, "line_search_seconds", source);
   relax.minimizer_other_seconds =
@@ -165,13 +166,12 @@ std::string RunsCsv(const std::vector<RealizationResult>& results) {
     csv << Exact(r.vacancy_concentration) << ',' << r.realization << ','
         << r.seed << ',' << r.lx << ',' << r.ly << ',' << r.vacancies << ','
         << r.discarded_nodes << ',' << r.nodes << ',' << r.springs << ','
-        << MinimizerTypeToString(r.relax.minimizer) << ','
-        << r.relax.iterations << ',' << r.relax.evaluations << ','
-        << Exact(r.relax.initial_energy) << ',' << Exact(r.relax.energy) << ','
+        << MinimizerTypeToString(r.relax.minimizer) << ',' << r.relax.iterations
+        << ',' << r.relax.evaluations << ',' << Exact(r.relax.initial_energy)
+        << ',' << Exact(r.relax.energy) << ','
         << Exact(r.springs > 0 ? r.relax.energy / r.springs : 0.0) << ','
-        << Exact(r.relax.max_force) << ',' << (r.relax.converged ? 1 : 0)
-        << ',' << r.relax.termination << ',' << Exact(r.relax.wall_seconds)
-        << '\n';
+        << Exact(r.relax.max_force) << ',' << (r.relax.converged ? 1 : 0) << ','
+        << r.relax.termination << ',' << Exact(r.relax.wall_seconds) << '\n';
   }
   return csv.str();
 }

@@ -63,9 +63,7 @@ struct Network {
   std::vector<double> stiffness;
 
   int64_t num_nodes() const { return static_cast<int64_t>(node_site.size()); }
-  int64_t num_springs() const {
-    return static_cast<int64_t>(spring_a.size());
-  }
+  int64_t num_springs() const { return static_cast<int64_t>(spring_a.size()); }
   int64_t num_free_nodes() const;
 
   TriangularLattice lattice() const { return TriangularLattice(lx, ly); }

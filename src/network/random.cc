@@ -48,14 +48,12 @@ double Xoshiro256StarStar::UniformDoubleOpen() {
 
 uint64_t Xoshiro256StarStar::UniformInt(uint64_t bound) {
   // Lemire's multiply-shift with the rejection step that removes the bias.
-  Uint128 product =
-      static_cast<Uint128>(Next()) * static_cast<Uint128>(bound);
+  Uint128 product = static_cast<Uint128>(Next()) * static_cast<Uint128>(bound);
   uint64_t low = static_cast<uint64_t>(product);
   if (low < bound) {
     const uint64_t threshold = (0 - bound) % bound;
     while (low < threshold) {
-      product = static_cast<Uint128>(Next()) *
-                static_cast<Uint128>(bound);
+      product = static_cast<Uint128>(Next()) * static_cast<Uint128>(bound);
       low = static_cast<uint64_t>(product);
     }
   }

@@ -81,7 +81,8 @@ double NetworkEnergy(const Network& network, const std::vector<double>& u,
                      std::vector<double>* gradient);
 
 // max |dE/du_i| over the coordinates of free nodes.
-double MaxFreeForce(const Network& network, const std::vector<double>& gradient);
+double MaxFreeForce(const Network& network,
+                    const std::vector<double>& gradient);
 
 // The energy of the springs whose two ends are fixed: a constant that no
 // minimiser can change (row-0 in-row springs, length 1 for ever).

@@ -28,7 +28,8 @@ class ForceToleranceCallback final : public ceres::IterationCallback {
 
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& iteration) override {
-    lowest_max_force_ = std::min(lowest_max_force_, iteration.gradient_max_norm);
+    lowest_max_force_ =
+        std::min(lowest_max_force_, iteration.gradient_max_norm);
     if (monitor_->Observe(iteration_offset_ + iteration.iteration,
                           iteration.cost + reference_energy_,
                           iteration.gradient_max_norm)) {
@@ -56,9 +57,7 @@ class ForceToleranceCallback final : public ceres::IterationCallback {
 // the Gauss-Newton model are exactly those of the plain residual.
 class ReferencedEnergyLoss final : public ceres::LossFunction {
  public:
-  void set_reference(double squared_residual) {
-    reference_ = squared_residual;
-  }
+  void set_reference(double squared_residual) { reference_ = squared_residual; }
   void Evaluate(double s, double rho[3]) const override {
     rho[0] = s - reference_;
     rho[1] = 1.0;
@@ -236,8 +235,8 @@ void RelaxWithCeresProblem(const Network& network, const RelaxOptions& options,
     summary->postprocessor_seconds +=
         ceres_summary.postprocessor_time_in_seconds;
 
-    const bool stalled = !callback.met() &&
-                         ceres_summary.termination_type != ceres::NO_CONVERGENCE;
+    const bool stalled = !callback.met() && ceres_summary.termination_type !=
+                                                ceres::NO_CONVERGENCE;
     // The max force fluctuates from iteration to iteration; a segment counts
     // as progress if it reached a lower force than any earlier segment.
     const double lowest = callback.lowest_max_force();
@@ -249,10 +248,9 @@ void RelaxWithCeresProblem(const Network& network, const RelaxOptions& options,
     ++summary->restarts;
   }
 
-  summary->termination_message =
-      std::string(
-          ceres::TerminationTypeToString(ceres_summary.termination_type)) +
-      ": " + ceres_summary.message;
+  summary->termination_message = std::string(ceres::TerminationTypeToString(
+                                     ceres_summary.termination_type)) +
+                                 ": " + ceres_summary.message;
   if (summary->restarts > 0) {
     summary->termination_message +=
         " (after " + std::to_string(summary->restarts) + " restarts)";
