@@ -27,6 +27,7 @@ add_subdirectory(src/network)
 add_subdirectory(src/relax)
 add_subdirectory(src/experiment)
 add_subdirectory(src/cli)
+add_subdirectory(benchmarks)
 
 include(CTest)
 if(BUILD_TESTING)

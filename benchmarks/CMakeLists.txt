@@ -1,0 +1,4 @@
+# Benchmarks are built but never run by ctest: speed is measured and written
+# down in the README, not asserted.
+add_executable(network_build_benchmark network_build_benchmark.cc)
+target_link_libraries(network_build_benchmark PRIVATE gelnet_network)
