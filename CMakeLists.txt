@@ -25,6 +25,7 @@ find_package(GTest REQUIRED)
 # Only gelnet_relax sees Ceres, only gelnet_experiment sees yaml-cpp and HDF5.
 add_subdirectory(src/network)
 add_subdirectory(src/relax)
+add_subdirectory(src/analysis)
 add_subdirectory(src/experiment)
 add_subdirectory(src/cli)
 add_subdirectory(benchmarks)

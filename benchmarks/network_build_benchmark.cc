@@ -36,8 +36,8 @@ int main(int argc, char** argv) {
   };
   std::vector<Case> cases;
   for (int i = 1; i + 2 < argc; i += 3) {
-    cases.push_back({std::atoi(argv[i]), std::atoi(argv[i + 1]),
-                     std::atof(argv[i + 2])});
+    cases.push_back(
+        {std::atoi(argv[i]), std::atoi(argv[i + 1]), std::atof(argv[i + 2])});
   }
   if (cases.empty()) cases = {{1024, 768, 0.0}, {1024, 768, 0.4}};
   std::printf("%6s %6s %6s %10s %10s %10s %12s %12s %12s\n", "lx", "ly", "c",
@@ -50,9 +50,9 @@ int main(int argc, char** argv) {
     options.vacancy_concentration = test.c;
     const auto start = std::chrono::steady_clock::now();
     const gelnet::Network network = gelnet::BuildNetwork(options, 12345);
-    const double seconds = std::chrono::duration<double>(
-                               std::chrono::steady_clock::now() - start)
-                               .count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+            .count();
     std::printf("%6d %6d %6.3f %10lld %10lld %10.3f %12.3f %12.1f %12.1f\n",
                 test.lx, test.ly, test.c,
                 static_cast<long long>(network.num_nodes()),

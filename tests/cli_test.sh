@@ -85,6 +85,95 @@ for row in runs:
 PY
 then pass "outputs load in NumPy/h5py and reproduce energy and force"; else fail "outputs load in NumPy/h5py and reproduce energy and force"; fi
 
+# --- the analysis written by the run -------------------------------------------
+if $py - "$work/out" <<'PY'
+import sys, numpy as np, h5py
+out = sys.argv[1]
+load = lambda p: np.genfromtxt(p, delimiter=",", names=True, deletechars="")
+for task in ("c0.000/r000", "c0.300/r001", "c0.000/ensemble", "c0.300/ensemble"):
+    for name in ("width", "correlation", "hurst", "bulk", "profile"):
+        load("%s/%s/%s.csv" % (out, task, name))
+d = out + "/c0.300/r001/"
+surface = load(d + "surface.csv")
+assert len(surface) == 10 * 64, len(surface)
+# Brute-force surface from the stored network (SPEC 5): every sample, every spring.
+with h5py.File(d + "network.h5", "r") as f:
+    pos = f["/nodes/position"][...]; ends = f["/springs/nodes"][...]
+    shift = f["/springs/image_shift"][...]
+a = pos[ends[:, 0]]; b = pos[ends[:, 1]].copy(); b[:, 0] += 10 * shift
+h = np.full(640, -np.inf)
+x_lo = np.minimum(a[:, 0], b[:, 0]); x_hi = np.maximum(a[:, 0], b[:, 0])
+for m in range(640):
+    x = m / 64.0
+    for image in (-10.0, 0.0, 10.0):
+        xs = x + image
+        hit = (x_lo <= xs) & (xs <= x_hi) & (x_hi > x_lo)
+        t = (xs - a[hit, 0]) / (b[hit, 0] - a[hit, 0])
+        y = a[hit, 1] + t * (b[hit, 1] - a[hit, 1])
+        if y.size: h[m] = max(h[m], y.max())
+h[np.isinf(h)] = 0.0
+assert np.allclose(surface["h"], h, atol=1e-9), np.abs(surface["h"] - h).max()
+# C_2 from the stored surface, brute force.
+corr = load(d + "correlation.csv")
+for L, c2 in zip(corr["L"], corr["C_2"]):
+    lag = int(round(L * 64))
+    assert abs(np.mean((np.roll(h, -lag) - h) ** 2) - c2) <= 1e-9 * max(c2, 1e-300)
+table = load(out + "/hurst_table.csv")
+assert table.shape == (2,) and "H_2" in table.dtype.names and "err_H_2" in table.dtype.names
+for name in ("saturation", "crossover"):
+    assert load("%s/%s.csv" % (out, name)).shape == (2,)
+PY
+then pass "analysis files agree with brute-force surface and C_2"; else fail "analysis files agree with brute-force surface and C_2"; fi
+
+"$gelnet" analyze "$work/out" --out "$work/reanalysed" > "$work/reanalyse.log" 2>&1
+status=$?
+[ $status -eq 0 ] && cmp -s "$work/out/c0.300/r001/correlation.csv" "$work/reanalysed/c0.300/r001/correlation.csv" \
+  && cmp -s "$work/out/hurst_table.csv" "$work/reanalysed/hurst_table.csv" \
+  && pass "analyze RUN_DIR reproduces the run's analysis" || { fail "analyze RUN_DIR reproduces the run's analysis ($status)"; cat "$work/reanalyse.log"; }
+
+# --- analyze PROFILE.csv -------------------------------------------------------
+$py - "$work" <<'PY'
+import sys, numpy as np
+work = sys.argv[1]
+rng = np.random.default_rng(3)
+x = np.arange(4096) / 16.0
+np.savetxt(work + "/walk.csv", np.c_[x, np.cumsum(rng.standard_normal(4096))], delimiter=",", header="x,h", comments="")
+np.savetxt(work + "/uneven.csv", np.c_[np.r_[x[:100], x[100:] + 0.01], x], delimiter=",", header="x,h", comments="")
+bad = np.c_[x[:64], x[:64]].astype(object); bad[10, 1] = "nan"
+np.savetxt(work + "/nan.csv", bad, fmt="%s", delimiter=",", header="x,h", comments="")
+np.savetxt(work + "/nocol.csv", np.c_[x[:64], x[:64]], delimiter=",", header="x,height", comments="")
+np.savetxt(work + "/short.csv", np.c_[x[:5], x[:5]], delimiter=",", header="x,h", comments="")
+PY
+"$gelnet" analyze "$work/walk.csv" --out "$work/walk" --q 1,2 > "$work/walk.log" 2>&1
+status=$?
+if [ $status -eq 0 ] && $py - "$work/walk" <<'PY'
+import sys, numpy as np
+d = sys.argv[1]
+hurst = np.genfromtxt(d + "/hurst.csv", delimiter=",", names=True, deletechars="")
+assert hurst.dtype.names == ("L", "H_1", "H_2"), hurst.dtype.names
+mid = (hurst["L"] > 0.5) & (hurst["L"] < 16)   # lags of 8..256 steps of the walk
+assert abs(np.mean(hurst["H_2"][mid]) - 0.5) < 0.1, hurst["H_2"][mid]
+for name in ("surface", "width", "correlation", "hurst_table", "saturation", "crossover"):
+    np.genfromtxt("%s/%s.csv" % (d, name), delimiter=",", names=True)
+PY
+then pass "analyze PROFILE.csv of a random walk gives H_2 near 1/2"; else fail "analyze PROFILE.csv of a random walk ($status)"; cat "$work/walk.log"; fi
+
+bad_profile() {  # name regex file
+  rm -rf "$work/bad_out"
+  "$gelnet" analyze "$work/$3" --out "$work/bad_out" > "$work/bad.log" 2>&1
+  local status=$?
+  if [ $status -eq 2 ] && grep -Eq -- "$2" "$work/bad.log" && [ ! -e "$work/bad_out" ]; then
+    pass "bad profile '$1' -> exit 2: $(head -1 "$work/bad.log")"
+  else
+    fail "bad profile '$1' (status $status)"; cat "$work/bad.log"
+  fi
+}
+bad_profile uneven  "uneven.csv:102: .*equal spacing" uneven.csv
+bad_profile nan     "nan.csv:12: .*finite"            nan.csv
+bad_profile column  "nocol.csv:1: .*'x' and 'h'"       nocol.csv
+bad_profile short   "short.csv: 5 points"             short.csv
+bad_profile missing "cannot read .*nothere.csv"        nothere.csv
+
 # --- resume: a second run skips finished tasks --------------------------------
 before=$(md5sum "$work/out/c0.300/r001/summary.yaml")
 "$gelnet" run "$work/small.yaml" --out "$work/out" > "$work/resume.log" 2>&1

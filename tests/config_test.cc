@@ -338,7 +338,8 @@ TEST(Config, SuggestsKeyOfAnotherSection) {
 
 TEST(Config, RejectsUnknownKeyListingAllowedKeys) {
   ExpectError(ErrorOf("seed: 1\ncompletely_different: 1\n"), 2,
-              "completely_different", "name, seed, network, relax, output");
+              "completely_different",
+              "name, seed, network, relax, analysis, output");
   ExpectError(ErrorOf("network:\n  qqqqqqqq: 1\n"), 2, "network.qqqqqqqq",
               "lx, ly, gamma, vacancy_concentrations, realizations");
 }
@@ -501,8 +502,7 @@ TEST(Config, RejectsConcentrationOutOfRange) {
 TEST(Config, RejectsDuplicateConcentrations) {
   ExpectError(
       ErrorOf("network:\n  vacancy_concentrations: [0.1, 0.2, 0.1000000001]\n"),
-      2, "network.vacancy_concentrations",
-      "element 2: duplicate concentration");
+      2, "network.vacancy_concentrations", "element 2: duplicate value");
   ExpectError(ErrorOf("network:\n  vacancy_concentrations:\n"
                       "    - 0.4\n    - 0.3\n    - 0.4\n"),
               5, "network.vacancy_concentrations", "same as element 0");

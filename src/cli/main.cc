@@ -1,12 +1,16 @@
 // gelnet: the command line. Parses arguments, hands them to the experiment
 // layer, maps errors to exit statuses: 0 success, 1 a failure while running,
 // 2 bad input (command line or configuration), with nothing written.
+#include <sys/stat.h>
 #include <CLI/CLI.hpp>
+
+#include <cstdlib>
 
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "experiment/analyze.h"
 #include "experiment/config.h"
 #include "experiment/runner.h"
 
@@ -43,6 +47,68 @@ int Run(const std::string& config_path, std::string out_dir,
   return 0;
 }
 
+bool IsDirectory(const std::string& path) {
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+}
+
+// "0.5,1,2" -> {0.5, 1, 2}; throws AnalyzeInputError naming --q.
+std::vector<double> ParseOrders(const std::string& text) {
+  std::vector<double> orders;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string field = text.substr(
+        start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    const double q = std::strtod(field.c_str(), &end);
+    if (field.empty() || *end != '\0' || !(q > 0.0)) {
+      throw gelnet::AnalyzeInputError(
+          "--q: '" + field +
+          "' is not a positive number (expected e.g. "
+          "--q 0.5,1,2)");
+    }
+    orders.push_back(q);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return orders;
+}
+
+int Analyze(const std::string& input, const std::string& out_dir,
+            const std::string& orders, std::vector<std::string> overrides) {
+  if (IsDirectory(input)) {
+    if (!orders.empty()) {
+      std::string list;
+      for (double q : ParseOrders(orders)) {
+        list += (list.empty() ? "" : ",") + std::to_string(q);
+      }
+      overrides.push_back("analysis.q=[" + list + "]");
+    }
+    const int analysed =
+        gelnet::AnalyzeRunDirectory(input, out_dir, overrides, &std::cout);
+    std::cout << "done: " << analysed << " networks analysed; results in "
+              << (out_dir.empty() ? input : out_dir) << std::endl;
+    return 0;
+  }
+  if (out_dir.empty()) {
+    throw gelnet::AnalyzeInputError(
+        "analyze PROFILE.csv needs --out DIR for its results");
+  }
+  if (!overrides.empty()) {
+    throw gelnet::AnalyzeInputError(
+        "--set applies to run directories; for a profile use --q");
+  }
+  gelnet::ScalingOptions options;
+  if (!orders.empty()) options.q = ParseOrders(orders);
+  const gelnet::ProfileAnalysis analysis =
+      gelnet::AnalyzeProfileFile(input, out_dir, options);
+  std::cout << "analysed " << analysis.profile.size() << " points (dx "
+            << analysis.profile.dx << ", period " << analysis.profile.period()
+            << "); results in " << out_dir << std::endl;
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -70,6 +136,26 @@ int main(int argc, char** argv) {
   run->add_flag("--overwrite", overwrite,
                 "recompute tasks already done in the output directory");
 
+  CLI::App* analyze = app.add_subcommand(
+      "analyze",
+      "surface and bulk analysis without relaxing: of a height profile "
+      "(CSV with columns x,h) or of the network.h5 files of a run directory");
+  std::string analyze_input;
+  std::string analyze_out;
+  std::string orders;
+  std::vector<std::string> analyze_overrides;
+  analyze->add_option("input", analyze_input, "PROFILE.csv or RUN_DIR")
+      ->required();
+  analyze->add_option("--out", analyze_out,
+                      "output directory (required for a profile; default: "
+                      "RUN_DIR itself)");
+  analyze->add_option("--q", orders, "orders q of C_q, e.g. --q 0.5,1,2");
+  analyze
+      ->add_option("--set", analyze_overrides,
+                   "override an analysis key of the run's config, e.g. "
+                   "--set analysis.samples_per_unit=128")
+      ->take_all();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -83,8 +169,14 @@ int main(int argc, char** argv) {
     if (run->parsed()) {
       return Run(config_path, out_dir, overrides, quiet, overwrite);
     }
+    if (analyze->parsed()) {
+      return Analyze(analyze_input, analyze_out, orders, analyze_overrides);
+    }
   } catch (const gelnet::ConfigError& e) {
     std::cerr << "gelnet: configuration error: " << e.what() << std::endl;
+    return kExitBadInput;
+  } catch (const gelnet::AnalyzeInputError& e) {
+    std::cerr << "gelnet: " << e.what() << std::endl;
     return kExitBadInput;
   } catch (const gelnet::RunSetupError& e) {
     std::cerr << "gelnet: " << e.what() << std::endl;

@@ -155,6 +155,10 @@ Bounds ClosedOpen(double lower, double upper) {
 Bounds Open(double lower, double upper) {
   return Bounds{lower, false, upper, false};
 }
+// (lower, upper]
+Bounds LeftOpenClosed(double lower, double upper) {
+  return Bounds{lower, false, upper, true};
+}
 
 void CheckBounds(const Site& site, const Bounds& bounds, double value,
                  const std::string& value_text,
@@ -392,8 +396,8 @@ struct Codec<std::string> {
   }
 };
 
-// A list of concentrations: a sequence of numbers (or one number) within the
-// bounds, distinct by ConcentrationKey.
+// A list of numbers (concentrations, orders q): a sequence of numbers (or
+// one number) within the bounds, distinct to 1e-6 (by ConcentrationKey).
 template <>
 struct Codec<std::vector<double>> {
   static std::vector<double> Parse(const YAML::Node& node, const Site& site,
@@ -424,10 +428,9 @@ struct Codec<std::vector<double>> {
       const auto [it, inserted] =
           index_of_key.emplace(ConcentrationKey(value), i);
       if (!inserted) {
-        element_site.Fail(prefix + "duplicate concentration " +
-                          FormatDouble(value) + " (same as element " +
-                          std::to_string(it->second) + ", " +
-                          FormatDouble(values[it->second]) + ")");
+        element_site.Fail(prefix + "duplicate value " + FormatDouble(value) +
+                          " (same as element " + std::to_string(it->second) +
+                          ", " + FormatDouble(values[it->second]) + ")");
       }
       values.push_back(value);
     }
@@ -523,6 +526,18 @@ const std::vector<KeySpec>& KeyTable() {
     Key("relax.threads", [](auto& c) -> auto& { return c.relax.threads; }, AtLeast(1)),
     Key("relax.progress_interval_seconds", [](auto& c) -> auto& { return c.relax.progress_interval_seconds; }, AtLeast(0)),
     Key("relax.quiet", [](auto& c) -> auto& { return c.relax.quiet; }),
+    Key("analysis.enabled", [](auto& c) -> auto& { return c.analysis.enabled; }),
+    Key("analysis.samples_per_unit", [](auto& c) -> auto& { return c.analysis.surface.samples_per_unit; }, AtLeast(16)),
+    Key("analysis.q", [](auto& c) -> auto& { return c.analysis.scaling.q; }, GreaterThan(0)),
+    Key("analysis.lags_per_octave", [](auto& c) -> auto& { return c.analysis.scaling.lags_per_octave; }, AtLeast(1)),
+    Key("analysis.widths_per_octave", [](auto& c) -> auto& { return c.analysis.scaling.widths_per_octave; }, AtLeast(1)),
+    Key("analysis.crossover_hurst", [](auto& c) -> auto& { return c.analysis.scaling.crossover_hurst; }, Open(0, 1)),
+    Key("analysis.saturation_fraction", [](auto& c) -> auto& { return c.analysis.scaling.saturation_fraction; }, LeftOpenClosed(0, 0.5)),
+    Key("analysis.bulk_band_bottom", [](auto& c) -> auto& { return c.analysis.bulk.band_bottom; }, ClosedOpen(0, 1)),
+    Key("analysis.bulk_band_top", [](auto& c) -> auto& { return c.analysis.bulk.band_top; }, LeftOpenClosed(0, 1)),
+    Key("analysis.bulk_min_box", [](auto& c) -> auto& { return c.analysis.bulk.min_box; }, GreaterThan(0)),
+    Key("analysis.bulk_max_box", [](auto& c) -> auto& { return c.analysis.bulk.max_box; }, GreaterThan(0)),
+    Key("analysis.bulk_boxes_per_octave", [](auto& c) -> auto& { return c.analysis.bulk.boxes_per_octave; }, AtLeast(1)),
     Key("output.network", [](auto& c) -> auto& { return c.output.network; }),
   };
   return *kTable;
@@ -545,6 +560,9 @@ const std::vector<OrderConstraint>& OrderConstraints() {
     {"relax.max_step_contraction", "relax.min_step_contraction",
      [](const ExperimentConfig& c) { return c.relax.max_step_contraction; },
      [](const ExperimentConfig& c) { return c.relax.min_step_contraction; }},
+    {"analysis.bulk_band_bottom", "analysis.bulk_band_top",
+     [](const ExperimentConfig& c) { return c.analysis.bulk.band_bottom; },
+     [](const ExperimentConfig& c) { return c.analysis.bulk.band_top; }},
   };
   return *kConstraints;
 }
@@ -752,6 +770,7 @@ class ConfigBuilder {
       if (!network.IsValid(&error)) FailSection("network", error);
     }
     if (!config_->relax.IsValid(&error)) FailSection("relax", error);
+    if (!config_->analysis.IsValid(&error)) FailSection("analysis", error);
   }
 
  private:

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/analysis.h"
 #include "network/network.h"
 #include "relax/relaxer.h"
 
@@ -55,6 +56,7 @@ struct ExperimentConfig {
   // Realisations per concentration. Requires >= 1.
   int realizations = 1;
   RelaxOptions relax;
+  AnalysisOptions analysis;
   OutputOptions output;
 };
 

@@ -4,14 +4,18 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
 
+#include "analysis/analysis.h"
+#include "experiment/analysis_files.h"
 #include "experiment/files.h"
 #include "experiment/network_file.h"
 #include "network/network.h"
+#include "relax/energy.h"
 #include "relax/relaxer.h"
 
 namespace gelnet {
@@ -48,7 +52,25 @@ void Log(std::ostream* log, const std::string& line) {
   if (log != nullptr) *log << line << std::endl;
 }
 
+// The index of q in the configured orders, or -1.
+int QIndex(const ExperimentConfig& config, double q) {
+  const std::vector<double>& orders = config.analysis.scaling.q;
+  for (size_t i = 0; i < orders.size(); ++i) {
+    if (orders[i] == q) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 }  // namespace
+
+std::vector<double> RelaxedPositions(const Network& network,
+                                     const std::vector<double>& u) {
+  std::vector<double> position(2 * network.num_nodes());
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    NodePosition(network, n, u.data(), &position[2 * n], &position[2 * n + 1]);
+  }
+  return position;
+}
 
 std::string ConcentrationDirectory(double vacancy_concentration) {
   char name[32];
@@ -105,7 +127,9 @@ RunReport RunExperiment(const ExperimentConfig& config,
   const ProgressSink progress = [&options](const std::string& line) {
     Log(options.log, line);
   };
+  std::vector<ConcentrationSummary> concentration_summaries;
   for (double c : config.vacancy_concentrations) {
+    std::vector<NetworkAnalysis> analyses;
     for (int r = 0; r < config.realizations; ++r) {
       ++report.tasks;
       const std::string task_dir =
@@ -118,6 +142,9 @@ RunReport RunExperiment(const ExperimentConfig& config,
       if (Exists(summary_path) && !options.overwrite) {
         report.results.push_back(
             ParseSummaryYaml(ReadFile(summary_path), summary_path));
+        if (config.analysis.enabled) {
+          analyses.push_back(ReadNetworkAnalysis(task_dir));
+        }
         ++report.skipped;
         report.converged += report.results.back().relax.converged ? 1 : 0;
         Log(options.log, std::string(header) + ": done earlier, skipped (" +
@@ -167,12 +194,39 @@ RunReport RunExperiment(const ExperimentConfig& config,
       if (config.output.network) {
         WriteNetworkFile(Join(task_dir, "network.h5"), network, displacement);
       }
+      if (config.analysis.enabled) {
+        const NetworkAnalysis analysis = AnalyzeNetwork(
+            network, RelaxedPositions(network, displacement), config.analysis);
+        WriteNetworkAnalysis(task_dir, analysis);
+        analyses.push_back(analysis);
+        const int q2 = QIndex(config, 2.0);
+        char line[160];
+        std::snprintf(
+            line, sizeof(line),
+            "%s: analysed in %.2f s, w_sat %.4g, H_2(2^-3.5) %.4f", header,
+            analysis.seconds, analysis.surface.width_saturation,
+            q2 >= 0 ? HurstAt(analysis.surface.hurst, q2, kTableLength)
+                    : std::nan(""));
+        Log(options.log, line);
+      }
       // summary.yaml last: its presence marks the task complete.
       WriteFileAtomically(summary_path, SummaryYaml(result));
       report.converged += result.relax.converged ? 1 : 0;
       report.results.push_back(result);
       WriteFileAtomically(Join(options.out_dir, "runs.csv"),
                           RunsCsv(report.results));
+    }
+    if (config.analysis.enabled) {
+      ConcentrationSummary summary;
+      summary.vacancy_concentration = c;
+      summary.ensemble = AnalyzeEnsemble(analyses, config.analysis.scaling);
+      const std::string ensemble_dir =
+          Join(Join(options.out_dir, ConcentrationDirectory(c)), "ensemble");
+      MakeDirectories(ensemble_dir);
+      WriteEnsembleAnalysis(ensemble_dir, summary.ensemble);
+      concentration_summaries.push_back(std::move(summary));
+      WriteTopLevelTables(options.out_dir, config.analysis.scaling.q,
+                          concentration_summaries);
     }
   }
   WriteFileAtomically(Join(options.out_dir, "runs.csv"),

@@ -9,6 +9,7 @@
 
 #include "experiment/config.h"
 #include "experiment/summary_file.h"
+#include "network/network.h"
 
 namespace gelnet {
 
@@ -35,16 +36,23 @@ struct RunReport {
   std::vector<RealizationResult> results;
 };
 
+// Relaxed x, y of every node (2 per node): reference plus displacement u.
+std::vector<double> RelaxedPositions(const Network& network,
+                                     const std::vector<double>& u);
+
 // "c0.400": the directory of concentration c (three decimals).
 std::string ConcentrationDirectory(double vacancy_concentration);
 // "r000": the directory of realisation r.
 std::string RealizationDirectory(int realization);
 
 // Writes OUT/config.yaml (the resolved configuration), then for each task
-// OUT/cC/rRRR/network.h5 (if config.output.network) and summary.yaml, and
-// after each task OUT/runs.csv. A task whose summary.yaml exists is skipped
-// (resume) unless options.overwrite. Throws RunSetupError if OUT/config.yaml
-// exists and describes a different experiment.
+// OUT/cC/rRRR/network.h5 (if config.output.network), the analysis CSVs (if
+// config.analysis.enabled) and summary.yaml, and after each task OUT/runs.csv;
+// after each concentration OUT/cC/ensemble/ and the top-level tables
+// hurst_table.csv, saturation.csv and crossover.csv. A task whose
+// summary.yaml exists is skipped (resume; its analysis is read back) unless
+// options.overwrite. Throws RunSetupError if OUT/config.yaml exists and
+// describes a different experiment.
 RunReport RunExperiment(const ExperimentConfig& config,
                         const RunOptions& options);
 

@@ -1,0 +1,137 @@
+#include "analysis/analysis.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace gelnet {
+namespace {
+
+// Mean of w_L over saturation_fraction * period <= L <= period / 2.
+double WidthSaturation(const WidthCurve& width, double period,
+                       const ScalingOptions& options) {
+  double sum = 0.0;
+  int count = 0;
+  for (size_t i = 0; i < width.length.size(); ++i) {
+    const double length = width.length[i];
+    if (length >= options.saturation_fraction * period * (1 - 1e-12) &&
+        length <= 0.5 * period * (1 + 1e-12)) {
+      sum += width.width[i];
+      ++count;
+    }
+  }
+  return count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+bool AnalysisOptions::IsValid(std::string* error) const {
+  return surface.IsValid(error) && scaling.IsValid(error) &&
+         bulk.IsValid(error);
+}
+
+ProfileAnalysis AnalyzeProfile(const HeightProfile& profile,
+                               const ScalingOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  ProfileAnalysis analysis;
+  analysis.profile = profile;
+  analysis.width = SurfaceWidth(profile, options);
+  analysis.correlations = IncrementCorrelations(profile, options);
+  analysis.hurst = EffectiveHurst(analysis.correlations);
+  analysis.saturation =
+      SaturationValues(analysis.correlations, profile.period(), options);
+  analysis.crossover = CrossoverLengths(analysis.hurst, options);
+  analysis.width_saturation =
+      WidthSaturation(analysis.width, profile.period(), options);
+  return analysis;
+}
+
+NetworkAnalysis AnalyzeNetwork(const Network& network,
+                               const std::vector<double>& position,
+                               const AnalysisOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  const auto start = std::chrono::steady_clock::now();
+  NetworkAnalysis analysis;
+  analysis.surface = AnalyzeProfile(
+      ExtractSurface(network, position, options.surface), options.scaling);
+  analysis.bulk = DensityFluctuations(network, position, options.bulk);
+  analysis.layers = LayerProfile(network, position);
+  analysis.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  return analysis;
+}
+
+EnsembleAnalysis AnalyzeEnsemble(const std::vector<NetworkAnalysis>& runs,
+                                 const ScalingOptions& options) {
+  if (runs.empty()) {
+    throw std::invalid_argument("an ensemble needs at least one realisation");
+  }
+  EnsembleAnalysis ensemble;
+  ensemble.realizations = static_cast<int>(runs.size());
+  std::vector<CorrelationCurve> correlations;
+  std::vector<WidthCurve> widths;
+  for (const NetworkAnalysis& run : runs) {
+    correlations.push_back(run.surface.correlations);
+    widths.push_back(run.surface.width);
+  }
+  ensemble.correlations = AverageCorrelations(correlations);
+  ensemble.hurst = EnsembleHurst(correlations);
+  ensemble.width = AverageWidths(widths);
+  const double period = runs.front().surface.profile.period();
+  ensemble.saturation =
+      SaturationValues(ensemble.correlations.mean, period, options);
+  ensemble.crossover = CrossoverLengths(ensemble.hurst, options);
+  ensemble.width_saturation = WidthSaturation(ensemble.width, period, options);
+
+  // R(L): mean and standard error over realisations, per box size.
+  const std::vector<DensityFluctuation>& first_bulk = runs.front().bulk;
+  for (size_t i = 0; i < first_bulk.size(); ++i) {
+    double sum = 0.0, sum_squares = 0.0;
+    int count = 0;
+    for (const NetworkAnalysis& run : runs) {
+      if (run.bulk.size() != first_bulk.size() ||
+          run.bulk[i].box_size != first_bulk[i].box_size) {
+        throw std::invalid_argument(
+            "realisations of an ensemble have different bulk box sizes");
+      }
+      const double ratio = run.bulk[i].ratio;
+      if (!std::isfinite(ratio)) continue;
+      sum += ratio;
+      sum_squares += ratio * ratio;
+      ++count;
+    }
+    const double mean =
+        count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
+    const double variance =
+        count > 1 ? (sum_squares - count * mean * mean) / (count - 1) : 0.0;
+    ensemble.bulk_length.push_back(first_bulk[i].box_size);
+    ensemble.bulk_ratio.push_back(mean);
+    ensemble.bulk_ratio_error.push_back(
+        count > 1 ? std::sqrt(std::max(variance, 0.0) / count) : 0.0);
+  }
+
+  // Layer profile: node-weighted mean relaxed y per row.
+  const std::vector<LayerProfileRow>& first_layers = runs.front().layers;
+  for (size_t row = 0; row < first_layers.size(); ++row) {
+    LayerProfileRow layer = first_layers[row];
+    double weighted = 0.0;
+    int nodes = 0;
+    for (const NetworkAnalysis& run : runs) {
+      if (row >= run.layers.size() || run.layers[row].nodes == 0) continue;
+      weighted += run.layers[row].y_mean * run.layers[row].nodes;
+      nodes += run.layers[row].nodes;
+    }
+    layer.nodes = nodes;
+    layer.y_mean =
+        nodes > 0 ? weighted / nodes : std::numeric_limits<double>::quiet_NaN();
+    ensemble.layers.push_back(layer);
+  }
+  return ensemble;
+}
+
+}  // namespace gelnet

@@ -1,0 +1,85 @@
+// Everything the paper measures on one relaxed network, and its average over
+// realisations: the analysis layer's entry points. Reads networks and
+// profiles, never changes them.
+#ifndef GELNET_ANALYSIS_ANALYSIS_H_
+#define GELNET_ANALYSIS_ANALYSIS_H_
+
+#include <string>
+#include <vector>
+
+#include "analysis/bulk.h"
+#include "analysis/profile.h"
+#include "analysis/scaling.h"
+#include "analysis/surface.h"
+#include "network/network.h"
+
+namespace gelnet {
+
+// Table I's length, the midpoint of the doubling 1/16 -> 1/8: 2^-3.5.
+inline constexpr double kTableLength = 0.08838834764831844055;
+
+struct AnalysisOptions {
+  // Analyse each realisation after relaxing it (gelnet run).
+  bool enabled = true;
+  SurfaceOptions surface;
+  ScalingOptions scaling;
+  BulkOptions bulk;
+
+  bool IsValid(std::string* error) const;
+};
+
+// The scaling analysis of one height profile.
+struct ProfileAnalysis {
+  HeightProfile profile;
+  WidthCurve width;
+  CorrelationCurve correlations;
+  HurstCurve hurst;
+  // Per q: C_sat^(1/q) and the crossover length l_x.
+  std::vector<double> saturation;
+  std::vector<double> crossover;
+  // Mean w_L over the same large-L range as C_sat.
+  double width_saturation = 0.0;
+};
+
+ProfileAnalysis AnalyzeProfile(const HeightProfile& profile,
+                               const ScalingOptions& options);
+
+// One relaxed network: its surface, the surface's scaling, the bulk.
+struct NetworkAnalysis {
+  ProfileAnalysis surface;
+  std::vector<DensityFluctuation> bulk;
+  std::vector<LayerProfileRow> layers;
+  double seconds = 0.0;
+};
+
+// `position`: relaxed x, y of every node (2 per node).
+NetworkAnalysis AnalyzeNetwork(const Network& network,
+                               const std::vector<double>& position,
+                               const AnalysisOptions& options);
+
+// The average over realisations of one concentration (SPEC 7: C_q, w_L^2 and
+// R averaged first, exponents derived from the averages, jackknife errors).
+struct EnsembleAnalysis {
+  int realizations = 0;
+  CorrelationEnsemble correlations;
+  HurstCurve hurst;
+  WidthCurve width;
+  std::vector<double> saturation;
+  std::vector<double> crossover;
+  double width_saturation = 0.0;
+  // R(L) averaged over realisations, with the standard error of the mean.
+  std::vector<double> bulk_length;
+  std::vector<double> bulk_ratio;
+  std::vector<double> bulk_ratio_error;
+  // Mean relaxed y per row, averaged over realisations (NaN rows skipped).
+  std::vector<LayerProfileRow> layers;
+};
+
+// The inputs need only their width, correlations, bulk and layers filled.
+// Throws std::invalid_argument if they do not share lags, scales and boxes.
+EnsembleAnalysis AnalyzeEnsemble(const std::vector<NetworkAnalysis>& runs,
+                                 const ScalingOptions& options);
+
+}  // namespace gelnet
+
+#endif  // GELNET_ANALYSIS_ANALYSIS_H_

@@ -1,0 +1,67 @@
+// Bulk structure (SPEC section 8): density fluctuations of the nodes in boxes
+// and the layer profile.
+#ifndef GELNET_ANALYSIS_BULK_H_
+#define GELNET_ANALYSIS_BULK_H_
+
+#include <string>
+#include <vector>
+
+#include "network/network.h"
+
+namespace gelnet {
+
+struct BulkOptions {
+  // The bulk band, in reference rows: nodes whose reference row j satisfies
+  // band_bottom * ly <= j < band_top * ly are counted, and the boxes tile the
+  // band's y range [band_bottom * ly, band_top * ly) * sqrt(3)/2 in relaxed
+  // coordinates. Requires 0 <= band_bottom < band_top <= 1.
+  double band_bottom = 0.25;
+  double band_top = 0.75;
+  // Box sides L, log-spaced from min_box to max_box (both included) with
+  // boxes_per_octave values per doubling: n = ceil(boxes_per_octave *
+  // log2(max_box / min_box)) equal steps in log L (a single side if
+  // min_box == max_box). Requires 0 < min_box <= max_box.
+  double min_box = 0.25;
+  double max_box = 10.0;
+  int boxes_per_octave = 4;
+
+  bool IsValid(std::string* error) const;
+};
+
+// R(L) = <N>_L / (<N^2>_L - <N>_L^2) - 1 for the node count N in
+// non-overlapping L x L boxes tiling the band: floor(lx / L) boxes across
+// (x taken mod lx) times floor(band height / L) boxes up; a box side that
+// fits no box is skipped. Poisson points give R = 0; a regular arrangement
+// R > 0. `variance` is <N^2> - <N>^2 (population variance over boxes).
+struct DensityFluctuation {
+  double box_size = 0.0;
+  int boxes = 0;
+  double mean_count = 0.0;
+  double variance = 0.0;
+  double ratio = 0.0;  // R(L); NaN when the variance is 0
+};
+
+std::vector<DensityFluctuation> DensityFluctuations(
+    const Network& network, const std::vector<double>& position,
+    const BulkOptions& options);
+
+// The same for a plain point set (x periodic with period width, y in
+// [y_bottom, y_top)), so Poisson points can be checked directly.
+std::vector<DensityFluctuation> DensityFluctuationsOfPoints(
+    const std::vector<double>& x, const std::vector<double>& y, double width,
+    double y_bottom, double y_top, const BulkOptions& options);
+
+// Mean relaxed y of the nodes of each row against the reference j sqrt(3)/2.
+struct LayerProfileRow {
+  int row = 0;
+  int nodes = 0;  // nodes left in the row; y_mean is NaN when 0
+  double y_reference = 0.0;
+  double y_mean = 0.0;
+};
+
+std::vector<LayerProfileRow> LayerProfile(const Network& network,
+                                          const std::vector<double>& position);
+
+}  // namespace gelnet
+
+#endif  // GELNET_ANALYSIS_BULK_H_

@@ -1,0 +1,326 @@
+#include "experiment/analysis_files.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "experiment/files.h"
+
+namespace gelnet {
+namespace {
+
+std::string Number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+
+// "0.5", "1", "2.5": the q in column names.
+std::string QName(double q) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", q);
+  return buffer;
+}
+
+std::string Join(const std::string& directory, const std::string& name) {
+  return directory.empty() || directory.back() == '/' ? directory + name
+                                                      : directory + "/" + name;
+}
+
+// Builds a CSV from a header and columns of equal length.
+std::string Table(const std::vector<std::string>& header,
+                  const std::vector<const std::vector<double>*>& columns) {
+  std::ostringstream csv;
+  for (size_t c = 0; c < header.size(); ++c) {
+    csv << (c ? "," : "") << header[c];
+  }
+  csv << '\n';
+  const size_t rows = columns.empty() ? 0 : columns.front()->size();
+  for (size_t r = 0; r < rows; ++r) {
+    for (size_t c = 0; c < columns.size(); ++c) {
+      csv << (c ? "," : "") << Number((*columns[c])[r]);
+    }
+    csv << '\n';
+  }
+  return csv.str();
+}
+
+std::string CorrelationCsv(const CorrelationCurve& curve,
+                           const std::vector<std::vector<double>>* errors) {
+  std::vector<std::string> header = {"L"};
+  std::vector<const std::vector<double>*> columns = {&curve.length};
+  for (size_t i = 0; i < curve.q.size(); ++i) {
+    header.push_back("C_" + QName(curve.q[i]));
+    columns.push_back(&curve.value[i]);
+  }
+  if (errors != nullptr) {
+    for (size_t i = 0; i < curve.q.size(); ++i) {
+      header.push_back("err_C_" + QName(curve.q[i]));
+      columns.push_back(&(*errors)[i]);
+    }
+  }
+  return Table(header, columns);
+}
+
+std::string HurstCsv(const HurstCurve& curve) {
+  std::vector<std::string> header = {"L"};
+  std::vector<const std::vector<double>*> columns = {&curve.length};
+  for (size_t i = 0; i < curve.q.size(); ++i) {
+    header.push_back("H_" + QName(curve.q[i]));
+    columns.push_back(&curve.value[i]);
+  }
+  if (!curve.error.empty()) {
+    for (size_t i = 0; i < curve.q.size(); ++i) {
+      header.push_back("err_H_" + QName(curve.q[i]));
+      columns.push_back(&curve.error[i]);
+    }
+  }
+  return Table(header, columns);
+}
+
+std::string WidthCsv(const WidthCurve& width) {
+  return Table({"L", "w", "w_err"},
+               {&width.length, &width.width, &width.width_error});
+}
+
+std::string LayersCsv(const std::vector<LayerProfileRow>& layers) {
+  std::vector<double> row, reference, mean;
+  for (const LayerProfileRow& layer : layers) {
+    row.push_back(layer.row);
+    reference.push_back(layer.y_reference);
+    mean.push_back(layer.y_mean);
+  }
+  return Table({"row", "y_reference", "y_mean"}, {&row, &reference, &mean});
+}
+
+std::vector<double> Column(const CsvTable& table, const std::string& name,
+                           const std::string& path) {
+  const int index = table.Column(name);
+  if (index < 0) {
+    throw std::runtime_error(path + ": no column '" + name + "'");
+  }
+  std::vector<double> values;
+  for (const auto& row : table.rows) values.push_back(row[index]);
+  return values;
+}
+
+}  // namespace
+
+int CsvTable::Column(const std::string& name) const {
+  for (size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+CsvTable ReadCsv(const std::string& path) {
+  std::istringstream in(ReadFile(path));
+  CsvTable table;
+  std::string line;
+  int line_number = 0;
+  auto split = [](const std::string& text) {
+    std::vector<std::string> fields;
+    std::string field;
+    std::istringstream stream(text);
+    while (std::getline(stream, field, ',')) {
+      while (!field.empty() && (field.back() == '\r' || field.back() == ' ')) {
+        field.pop_back();
+      }
+      while (!field.empty() && field.front() == ' ') field.erase(0, 1);
+      fields.push_back(field);
+    }
+    if (!text.empty() && text.back() == ',') fields.push_back("");
+    return fields;
+  };
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty() || line == "\r" || line[0] == '#') continue;
+    table.columns = split(line);
+    break;
+  }
+  if (table.columns.empty()) {
+    throw std::runtime_error(path + ": empty file, expected a header line");
+  }
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty() || line == "\r") continue;
+    const std::vector<std::string> fields = split(line);
+    if (fields.size() != table.columns.size()) {
+      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": " +
+                               std::to_string(fields.size()) +
+                               " fields, the header has " +
+                               std::to_string(table.columns.size()));
+    }
+    std::vector<double> row;
+    for (size_t i = 0; i < fields.size(); ++i) {
+      const char* begin = fields[i].c_str();
+      char* end = nullptr;
+      const double value = std::strtod(begin, &end);
+      if (fields[i].empty() || *end != '\0') {
+        throw std::runtime_error(path + ":" + std::to_string(line_number) +
+                                 ": column '" + table.columns[i] + "': '" +
+                                 fields[i] + "' is not a number");
+      }
+      row.push_back(value);
+    }
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+void WriteProfileAnalysis(const std::string& directory,
+                          const ProfileAnalysis& analysis) {
+  std::vector<double> x(analysis.profile.h.size());
+  for (size_t m = 0; m < x.size(); ++m) x[m] = m * analysis.profile.dx;
+  WriteFileAtomically(Join(directory, "surface.csv"),
+                      Table({"x", "h"}, {&x, &analysis.profile.h}));
+  WriteFileAtomically(Join(directory, "width.csv"), WidthCsv(analysis.width));
+  WriteFileAtomically(Join(directory, "correlation.csv"),
+                      CorrelationCsv(analysis.correlations, nullptr));
+  WriteFileAtomically(Join(directory, "hurst.csv"), HurstCsv(analysis.hurst));
+}
+
+void WriteNetworkAnalysis(const std::string& directory,
+                          const NetworkAnalysis& analysis) {
+  WriteProfileAnalysis(directory, analysis.surface);
+  std::vector<double> length, ratio;
+  for (const DensityFluctuation& point : analysis.bulk) {
+    length.push_back(point.box_size);
+    ratio.push_back(point.ratio);
+  }
+  WriteFileAtomically(Join(directory, "bulk.csv"),
+                      Table({"L", "R"}, {&length, &ratio}));
+  WriteFileAtomically(Join(directory, "profile.csv"),
+                      LayersCsv(analysis.layers));
+}
+
+NetworkAnalysis ReadNetworkAnalysis(const std::string& directory) {
+  NetworkAnalysis analysis;
+  const std::string surface_path = Join(directory, "surface.csv");
+  const CsvTable surface = ReadCsv(surface_path);
+  const std::vector<double> x = Column(surface, "x", surface_path);
+  analysis.surface.profile.h = Column(surface, "h", surface_path);
+  analysis.surface.profile.dx = x.size() > 1 ? x[1] - x[0] : 1.0;
+
+  const std::string width_path = Join(directory, "width.csv");
+  const CsvTable width = ReadCsv(width_path);
+  analysis.surface.width.length = Column(width, "L", width_path);
+  analysis.surface.width.width = Column(width, "w", width_path);
+  analysis.surface.width.width_error = Column(width, "w_err", width_path);
+  for (double length : analysis.surface.width.length) {
+    analysis.surface.width.segments.push_back(static_cast<int>(
+        std::lround(analysis.surface.profile.period() / length)));
+  }
+
+  const std::string correlation_path = Join(directory, "correlation.csv");
+  const CsvTable correlation = ReadCsv(correlation_path);
+  CorrelationCurve& curve = analysis.surface.correlations;
+  curve.length = Column(correlation, "L", correlation_path);
+  for (double length : curve.length) {
+    curve.lag.push_back(
+        static_cast<int>(std::lround(length / analysis.surface.profile.dx)));
+  }
+  for (size_t c = 1; c < correlation.columns.size(); ++c) {
+    const std::string& name = correlation.columns[c];
+    if (name.rfind("C_", 0) != 0) continue;
+    curve.q.push_back(std::strtod(name.c_str() + 2, nullptr));
+    curve.value.push_back(Column(correlation, name, correlation_path));
+  }
+
+  const std::string bulk_path = Join(directory, "bulk.csv");
+  const CsvTable bulk = ReadCsv(bulk_path);
+  const std::vector<double> box = Column(bulk, "L", bulk_path);
+  const std::vector<double> ratio = Column(bulk, "R", bulk_path);
+  for (size_t i = 0; i < box.size(); ++i) {
+    DensityFluctuation point;
+    point.box_size = box[i];
+    point.ratio = ratio[i];
+    analysis.bulk.push_back(point);
+  }
+
+  const std::string profile_path = Join(directory, "profile.csv");
+  const CsvTable profile = ReadCsv(profile_path);
+  const std::vector<double> rows = Column(profile, "row", profile_path);
+  const std::vector<double> reference =
+      Column(profile, "y_reference", profile_path);
+  const std::vector<double> mean = Column(profile, "y_mean", profile_path);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    LayerProfileRow layer;
+    layer.row = static_cast<int>(rows[i]);
+    layer.y_reference = reference[i];
+    layer.y_mean = mean[i];
+    layer.nodes = std::isnan(mean[i]) ? 0 : 1;
+    analysis.layers.push_back(layer);
+  }
+  return analysis;
+}
+
+void WriteEnsembleAnalysis(const std::string& directory,
+                           const EnsembleAnalysis& ensemble) {
+  WriteFileAtomically(Join(directory, "width.csv"), WidthCsv(ensemble.width));
+  WriteFileAtomically(Join(directory, "correlation.csv"),
+                      CorrelationCsv(ensemble.correlations.mean,
+                                     &ensemble.correlations.standard_error));
+  WriteFileAtomically(Join(directory, "hurst.csv"), HurstCsv(ensemble.hurst));
+  WriteFileAtomically(
+      Join(directory, "bulk.csv"),
+      Table({"L", "R", "R_err"}, {&ensemble.bulk_length, &ensemble.bulk_ratio,
+                                  &ensemble.bulk_ratio_error}));
+  WriteFileAtomically(Join(directory, "profile.csv"),
+                      LayersCsv(ensemble.layers));
+}
+
+void WriteTopLevelTables(const std::string& out_dir,
+                         const std::vector<double>& q,
+                         const std::vector<ConcentrationSummary>& rows) {
+  std::ostringstream hurst, saturation, crossover;
+  hurst << "vacancy_concentration,realizations";
+  saturation << "vacancy_concentration,realizations,w_sat";
+  crossover << "vacancy_concentration,realizations";
+  for (double value : q) hurst << ",H_" << QName(value);
+  for (double value : q) hurst << ",err_H_" << QName(value);
+  for (double value : q) saturation << ",Csat_" << QName(value);
+  for (double value : q) crossover << ",lx_" << QName(value);
+  hurst << '\n';
+  saturation << '\n';
+  crossover << '\n';
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const ConcentrationSummary& row : rows) {
+    const EnsembleAnalysis& e = row.ensemble;
+    const std::string prefix = Number(row.vacancy_concentration) + "," +
+                               std::to_string(e.realizations);
+    hurst << prefix;
+    for (size_t i = 0; i < q.size(); ++i) {
+      hurst << ","
+            << Number(HurstAt(e.hurst, static_cast<int>(i), kTableLength));
+    }
+    for (size_t i = 0; i < q.size(); ++i) {
+      double error = nan;
+      if (!e.hurst.error.empty()) {
+        for (size_t l = 0; l < e.hurst.length.size(); ++l) {
+          if (std::fabs(e.hurst.length[l] / kTableLength - 1) < 1e-9) {
+            error = e.hurst.error[i][l];
+          }
+        }
+      }
+      hurst << "," << Number(error);
+    }
+    hurst << '\n';
+    saturation << prefix << "," << Number(e.width_saturation);
+    for (double value : e.saturation) saturation << "," << Number(value);
+    saturation << '\n';
+    crossover << prefix;
+    for (double value : e.crossover) crossover << "," << Number(value);
+    crossover << '\n';
+  }
+  WriteFileAtomically(Join(out_dir, "hurst_table.csv"), hurst.str());
+  WriteFileAtomically(Join(out_dir, "saturation.csv"), saturation.str());
+  WriteFileAtomically(Join(out_dir, "crossover.csv"), crossover.str());
+}
+
+}  // namespace gelnet

@@ -1,0 +1,70 @@
+// CSV files of the analysis (io layer). Every file has one header line and
+// loads with numpy.genfromtxt(path, delimiter=",", names=True); numbers are
+// written with 17 significant digits so they read back exactly.
+//
+//   surface.csv      x,h
+//   width.csv        L,w,w_err
+//   correlation.csv  L,C_0.5,C_1,...          (ensemble: + err_C_0.5, ...)
+//   hurst.csv        L,H_0.5,H_1,...          (L the midpoint; ensemble: +
+//                                              err_H_0.5, ... jackknife)
+//   bulk.csv         L,R                      (ensemble: L,R,R_err)
+//   profile.csv      row,y_reference,y_mean
+//   hurst_table.csv  vacancy_concentration,realizations,H_0.5,...,err_H_0.5,...
+//                    at L = 2^-3.5 (paper Table I)
+//   saturation.csv   vacancy_concentration,realizations,w_sat,Csat_0.5,...
+//   crossover.csv    vacancy_concentration,realizations,lx_0.5,...
+#ifndef GELNET_EXPERIMENT_ANALYSIS_FILES_H_
+#define GELNET_EXPERIMENT_ANALYSIS_FILES_H_
+
+#include <string>
+#include <vector>
+
+#include "analysis/analysis.h"
+
+namespace gelnet {
+
+// A numeric CSV table: column names and rows.
+struct CsvTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+
+  // Index of `name`, or -1.
+  int Column(const std::string& name) const;
+};
+
+// Reads a CSV with a header line of names and numeric rows. Throws
+// std::runtime_error naming the file and line for a missing file, a short or
+// long row, or a field that is not a number.
+CsvTable ReadCsv(const std::string& path);
+
+// Writes the per-realisation files of one network into `directory`
+// (surface, width, correlation, hurst, bulk, profile), each atomically.
+void WriteNetworkAnalysis(const std::string& directory,
+                          const NetworkAnalysis& analysis);
+
+// Writes surface, width, correlation and hurst for one profile.
+void WriteProfileAnalysis(const std::string& directory,
+                          const ProfileAnalysis& analysis);
+
+// Reads back what WriteNetworkAnalysis wrote (width, correlation, bulk,
+// profile, and the surface for its period), enough for AnalyzeEnsemble.
+NetworkAnalysis ReadNetworkAnalysis(const std::string& directory);
+
+// Writes the ensemble files of one concentration into `directory`.
+void WriteEnsembleAnalysis(const std::string& directory,
+                           const EnsembleAnalysis& ensemble);
+
+// One row per concentration of the top-level tables.
+struct ConcentrationSummary {
+  double vacancy_concentration = 0.0;
+  EnsembleAnalysis ensemble;
+};
+
+// Writes OUT/hurst_table.csv, OUT/saturation.csv and OUT/crossover.csv.
+void WriteTopLevelTables(const std::string& out_dir,
+                         const std::vector<double>& q,
+                         const std::vector<ConcentrationSummary>& rows);
+
+}  // namespace gelnet
+
+#endif  // GELNET_EXPERIMENT_ANALYSIS_FILES_H_

@@ -1,0 +1,180 @@
+#include "experiment/analyze.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+#include "experiment/analysis_files.h"
+#include "experiment/config.h"
+#include "experiment/files.h"
+#include "experiment/network_file.h"
+#include "experiment/runner.h"
+
+namespace gelnet {
+namespace {
+
+constexpr int kMinimumProfilePoints = 16;
+
+bool Exists(const std::string& path) {
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+void MakeDirectory(const std::string& path) {
+  std::string partial;
+  for (size_t i = 0; i <= path.size(); ++i) {
+    if (i == path.size() || path[i] == '/') {
+      partial = path.substr(0, i);
+      if (!partial.empty() && !Exists(partial) &&
+          ::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
+        throw std::runtime_error("cannot create directory " + partial + ": " +
+                                 std::strerror(errno));
+      }
+    }
+  }
+}
+
+std::string Join(const std::string& a, const std::string& b) {
+  return a.empty() || a.back() == '/' ? a + b : a + "/" + b;
+}
+
+}  // namespace
+
+HeightProfile ReadProfileCsv(const std::string& path) {
+  CsvTable table;
+  try {
+    table = ReadCsv(path);
+  } catch (const std::runtime_error& e) {
+    throw AnalyzeInputError(e.what());
+  }
+  const int x_column = table.Column("x");
+  const int h_column = table.Column("h");
+  if (x_column < 0 || h_column < 0) {
+    throw AnalyzeInputError(path +
+                            ":1: the header must name columns 'x' and "
+                            "'h' (e.g. 'x,h'), got '" +
+                            [&] {
+                              std::string names;
+                              for (const auto& c : table.columns) {
+                                names += (names.empty() ? "" : ",") + c;
+                              }
+                              return names;
+                            }() +
+                            "'");
+  }
+  const int points = static_cast<int>(table.rows.size());
+  if (points < kMinimumProfilePoints) {
+    throw AnalyzeInputError(
+        path + ": " + std::to_string(points) + " points; at least " +
+        std::to_string(kMinimumProfilePoints) + " are needed");
+  }
+  HeightProfile profile;
+  profile.dx = table.rows[1][x_column] - table.rows[0][x_column];
+  // Data rows start at line 2 (after the header).
+  for (int m = 0; m < points; ++m) {
+    const double x = table.rows[m][x_column];
+    const double h = table.rows[m][h_column];
+    const std::string where = path + ":" + std::to_string(m + 2) + ": ";
+    if (!std::isfinite(x) || !std::isfinite(h)) {
+      throw AnalyzeInputError(where + "x and h must be finite numbers");
+    }
+    if (!(profile.dx > 0.0)) {
+      throw AnalyzeInputError(path + ":3: x must increase (spacing " +
+                              std::to_string(profile.dx) + ")");
+    }
+    const double expected = table.rows[0][x_column] + m * profile.dx;
+    if (std::fabs(x - expected) > 1e-6 * profile.dx * std::max(1, m)) {
+      char message[200];
+      std::snprintf(message, sizeof(message),
+                    "x = %.10g breaks the equal spacing dx = %.10g (expected "
+                    "%.10g)",
+                    x, profile.dx, expected);
+      throw AnalyzeInputError(where + message);
+    }
+    profile.h.push_back(h);
+  }
+  return profile;
+}
+
+ProfileAnalysis AnalyzeProfileFile(const std::string& path,
+                                   const std::string& out_dir,
+                                   const ScalingOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw AnalyzeInputError("--q: " + error);
+  const HeightProfile profile = ReadProfileCsv(path);
+  const ProfileAnalysis analysis = AnalyzeProfile(profile, options);
+  MakeDirectory(out_dir);
+  WriteProfileAnalysis(out_dir, analysis);
+  ConcentrationSummary row;
+  row.vacancy_concentration = std::numeric_limits<double>::quiet_NaN();
+  row.ensemble.realizations = 1;
+  row.ensemble.hurst = analysis.hurst;
+  row.ensemble.saturation = analysis.saturation;
+  row.ensemble.crossover = analysis.crossover;
+  row.ensemble.width_saturation = analysis.width_saturation;
+  WriteTopLevelTables(out_dir, options.q, {row});
+  return analysis;
+}
+
+int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
+                        const std::vector<std::string>& overrides,
+                        std::ostream* log) {
+  const std::string config_path = Join(run_dir, "config.yaml");
+  if (!Exists(config_path)) {
+    throw AnalyzeInputError(run_dir +
+                            ": not a gelnet run directory (no config.yaml)");
+  }
+  const ExperimentConfig config = LoadExperimentConfig(config_path, overrides);
+  if (out_dir.empty()) out_dir = run_dir;
+  int analysed = 0;
+  std::vector<ConcentrationSummary> rows;
+  for (double c : config.vacancy_concentrations) {
+    std::vector<NetworkAnalysis> analyses;
+    for (int r = 0; r < config.realizations; ++r) {
+      const std::string task =
+          Join(ConcentrationDirectory(c), RealizationDirectory(r));
+      const std::string network_path = Join(Join(run_dir, task), "network.h5");
+      if (!Exists(network_path)) {
+        if (log) *log << task << ": no network.h5, skipped" << std::endl;
+        continue;
+      }
+      Network network;
+      std::vector<double> displacement;
+      ReadNetworkFile(network_path, &network, &displacement);
+      const NetworkAnalysis analysis = AnalyzeNetwork(
+          network, RelaxedPositions(network, displacement), config.analysis);
+      const std::string task_out = Join(out_dir, task);
+      MakeDirectory(task_out);
+      WriteNetworkAnalysis(task_out, analysis);
+      analyses.push_back(analysis);
+      ++analysed;
+      if (log) {
+        char line[160];
+        std::snprintf(line, sizeof(line), "%s: analysed in %.2f s",
+                      task.c_str(), analysis.seconds);
+        *log << line << std::endl;
+      }
+    }
+    if (analyses.empty()) continue;
+    ConcentrationSummary row;
+    row.vacancy_concentration = c;
+    row.ensemble = AnalyzeEnsemble(analyses, config.analysis.scaling);
+    const std::string ensemble_dir =
+        Join(Join(out_dir, ConcentrationDirectory(c)), "ensemble");
+    MakeDirectory(ensemble_dir);
+    WriteEnsembleAnalysis(ensemble_dir, row.ensemble);
+    rows.push_back(std::move(row));
+  }
+  if (analysed == 0) {
+    throw AnalyzeInputError(run_dir + ": no network.h5 files to analyse");
+  }
+  WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
+  return analysed;
+}
+
+}  // namespace gelnet
