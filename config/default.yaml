@@ -6,7 +6,7 @@ network:
   lx: 64
   ly: 48
   gamma: 0.3183098861837907      # 1/pi: zero mean force of a unit-length spring
-  vacancy_concentrations: [0.0, 0.4]
+  vacancy_concentrations: [0.0, 0.3]
   realizations: 2
 relax:
   minimizer: lbfgs

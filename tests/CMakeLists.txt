@@ -22,6 +22,7 @@ gelnet_add_test(surface_test LIBS gelnet_analysis LABELS unit)
 gelnet_add_test(bulk_test LIBS gelnet_analysis LABELS unit)
 gelnet_add_test(scaling_test LIBS gelnet_analysis LABELS unit)
 gelnet_add_test(synthetic_test LIBS gelnet_analysis LABELS unit)
+gelnet_add_test(analysis_test LIBS gelnet_analysis LABELS unit)
 gelnet_add_test(config_test LIBS gelnet_experiment LABELS unit)
 gelnet_add_test(io_test LIBS gelnet_experiment LABELS unit)
 

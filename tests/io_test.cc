@@ -3,17 +3,22 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "analysis/analysis.h"
+#include "experiment/analysis_files.h"
+#include "experiment/analyze.h"
 #include "experiment/config.h"
 #include "experiment/files.h"
 #include "experiment/network_file.h"
 #include "experiment/runner.h"
 #include "experiment/summary_file.h"
+#include "experiment/synthetic_study.h"
 #include "gtest/gtest.h"
 #include "network/network.h"
 
@@ -250,6 +255,117 @@ TEST(Runner, DirectoryNamesUseThreeDecimalsAndThreeDigits) {
   EXPECT_EQ(ConcentrationDirectory(0.495), "c0.495");
   EXPECT_EQ(RealizationDirectory(0), "r000");
   EXPECT_EQ(RealizationDirectory(12), "r012");
+}
+
+TEST(AnalysisFiles, NetworkAnalysisReadsBackExactly) {
+  NetworkOptions options;
+  options.lx = 8;
+  options.ly = 6;
+  options.vacancy_concentration = 0.2;
+  const Network network = BuildNetwork(options, 5);
+  std::vector<double> u(2 * network.num_nodes(), 0.0);
+  for (size_t i = 0; i < u.size(); ++i) {
+    if (!network.node_fixed[i / 2]) u[i] = 0.01 * std::sin(1.0 * i);
+  }
+  AnalysisOptions analysis_options;
+  analysis_options.bulk.max_box = 2.0;
+  const NetworkAnalysis analysis =
+      AnalyzeNetwork(network, RelaxedPositions(network, u), analysis_options);
+  const std::string directory = FreshDirectory("analysis_files");
+  std::system(("mkdir -p '" + directory + "'").c_str());
+  WriteNetworkAnalysis(directory, analysis);
+  const NetworkAnalysis read = ReadNetworkAnalysis(directory);
+  EXPECT_EQ(read.surface.profile.h, analysis.surface.profile.h);
+  EXPECT_EQ(read.surface.profile.dx, analysis.surface.profile.dx);
+  EXPECT_EQ(read.surface.correlations.q, analysis.surface.correlations.q);
+  EXPECT_EQ(read.surface.correlations.lag, analysis.surface.correlations.lag);
+  EXPECT_EQ(read.surface.correlations.value,
+            analysis.surface.correlations.value);
+  EXPECT_EQ(read.surface.width.width, analysis.surface.width.width);
+  EXPECT_EQ(read.surface.width.segments, analysis.surface.width.segments);
+  ASSERT_EQ(read.bulk.size(), analysis.bulk.size());
+  for (size_t i = 0; i < read.bulk.size(); ++i) {
+    EXPECT_EQ(read.bulk[i].box_size, analysis.bulk[i].box_size);
+    if (std::isfinite(analysis.bulk[i].ratio)) {
+      EXPECT_EQ(read.bulk[i].ratio, analysis.bulk[i].ratio);
+    }
+  }
+  ASSERT_EQ(read.layers.size(), analysis.layers.size());
+  EXPECT_EQ(read.layers[3].y_mean, analysis.layers[3].y_mean);
+}
+
+std::string WriteText(const std::string& name, const std::string& text) {
+  const std::string path = FreshDirectory(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(ReadCsv, NamesTheFileLineAndColumnOfABadField) {
+  const std::string path = WriteText("bad.csv", "x,h\n0,1\n0.5,abc\n");
+  try {
+    ReadCsv(path);
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path + ":3: column 'h': 'abc'"), std::string::npos)
+        << message;
+  }
+  const std::string short_row = WriteText("short.csv", "x,h\n0,1\n0.5\n");
+  EXPECT_THROW(ReadCsv(short_row), std::runtime_error);
+}
+
+std::string ProfileText(int points, double dx) {
+  std::string text = "x,h\n";
+  for (int m = 0; m < points; ++m) {
+    text +=
+        std::to_string(m * dx) + "," + std::to_string(std::sin(0.1 * m)) + "\n";
+  }
+  return text;
+}
+
+TEST(ReadProfileCsv, ReadsAnEquallySpacedProfile) {
+  const HeightProfile profile =
+      ReadProfileCsv(WriteText("profile.csv", ProfileText(64, 0.25)));
+  EXPECT_EQ(profile.size(), 64);
+  EXPECT_DOUBLE_EQ(profile.dx, 0.25);
+  EXPECT_NEAR(profile.h[10], std::sin(1.0), 1e-6);
+}
+
+TEST(ReadProfileCsv, RejectsUnequalSpacingTooFewPointsAndMissingColumns) {
+  std::string uneven = ProfileText(64, 0.25);
+  uneven.replace(uneven.find("\n5.000000,"), 10, "\n5.100000,");
+  EXPECT_THROW(ReadProfileCsv(WriteText("uneven.csv", uneven)),
+               AnalyzeInputError);
+  EXPECT_THROW(ReadProfileCsv(WriteText("few.csv", ProfileText(8, 1.0))),
+               AnalyzeInputError);
+  EXPECT_THROW(ReadProfileCsv(WriteText("nocol.csv", "x,y\n0,1\n")),
+               AnalyzeInputError);
+}
+
+TEST(SyntheticStudy,
+     SelfAffineProfilesAreSmoothBelowTheSegmentAndMultiAffineWithJumps) {
+  SyntheticStudyOptions options;
+  options.levels = 10;
+  options.realizations = 4;
+  options.scaling.q = {1.0, 2.0, 4.0};
+  const std::string directory = FreshDirectory("synthetic");
+  RunSyntheticStudy(options, directory, nullptr);
+  const CsvTable smooth = ReadCsv(directory + "/self_affine/hurst.csv");
+  const CsvTable jumps = ReadCsv(directory + "/with_jumps/hurst.csv");
+  const int length = smooth.Column("L");
+  int matched = 0;
+  for (size_t row = 0; row < smooth.rows.size(); ++row) {
+    if (std::fabs(smooth.rows[row][length] / kTableLength - 1) > 1e-9) continue;
+    ++matched;
+    // Unit segments: H = 1 well below the segment length for every q ...
+    for (const char* q : {"H_1", "H_2", "H_4"}) {
+      EXPECT_NEAR(smooth.rows[row][smooth.Column(q)], 1.0, 0.05) << q;
+    }
+    // ... and jumps make C_q ~ L, H_q -> 1/q for q > 1 (SPEC 7).
+    EXPECT_NEAR(jumps.rows[row][jumps.Column("H_2")], 0.5, 0.1);
+    EXPECT_NEAR(jumps.rows[row][jumps.Column("H_4")], 0.25, 0.1);
+  }
+  EXPECT_EQ(matched, 1);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "analysis/synthetic.h"
+
 namespace gelnet {
 namespace {
 
@@ -28,6 +30,11 @@ double WidthSaturation(const WidthCurve& width, double period,
 }  // namespace
 
 bool AnalysisOptions::IsValid(std::string* error) const {
+  if (!(remove_jumps_threshold >= 0.0)) {
+    *error = "remove_jumps_threshold must be >= 0, got " +
+             std::to_string(remove_jumps_threshold);
+    return false;
+  }
   return surface.IsValid(error) && scaling.IsValid(error) &&
          bulk.IsValid(error);
 }
@@ -56,8 +63,13 @@ NetworkAnalysis AnalyzeNetwork(const Network& network,
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   const auto start = std::chrono::steady_clock::now();
   NetworkAnalysis analysis;
-  analysis.surface = AnalyzeProfile(
-      ExtractSurface(network, position, options.surface), options.scaling);
+  HeightProfile surface = ExtractSurface(network, position, options.surface);
+  int jumps_removed = 0;
+  if (options.remove_jumps_threshold > 0.0) {
+    jumps_removed = RemoveJumps(&surface, options.remove_jumps_threshold);
+  }
+  analysis.surface = AnalyzeProfile(surface, options.scaling);
+  analysis.surface.jumps_removed = jumps_removed;
   analysis.bulk = DensityFluctuations(network, position, options.bulk);
   analysis.layers = LayerProfile(network, position);
   analysis.seconds =

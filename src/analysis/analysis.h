@@ -24,6 +24,11 @@ struct AnalysisOptions {
   SurfaceOptions surface;
   ScalingOptions scaling;
   BulkOptions bulk;
+  // If > 0, the vertical discontinuities of each extracted surface (height
+  // steps larger than this between neighbouring samples, i.e. overhangs) are
+  // spliced out (RemoveJumps) before the scaling analysis: paper Fig. 9(b).
+  // 0 keeps the surface as extracted. Requires >= 0.
+  double remove_jumps_threshold = 0.0;
 
   bool IsValid(std::string* error) const;
 };
@@ -31,6 +36,8 @@ struct AnalysisOptions {
 // The scaling analysis of one height profile.
 struct ProfileAnalysis {
   HeightProfile profile;
+  // Jumps spliced out before the analysis (remove_jumps_threshold > 0).
+  int jumps_removed = 0;
   WidthCurve width;
   CorrelationCurve correlations;
   HurstCurve hurst;

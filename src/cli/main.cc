@@ -13,6 +13,7 @@
 #include "experiment/analyze.h"
 #include "experiment/config.h"
 #include "experiment/runner.h"
+#include "experiment/synthetic_study.h"
 
 namespace {
 
@@ -156,6 +157,39 @@ int main(int argc, char** argv) {
                    "--set analysis.samples_per_unit=128")
       ->take_all();
 
+  CLI::App* synthetic = app.add_subcommand(
+      "synthetic",
+      "paper Fig. 9(a): Voss self-affine profiles joined by unit segments, "
+      "analysed as they are and with inserted vertical jumps");
+  gelnet::SyntheticStudyOptions study;
+  std::string synthetic_out;
+  std::string synthetic_orders;
+  synthetic->add_option("--out", synthetic_out, "output directory")->required();
+  synthetic->add_option("--hurst", study.hurst, "Hurst exponent (0, 1)")
+      ->capture_default_str();
+  synthetic
+      ->add_option("--levels", study.levels,
+                   "2^levels unit segments per profile")
+      ->capture_default_str();
+  synthetic
+      ->add_option("--samples-per-unit", study.samples_per_unit,
+                   "samples per unit segment (multiple of 16)")
+      ->capture_default_str();
+  synthetic
+      ->add_option("--jump-density", study.jump_density,
+                   "vertical jumps per unit length")
+      ->capture_default_str();
+  synthetic
+      ->add_option("--jump-size", study.jump_size,
+                   "standard deviation of the levels between jumps")
+      ->capture_default_str();
+  synthetic
+      ->add_option("--realizations", study.realizations, "profiles averaged")
+      ->capture_default_str();
+  synthetic->add_option("--seed", study.seed, "seed")->capture_default_str();
+  synthetic->add_option("--q", synthetic_orders,
+                        "orders q of C_q, e.g. --q 0.5,1,2,4");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -168,6 +202,18 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) {
       return Run(config_path, out_dir, overrides, quiet, overwrite);
+    }
+    if (synthetic->parsed()) {
+      if (!synthetic_orders.empty()) {
+        study.scaling.q = ParseOrders(synthetic_orders);
+      }
+      std::string error;
+      if (!study.IsValid(&error)) {
+        throw gelnet::AnalyzeInputError("synthetic: " + error);
+      }
+      gelnet::RunSyntheticStudy(study, synthetic_out, &std::cout);
+      std::cout << "results in " << synthetic_out << std::endl;
+      return 0;
     }
     if (analyze->parsed()) {
       return Analyze(analyze_input, analyze_out, orders, analyze_overrides);

@@ -5,7 +5,8 @@ add_library(gelnet_experiment
   files.cc
   network_file.cc
   runner.cc
-  summary_file.cc)
+  summary_file.cc
+  synthetic_study.cc)
 target_link_libraries(gelnet_experiment
   PUBLIC gelnet_analysis gelnet_relax gelnet_network
   PRIVATE yaml-cpp ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})

@@ -267,12 +267,17 @@ void WriteEnsembleAnalysis(const std::string& directory,
                       CorrelationCsv(ensemble.correlations.mean,
                                      &ensemble.correlations.standard_error));
   WriteFileAtomically(Join(directory, "hurst.csv"), HurstCsv(ensemble.hurst));
-  WriteFileAtomically(
-      Join(directory, "bulk.csv"),
-      Table({"L", "R", "R_err"}, {&ensemble.bulk_length, &ensemble.bulk_ratio,
-                                  &ensemble.bulk_ratio_error}));
-  WriteFileAtomically(Join(directory, "profile.csv"),
-                      LayersCsv(ensemble.layers));
+  // Profiles without a network (gelnet synthetic) have no bulk.
+  if (!ensemble.bulk_length.empty()) {
+    WriteFileAtomically(
+        Join(directory, "bulk.csv"),
+        Table({"L", "R", "R_err"}, {&ensemble.bulk_length, &ensemble.bulk_ratio,
+                                    &ensemble.bulk_ratio_error}));
+  }
+  if (!ensemble.layers.empty()) {
+    WriteFileAtomically(Join(directory, "profile.csv"),
+                        LayersCsv(ensemble.layers));
+  }
 }
 
 void WriteTopLevelTables(const std::string& out_dir,

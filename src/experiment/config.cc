@@ -537,6 +537,7 @@ const std::vector<KeySpec>& KeyTable() {
     Key("analysis.bulk_band_top", [](auto& c) -> auto& { return c.analysis.bulk.band_top; }, LeftOpenClosed(0, 1)),
     Key("analysis.bulk_min_box", [](auto& c) -> auto& { return c.analysis.bulk.min_box; }, GreaterThan(0)),
     Key("analysis.bulk_max_box", [](auto& c) -> auto& { return c.analysis.bulk.max_box; }, GreaterThan(0)),
+    Key("analysis.remove_jumps_threshold", [](auto& c) -> auto& { return c.analysis.remove_jumps_threshold; }, AtLeast(0)),
     Key("analysis.bulk_boxes_per_octave", [](auto& c) -> auto& { return c.analysis.bulk.boxes_per_octave; }, AtLeast(1)),
     Key("output.network", [](auto& c) -> auto& { return c.output.network; }),
   };

@@ -1,0 +1,109 @@
+#include "experiment/synthetic_study.h"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "analysis/analysis.h"
+#include "analysis/synthetic.h"
+#include "experiment/analysis_files.h"
+#include "experiment/files.h"
+#include "network/random.h"
+
+namespace gelnet {
+namespace {
+
+void MakeDirectory(const std::string& path) {
+  for (size_t i = 0; i <= path.size(); ++i) {
+    if (i != path.size() && path[i] != '/') continue;
+    const std::string partial = path.substr(0, i);
+    struct stat info;
+    if (!partial.empty() && ::stat(partial.c_str(), &info) != 0 &&
+        ::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
+      throw std::runtime_error("cannot create directory " + partial + ": " +
+                               std::strerror(errno));
+    }
+  }
+}
+
+// The ensemble of one kind of surface, written like a concentration's.
+void WriteVariant(const std::string& directory,
+                  const std::vector<ProfileAnalysis>& runs,
+                  const ScalingOptions& scaling, std::ostream* log,
+                  const char* label) {
+  MakeDirectory(directory);
+  std::vector<NetworkAnalysis> wrapped;
+  for (const ProfileAnalysis& run : runs) {
+    NetworkAnalysis analysis;
+    analysis.surface = run;
+    wrapped.push_back(analysis);
+  }
+  MakeDirectory(directory + "/r000");
+  WriteProfileAnalysis(directory + "/r000", runs.front());
+  const EnsembleAnalysis ensemble = AnalyzeEnsemble(wrapped, scaling);
+  WriteEnsembleAnalysis(directory, ensemble);
+  if (log == nullptr) return;
+  *log << label << ": H_q at L = 2^-3.5 (and at L = 8):";
+  for (size_t i = 0; i < scaling.q.size(); ++i) {
+    char text[96];
+    std::snprintf(
+        text, sizeof(text), "  q=%g: %.3f (%.3f)", scaling.q[i],
+        HurstAt(ensemble.hurst, static_cast<int>(i), kTableLength),
+        HurstAt(ensemble.hurst, static_cast<int>(i), 8.0 * std::sqrt(2.0)));
+    *log << text;
+  }
+  *log << std::endl;
+}
+
+}  // namespace
+
+bool SyntheticStudyOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& message) {
+    *error = message;
+    return false;
+  };
+  if (!(hurst > 0.0 && hurst < 1.0)) return fail("hurst must be in (0, 1)");
+  if (levels < 4 || levels > 24) return fail("levels must be in 4..24");
+  if (samples_per_unit < 16 || samples_per_unit % 16 != 0) {
+    return fail("samples_per_unit must be a positive multiple of 16");
+  }
+  if (!(jump_density >= 0.0)) return fail("jump_density must be >= 0");
+  if (!(jump_size > 0.0)) return fail("jump_size must be > 0");
+  if (realizations < 1) return fail("realizations must be >= 1");
+  return scaling.IsValid(error);
+}
+
+void RunSyntheticStudy(const SyntheticStudyOptions& options,
+                       const std::string& out_dir, std::ostream* log) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  std::vector<ProfileAnalysis> self_affine, with_jumps;
+  int jumps = 0;
+  for (int r = 0; r < options.realizations; ++r) {
+    Xoshiro256StarStar rng(
+        DeriveSeed(options.seed, 0, static_cast<uint64_t>(r), 0));
+    HeightProfile profile = InterpolateUnitSegments(
+        VossSuccessiveAdditions(options.levels, options.hurst, &rng),
+        options.samples_per_unit);
+    self_affine.push_back(AnalyzeProfile(profile, options.scaling));
+    jumps +=
+        InsertJumps(&profile, options.jump_density, options.jump_size, &rng);
+    with_jumps.push_back(AnalyzeProfile(profile, options.scaling));
+  }
+  if (log != nullptr) {
+    *log << options.realizations << " Voss profiles, H = " << options.hurst
+         << ", period " << (1 << options.levels) << ", " << jumps
+         << " jumps inserted in all" << std::endl;
+  }
+  WriteVariant(out_dir + "/self_affine", self_affine, options.scaling, log,
+               "self-affine");
+  WriteVariant(out_dir + "/with_jumps", with_jumps, options.scaling, log,
+               "with jumps");
+}
+
+}  // namespace gelnet
