@@ -32,3 +32,12 @@ add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:gelnet>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# Regression against stored exponents: the small fixed experiment of
+# config/regression.yaml must reproduce data/regression/hurst_table.csv
+# (H_q at L = 2^-3.5) within 5e-3, a tenth of its realisation-to-realisation
+# error bars.
+add_test(NAME regression.stored_exponents
+         COMMAND bash -c "rm -rf regression_out && $<TARGET_FILE:gelnet> run ${PROJECT_SOURCE_DIR}/config/regression.yaml --out regression_out -q > regression.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/compare_tables.py ${PROJECT_SOURCE_DIR}/data/regression/hurst_table.csv regression_out/hurst_table.csv --columns H_"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(regression.stored_exponents PROPERTIES LABELS "regression" TIMEOUT 300)

@@ -250,5 +250,14 @@ status=$?
 "$gelnet" run --help > "$work/help.log" 2>&1
 [ $? -eq 0 ] && grep -q -- "--set" "$work/help.log" && pass "--help exits 0 and documents --set" || fail "--help exits 0 and documents --set"
 
+# --- gelnet synthetic (paper Fig. 9a) --------------------------------------------
+"$gelnet" synthetic --out "$work/synthetic" --levels 8 --realizations 2 --q 1,2 > "$work/synthetic.log" 2>&1
+[ $? -eq 0 ] && [ -f "$work/synthetic/self_affine/hurst.csv" ] && [ -f "$work/synthetic/with_jumps/r000/surface.csv" ] \
+  && pass "synthetic writes both ensembles" || { fail "synthetic writes both ensembles"; cat "$work/synthetic.log"; }
+rm -rf "$work/bad_out"
+"$gelnet" synthetic --out "$work/bad_out" --hurst 1.5 > "$work/bad.log" 2>&1
+[ $? -eq 2 ] && grep -q "hurst must be in (0, 1)" "$work/bad.log" && [ ! -e "$work/bad_out" ] \
+  && pass "synthetic --hurst 1.5 -> exit 2" || { fail "synthetic --hurst 1.5 -> exit 2"; cat "$work/bad.log"; }
+
 echo "$passes passed, $failures failed"
 [ $failures -eq 0 ]
