@@ -225,10 +225,12 @@ TEST(Bulk, PerfectLatticeInAnInteriorBandHasHandCountedRatio) {
   EXPECT_NEAR(result[0].variance, 8.0 / 9.0, 1e-14);
   EXPECT_NEAR(result[0].ratio, 4.25, 1e-12);
 
-  // Counts use the given (relaxed) positions of the band's nodes only:
-  // moving row 2 (outside the band) into the tiled area changes nothing,
-  // shifting everything by one period in x changes nothing, and lifting one
-  // band node out of the tiling removes it from the count.
+  // Counts use the relaxed positions of every node, whatever its row, inside
+  // the band (whose edges follow the relaxed rows 4 and 12, unchanged here):
+  // moving row 2 up by three rows puts its 8 nodes at the height of row 5,
+  // two per box of the lowest box row: counts 8,4,4 per column, <N> = 16/3,
+  // <N^2> = 32, variance 32/9, R = 0.5. Shifting everything by one period in
+  // x changes nothing, and lifting one node out of the band removes it.
   for (int64_t n = 0; n < network.num_nodes(); ++n) {
     const int row = network.node_site[n] / network.lx;
     if (row == 2) position[2 * n + 1] += 3.0 * kRowHeight;
@@ -237,14 +239,47 @@ TEST(Bulk, PerfectLatticeInAnInteriorBandHasHandCountedRatio) {
   const std::vector<DensityFluctuation> moved =
       DensityFluctuations(network, position, options);
   ASSERT_EQ(moved.size(), 1u);
-  EXPECT_DOUBLE_EQ(moved[0].mean_count, 56.0 / 12.0);
-  EXPECT_NEAR(moved[0].ratio, 4.25, 1e-12);
+  EXPECT_DOUBLE_EQ(moved[0].mean_count, 64.0 / 12.0);
+  EXPECT_NEAR(moved[0].variance, 32.0 / 9.0, 1e-13);
+  EXPECT_NEAR(moved[0].ratio, 0.5, 1e-12);
 
   const int64_t band_node = 5 * network.lx + 3;  // row 5, no vacancies
   position[2 * band_node + 1] = 100.0;
   const std::vector<DensityFluctuation> lifted =
       DensityFluctuations(network, position, options);
-  EXPECT_DOUBLE_EQ(lifted[0].mean_count, 55.0 / 12.0);
+  EXPECT_DOUBLE_EQ(lifted[0].mean_count, 63.0 / 12.0);
+}
+
+TEST(Bulk, BandFollowsAUniformlyContractedNetwork) {
+  // Contracting every y by 0.8 (as full relaxation roughly does) moves the
+  // band edges with the rows, so the band holds the same rows 4 .. 11; the
+  // counts in boxes of side 1.6 are compared with a direct count.
+  const Network network = Lattice(8, 16);
+  std::vector<double> position = ReferencePositions(network);
+  for (int64_t n = 0; n < network.num_nodes(); ++n) position[2 * n + 1] *= 0.8;
+  const std::vector<DensityFluctuation> result =
+      DensityFluctuations(network, position, SingleBox(1.6, 0.25, 0.75));
+  ASSERT_EQ(result.size(), 1u);
+  // Band y range [0.8 * 4h, 0.8 * 12h) = [2.771, 8.314): 3 box rows of 1.6
+  // (up to 7.571); 5 box columns of 1.6 (up to 8.0 = lx). Count directly.
+  const double y0 = 0.8 * 4 * kRowHeight;
+  std::vector<int> counts(15, 0);
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    const double x = position[2 * n], y = position[2 * n + 1];
+    if (y < y0 || y >= 0.8 * 12 * kRowHeight) continue;
+    const int column = static_cast<int>(x / 1.6);
+    const int row = static_cast<int>((y - y0) / 1.6);
+    if (column < 5 && row < 3) ++counts[row * 5 + column];
+  }
+  double sum = 0, squares = 0;
+  for (int count : counts) {
+    sum += count;
+    squares += count * count;
+  }
+  const double mean = sum / 15, variance = squares / 15 - mean * mean;
+  EXPECT_EQ(result[0].boxes, 15);
+  EXPECT_NEAR(result[0].mean_count, mean, 1e-12);
+  EXPECT_NEAR(result[0].ratio, mean / variance - 1, 1e-9);
 }
 
 TEST(Bulk, PerfectLatticeWithEqualCountsHasZeroVarianceAndNaNRatio) {

@@ -179,24 +179,49 @@ std::vector<DensityFluctuation> DensityFluctuationsOfPoints(
 // The nodes with reference row j in [band_bottom ly, band_top ly), at their
 // relaxed positions, counted in boxes over x in [0, lx) (periodic) and
 // y in [band_bottom ly, band_top ly) sqrt(3)/2.
+// The relaxed height of fractional row t of the band edges: the layer
+// profile's mean relaxed y interpolated linearly between rows floor(t) and
+// floor(t) + 1, extrapolated with the nearest spacing past the top row.
+// Empty rows are skipped. For the unrelaxed lattice this is t sqrt(3)/2.
+double RelaxedRowHeight(const std::vector<LayerProfileRow>& layers, double t) {
+  std::vector<double> rows, heights;
+  for (const LayerProfileRow& layer : layers) {
+    if (layer.nodes == 0) continue;
+    rows.push_back(layer.row);
+    heights.push_back(layer.y_mean);
+  }
+  if (rows.empty()) return t * kRowHeight;
+  if (rows.size() == 1) return heights[0] + (t - rows[0]) * kRowHeight;
+  size_t upper = 1;
+  while (upper + 1 < rows.size() && rows[upper] < t) ++upper;
+  const size_t lower = upper - 1;
+  const double fraction = (t - rows[lower]) / (rows[upper] - rows[lower]);
+  return heights[lower] + fraction * (heights[upper] - heights[lower]);
+}
+
 std::vector<DensityFluctuation> DensityFluctuations(
     const Network& network, const std::vector<double>& position,
     const BulkOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   ValidateNetworkPositions(network, position, "DensityFluctuations");
-  const double row_bottom = options.band_bottom * network.ly;
-  const double row_top = options.band_top * network.ly;
+  // The band follows the relaxed network: a fully relaxed network contracts
+  // by about 20% in y, so a band fixed in reference coordinates would leave
+  // its top boxes partly empty and swamp R(L) with that density step.
+  const std::vector<LayerProfileRow> layers = LayerProfile(network, position);
+  const double y_bottom =
+      RelaxedRowHeight(layers, options.band_bottom * network.ly);
+  const double y_top = RelaxedRowHeight(layers, options.band_top * network.ly);
   std::vector<double> x;
   std::vector<double> y;
   for (int64_t node = 0; node < network.num_nodes(); ++node) {
-    const int row = network.node_site[node] / network.lx;
-    if (row < row_bottom || row >= row_top) continue;
+    const double node_y = position[2 * node + 1];
+    if (node_y < y_bottom || node_y >= y_top) continue;
     x.push_back(position[2 * node]);
-    y.push_back(position[2 * node + 1]);
+    y.push_back(node_y);
   }
-  return DensityFluctuationsOfPoints(x, y, network.lx, row_bottom * kRowHeight,
-                                     row_top * kRowHeight, options);
+  return DensityFluctuationsOfPoints(x, y, network.lx, y_bottom, y_top,
+                                     options);
 }
 
 // y_mean(j) = (1 / n_j) sum over the n_j nodes of row j of their relaxed y,

@@ -11,10 +11,11 @@
 namespace gelnet {
 
 struct BulkOptions {
-  // The bulk band, in reference rows: nodes whose reference row j satisfies
-  // band_bottom * ly <= j < band_top * ly are counted, and the boxes tile the
-  // band's y range [band_bottom * ly, band_top * ly) * sqrt(3)/2 in relaxed
-  // coordinates. Requires 0 <= band_bottom < band_top <= 1.
+  // The bulk band, as fractions of the rows: it spans the relaxed heights of
+  // (fractional) rows band_bottom * ly to band_top * ly (the layer profile's
+  // mean relaxed y, interpolated between rows), and every node whose relaxed
+  // y lies in that range is counted, whatever its row. The boxes tile the
+  // band. Requires 0 <= band_bottom < band_top <= 1.
   double band_bottom = 0.25;
   double band_top = 0.75;
   // Box sides L, log-spaced from min_box to max_box (both included) with
