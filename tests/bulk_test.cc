@@ -119,7 +119,7 @@ TEST(Bulk, BoxSidesAreLogSpacedWithBothEndsIncluded) {
   }
 }
 
-TEST(Bulk, BoxSideThatFitsNoBoxIsSkipped) {
+TEST(Bulk, BoxSideThatFitsNoBoxHasNoBoxesAndNaN) {
   // Region 100 x 3: sides 0.5, 1, 2, 4; the 4 x 4 box does not fit.
   BulkOptions options;
   options.min_box = 0.5;
@@ -127,9 +127,12 @@ TEST(Bulk, BoxSideThatFitsNoBoxIsSkipped) {
   options.boxes_per_octave = 1;
   const std::vector<DensityFluctuation> result =
       DensityFluctuationsOfPoints({0.5}, {0.5}, 100.0, 0.0, 3.0, options);
-  ASSERT_EQ(result.size(), 3u);
+  ASSERT_EQ(result.size(), 4u);
   EXPECT_EQ(result[2].box_size, 2.0);
   EXPECT_EQ(result[2].boxes, 50 * 1);
+  EXPECT_EQ(result[3].box_size, 4.0);
+  EXPECT_EQ(result[3].boxes, 0);
+  EXPECT_TRUE(std::isnan(result[3].ratio));
 }
 
 TEST(Bulk, PointsWrapInXAndOutsideTheTilingAreIgnored) {

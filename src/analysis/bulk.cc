@@ -131,7 +131,17 @@ std::vector<DensityFluctuation> DensityFluctuationsOfPoints(
   for (double side : BoxSides(options)) {
     const double across = std::floor(width / side);
     const double up = std::floor(height / side);
-    if (across < 1.0 || up < 1.0) continue;  // no box fits
+    if (across < 1.0 || up < 1.0) {
+      // No box fits: keep the row (every realisation of an ensemble has the
+      // same box sides), with no boxes and R = NaN.
+      DensityFluctuation empty;
+      empty.box_size = side;
+      empty.mean_count = kNaN;
+      empty.variance = kNaN;
+      empty.ratio = kNaN;
+      result.push_back(empty);
+      continue;
+    }
     if (across * up > static_cast<double>(kMaxBoxes)) {
       throw std::invalid_argument("DensityFluctuationsOfPoints: box side " +
                                   std::to_string(side) +

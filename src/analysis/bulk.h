@@ -32,7 +32,7 @@ struct BulkOptions {
 // R(L) = <N>_L / (<N^2>_L - <N>_L^2) - 1 for the node count N in
 // non-overlapping L x L boxes tiling the band: floor(lx / L) boxes across
 // (x taken mod lx) times floor(band height / L) boxes up; a box side that
-// fits no box is skipped. Poisson points give R = 0; a regular arrangement
+// fits no box gets boxes = 0 and NaN (so every realisation has every side). Poisson points give R = 0; a regular arrangement
 // R > 0. `variance` is <N^2> - <N>^2 (population variance over boxes).
 struct DensityFluctuation {
   double box_size = 0.0;
