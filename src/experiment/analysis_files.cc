@@ -27,11 +27,6 @@ std::string QName(double q) {
   return buffer;
 }
 
-std::string Join(const std::string& directory, const std::string& name) {
-  return directory.empty() || directory.back() == '/' ? directory + name
-                                                      : directory + "/" + name;
-}
-
 // Builds a CSV from a header and columns of equal length.
 std::string Table(const std::vector<std::string>& header,
                   const std::vector<const std::vector<double>*>& columns) {
@@ -177,12 +172,14 @@ void WriteProfileAnalysis(const std::string& directory,
                           const ProfileAnalysis& analysis) {
   std::vector<double> x(analysis.profile.h.size());
   for (size_t m = 0; m < x.size(); ++m) x[m] = m * analysis.profile.dx;
-  WriteFileAtomically(Join(directory, "surface.csv"),
+  WriteFileAtomically(JoinPath(directory, "surface.csv"),
                       Table({"x", "h"}, {&x, &analysis.profile.h}));
-  WriteFileAtomically(Join(directory, "width.csv"), WidthCsv(analysis.width));
-  WriteFileAtomically(Join(directory, "correlation.csv"),
+  WriteFileAtomically(JoinPath(directory, "width.csv"),
+                      WidthCsv(analysis.width));
+  WriteFileAtomically(JoinPath(directory, "correlation.csv"),
                       CorrelationCsv(analysis.correlations, nullptr));
-  WriteFileAtomically(Join(directory, "hurst.csv"), HurstCsv(analysis.hurst));
+  WriteFileAtomically(JoinPath(directory, "hurst.csv"),
+                      HurstCsv(analysis.hurst));
 }
 
 void WriteNetworkAnalysis(const std::string& directory,
@@ -193,21 +190,21 @@ void WriteNetworkAnalysis(const std::string& directory,
     length.push_back(point.box_size);
     ratio.push_back(point.ratio);
   }
-  WriteFileAtomically(Join(directory, "bulk.csv"),
+  WriteFileAtomically(JoinPath(directory, "bulk.csv"),
                       Table({"L", "R"}, {&length, &ratio}));
-  WriteFileAtomically(Join(directory, "profile.csv"),
+  WriteFileAtomically(JoinPath(directory, "profile.csv"),
                       LayersCsv(analysis.layers));
 }
 
 NetworkAnalysis ReadNetworkAnalysis(const std::string& directory) {
   NetworkAnalysis analysis;
-  const std::string surface_path = Join(directory, "surface.csv");
+  const std::string surface_path = JoinPath(directory, "surface.csv");
   const CsvTable surface = ReadCsv(surface_path);
   const std::vector<double> x = Column(surface, "x", surface_path);
   analysis.surface.profile.h = Column(surface, "h", surface_path);
   analysis.surface.profile.dx = x.size() > 1 ? x[1] - x[0] : 1.0;
 
-  const std::string width_path = Join(directory, "width.csv");
+  const std::string width_path = JoinPath(directory, "width.csv");
   const CsvTable width = ReadCsv(width_path);
   analysis.surface.width.length = Column(width, "L", width_path);
   analysis.surface.width.width = Column(width, "w", width_path);
@@ -217,7 +214,7 @@ NetworkAnalysis ReadNetworkAnalysis(const std::string& directory) {
         std::lround(analysis.surface.profile.period() / length)));
   }
 
-  const std::string correlation_path = Join(directory, "correlation.csv");
+  const std::string correlation_path = JoinPath(directory, "correlation.csv");
   const CsvTable correlation = ReadCsv(correlation_path);
   CorrelationCurve& curve = analysis.surface.correlations;
   curve.length = Column(correlation, "L", correlation_path);
@@ -232,7 +229,7 @@ NetworkAnalysis ReadNetworkAnalysis(const std::string& directory) {
     curve.value.push_back(Column(correlation, name, correlation_path));
   }
 
-  const std::string bulk_path = Join(directory, "bulk.csv");
+  const std::string bulk_path = JoinPath(directory, "bulk.csv");
   const CsvTable bulk = ReadCsv(bulk_path);
   const std::vector<double> box = Column(bulk, "L", bulk_path);
   const std::vector<double> ratio = Column(bulk, "R", bulk_path);
@@ -243,7 +240,7 @@ NetworkAnalysis ReadNetworkAnalysis(const std::string& directory) {
     analysis.bulk.push_back(point);
   }
 
-  const std::string profile_path = Join(directory, "profile.csv");
+  const std::string profile_path = JoinPath(directory, "profile.csv");
   const CsvTable profile = ReadCsv(profile_path);
   const std::vector<double> rows = Column(profile, "row", profile_path);
   const std::vector<double> reference =
@@ -262,20 +259,22 @@ NetworkAnalysis ReadNetworkAnalysis(const std::string& directory) {
 
 void WriteEnsembleAnalysis(const std::string& directory,
                            const EnsembleAnalysis& ensemble) {
-  WriteFileAtomically(Join(directory, "width.csv"), WidthCsv(ensemble.width));
-  WriteFileAtomically(Join(directory, "correlation.csv"),
+  WriteFileAtomically(JoinPath(directory, "width.csv"),
+                      WidthCsv(ensemble.width));
+  WriteFileAtomically(JoinPath(directory, "correlation.csv"),
                       CorrelationCsv(ensemble.correlations.mean,
                                      &ensemble.correlations.standard_error));
-  WriteFileAtomically(Join(directory, "hurst.csv"), HurstCsv(ensemble.hurst));
+  WriteFileAtomically(JoinPath(directory, "hurst.csv"),
+                      HurstCsv(ensemble.hurst));
   // Profiles without a network (gelnet synthetic) have no bulk.
   if (!ensemble.bulk_length.empty()) {
     WriteFileAtomically(
-        Join(directory, "bulk.csv"),
+        JoinPath(directory, "bulk.csv"),
         Table({"L", "R", "R_err"}, {&ensemble.bulk_length, &ensemble.bulk_ratio,
                                     &ensemble.bulk_ratio_error}));
   }
   if (!ensemble.layers.empty()) {
-    WriteFileAtomically(Join(directory, "profile.csv"),
+    WriteFileAtomically(JoinPath(directory, "profile.csv"),
                         LayersCsv(ensemble.layers));
   }
 }
@@ -323,9 +322,9 @@ void WriteTopLevelTables(const std::string& out_dir,
     for (double value : e.crossover) crossover << "," << Number(value);
     crossover << '\n';
   }
-  WriteFileAtomically(Join(out_dir, "hurst_table.csv"), hurst.str());
-  WriteFileAtomically(Join(out_dir, "saturation.csv"), saturation.str());
-  WriteFileAtomically(Join(out_dir, "crossover.csv"), crossover.str());
+  WriteFileAtomically(JoinPath(out_dir, "hurst_table.csv"), hurst.str());
+  WriteFileAtomically(JoinPath(out_dir, "saturation.csv"), saturation.str());
+  WriteFileAtomically(JoinPath(out_dir, "crossover.csv"), crossover.str());
 }
 
 }  // namespace gelnet

@@ -1,12 +1,8 @@
 #include "experiment/analyze.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 
 #include "experiment/analysis_files.h"
@@ -19,29 +15,6 @@ namespace gelnet {
 namespace {
 
 constexpr int kMinimumProfilePoints = 16;
-
-bool Exists(const std::string& path) {
-  struct stat info;
-  return ::stat(path.c_str(), &info) == 0;
-}
-
-void MakeDirectory(const std::string& path) {
-  std::string partial;
-  for (size_t i = 0; i <= path.size(); ++i) {
-    if (i == path.size() || path[i] == '/') {
-      partial = path.substr(0, i);
-      if (!partial.empty() && !Exists(partial) &&
-          ::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
-        throw std::runtime_error("cannot create directory " + partial + ": " +
-                                 std::strerror(errno));
-      }
-    }
-  }
-}
-
-std::string Join(const std::string& a, const std::string& b) {
-  return a.empty() || a.back() == '/' ? a + b : a + "/" + b;
-}
 
 }  // namespace
 
@@ -108,7 +81,7 @@ ProfileAnalysis AnalyzeProfileFile(const std::string& path,
   if (!options.IsValid(&error)) throw AnalyzeInputError("--q: " + error);
   const HeightProfile profile = ReadProfileCsv(path);
   const ProfileAnalysis analysis = AnalyzeProfile(profile, options);
-  MakeDirectory(out_dir);
+  MakeDirectories(out_dir);
   WriteProfileAnalysis(out_dir, analysis);
   ConcentrationSummary row;
   row.vacancy_concentration = std::numeric_limits<double>::quiet_NaN();
@@ -124,8 +97,8 @@ ProfileAnalysis AnalyzeProfileFile(const std::string& path,
 int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
                         const std::vector<std::string>& overrides,
                         std::ostream* log) {
-  const std::string config_path = Join(run_dir, "config.yaml");
-  if (!Exists(config_path)) {
+  const std::string config_path = JoinPath(run_dir, "config.yaml");
+  if (!PathExists(config_path)) {
     throw AnalyzeInputError(run_dir +
                             ": not a gelnet run directory (no config.yaml)");
   }
@@ -137,9 +110,10 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
     std::vector<NetworkAnalysis> analyses;
     for (int r = 0; r < config.realizations; ++r) {
       const std::string task =
-          Join(ConcentrationDirectory(c), RealizationDirectory(r));
-      const std::string network_path = Join(Join(run_dir, task), "network.h5");
-      if (!Exists(network_path)) {
+          JoinPath(ConcentrationDirectory(c), RealizationDirectory(r));
+      const std::string network_path =
+          JoinPath(JoinPath(run_dir, task), "network.h5");
+      if (!PathExists(network_path)) {
         if (log) *log << task << ": no network.h5, skipped" << std::endl;
         continue;
       }
@@ -148,8 +122,8 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
       ReadNetworkFile(network_path, &network, &displacement);
       const NetworkAnalysis analysis = AnalyzeNetwork(
           network, RelaxedPositions(network, displacement), config.analysis);
-      const std::string task_out = Join(out_dir, task);
-      MakeDirectory(task_out);
+      const std::string task_out = JoinPath(out_dir, task);
+      MakeDirectories(task_out);
       WriteNetworkAnalysis(task_out, analysis);
       analyses.push_back(analysis);
       ++analysed;
@@ -165,8 +139,8 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
     row.vacancy_concentration = c;
     row.ensemble = AnalyzeEnsemble(analyses, config.analysis.scaling);
     const std::string ensemble_dir =
-        Join(Join(out_dir, ConcentrationDirectory(c)), "ensemble");
-    MakeDirectory(ensemble_dir);
+        JoinPath(JoinPath(out_dir, ConcentrationDirectory(c)), "ensemble");
+    MakeDirectories(ensemble_dir);
     WriteEnsembleAnalysis(ensemble_dir, row.ensemble);
     rows.push_back(std::move(row));
   }

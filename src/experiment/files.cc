@@ -1,5 +1,7 @@
 #include "experiment/files.h"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -45,6 +47,28 @@ std::string ReadFile(const std::string& path) {
   std::ostringstream content;
   content << in.rdbuf();
   return content.str();
+}
+
+bool PathExists(const std::string& path) {
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+void MakeDirectories(const std::string& path) {
+  for (size_t i = 0; i <= path.size(); ++i) {
+    if (i != path.size() && path[i] != '/') continue;
+    const std::string partial = path.substr(0, i);
+    if (!partial.empty() && !PathExists(partial) &&
+        ::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
+      throw std::runtime_error("cannot create directory " + partial + ": " +
+                               std::strerror(errno));
+    }
+  }
+}
+
+std::string JoinPath(const std::string& directory, const std::string& name) {
+  if (directory.empty()) return name;
+  return directory.back() == '/' ? directory + name : directory + "/" + name;
 }
 
 }  // namespace gelnet

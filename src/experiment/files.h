@@ -22,6 +22,15 @@ void WriteFileAtomically(const std::string& path, const std::string& content);
 // The whole content of `path`; throws std::runtime_error if unreadable.
 std::string ReadFile(const std::string& path);
 
+// True if something exists at `path`.
+bool PathExists(const std::string& path);
+
+// mkdir -p; throws std::runtime_error naming the directory on failure.
+void MakeDirectories(const std::string& path);
+
+// "a/b" from "a" and "b" (no doubled slash).
+std::string JoinPath(const std::string& directory, const std::string& name);
+
 }  // namespace gelnet
 
 #endif  // GELNET_EXPERIMENT_FILES_H_

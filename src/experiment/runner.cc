@@ -1,12 +1,8 @@
 #include "experiment/runner.h"
 
-#include <sys/stat.h>
-
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -20,33 +16,6 @@
 
 namespace gelnet {
 namespace {
-
-bool Exists(const std::string& path) {
-  struct stat info;
-  return ::stat(path.c_str(), &info) == 0;
-}
-
-// mkdir -p.
-void MakeDirectories(const std::string& path) {
-  std::string partial;
-  size_t start = 0;
-  while (start <= path.size()) {
-    const size_t slash = path.find('/', start);
-    partial = path.substr(0, slash == std::string::npos ? path.size() : slash);
-    if (!partial.empty() && !Exists(partial) &&
-        ::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
-      throw std::runtime_error("cannot create directory " + partial + ": " +
-                               std::strerror(errno));
-    }
-    if (slash == std::string::npos) break;
-    start = slash + 1;
-  }
-}
-
-std::string Join(const std::string& a, const std::string& b) {
-  if (a.empty()) return b;
-  return a.back() == '/' ? a + b : a + "/" + b;
-}
 
 void Log(std::ostream* log, const std::string& line) {
   if (log != nullptr) *log << line << std::endl;
@@ -101,8 +70,8 @@ RunReport RunExperiment(const ExperimentConfig& config,
     }
   }
   const std::string resolved = ResolvedConfigYaml(config);
-  const std::string config_path = Join(options.out_dir, "config.yaml");
-  if (Exists(config_path) && !options.overwrite) {
+  const std::string config_path = JoinPath(options.out_dir, "config.yaml");
+  if (PathExists(config_path) && !options.overwrite) {
     const ExperimentConfig previous =
         ParseExperimentConfig(ReadFile(config_path), config_path);
     // Settings that only affect printing may change between resumed runs.
@@ -133,13 +102,13 @@ RunReport RunExperiment(const ExperimentConfig& config,
     for (int r = 0; r < config.realizations; ++r) {
       ++report.tasks;
       const std::string task_dir =
-          Join(Join(options.out_dir, ConcentrationDirectory(c)),
-               RealizationDirectory(r));
-      const std::string summary_path = Join(task_dir, "summary.yaml");
+          JoinPath(JoinPath(options.out_dir, ConcentrationDirectory(c)),
+                   RealizationDirectory(r));
+      const std::string summary_path = JoinPath(task_dir, "summary.yaml");
       char header[128];
       std::snprintf(header, sizeof(header), "[%d/%d] c=%.3f r=%03d",
                     report.tasks, num_tasks, c, r);
-      if (Exists(summary_path) && !options.overwrite) {
+      if (PathExists(summary_path) && !options.overwrite) {
         report.results.push_back(
             ParseSummaryYaml(ReadFile(summary_path), summary_path));
         if (config.analysis.enabled) {
@@ -192,7 +161,8 @@ RunReport RunExperiment(const ExperimentConfig& config,
       Log(options.log, std::string(header) + ": " + result.relax.BriefReport());
 
       if (config.output.network) {
-        WriteNetworkFile(Join(task_dir, "network.h5"), network, displacement);
+        WriteNetworkFile(JoinPath(task_dir, "network.h5"), network,
+                         displacement);
       }
       if (config.analysis.enabled) {
         const NetworkAnalysis analysis = AnalyzeNetwork(
@@ -213,15 +183,15 @@ RunReport RunExperiment(const ExperimentConfig& config,
       WriteFileAtomically(summary_path, SummaryYaml(result));
       report.converged += result.relax.converged ? 1 : 0;
       report.results.push_back(result);
-      WriteFileAtomically(Join(options.out_dir, "runs.csv"),
+      WriteFileAtomically(JoinPath(options.out_dir, "runs.csv"),
                           RunsCsv(report.results));
     }
     if (config.analysis.enabled) {
       ConcentrationSummary summary;
       summary.vacancy_concentration = c;
       summary.ensemble = AnalyzeEnsemble(analyses, config.analysis.scaling);
-      const std::string ensemble_dir =
-          Join(Join(options.out_dir, ConcentrationDirectory(c)), "ensemble");
+      const std::string ensemble_dir = JoinPath(
+          JoinPath(options.out_dir, ConcentrationDirectory(c)), "ensemble");
       MakeDirectories(ensemble_dir);
       WriteEnsembleAnalysis(ensemble_dir, summary.ensemble);
       concentration_summaries.push_back(std::move(summary));
@@ -229,7 +199,7 @@ RunReport RunExperiment(const ExperimentConfig& config,
                           concentration_summaries);
     }
   }
-  WriteFileAtomically(Join(options.out_dir, "runs.csv"),
+  WriteFileAtomically(JoinPath(options.out_dir, "runs.csv"),
                       RunsCsv(report.results));
   return report;
 }

@@ -1,11 +1,7 @@
 #include "experiment/synthetic_study.h"
 
-#include <sys/stat.h>
-
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -18,32 +14,19 @@
 namespace gelnet {
 namespace {
 
-void MakeDirectory(const std::string& path) {
-  for (size_t i = 0; i <= path.size(); ++i) {
-    if (i != path.size() && path[i] != '/') continue;
-    const std::string partial = path.substr(0, i);
-    struct stat info;
-    if (!partial.empty() && ::stat(partial.c_str(), &info) != 0 &&
-        ::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
-      throw std::runtime_error("cannot create directory " + partial + ": " +
-                               std::strerror(errno));
-    }
-  }
-}
-
 // The ensemble of one kind of surface, written like a concentration's.
 void WriteVariant(const std::string& directory,
                   const std::vector<ProfileAnalysis>& runs,
                   const ScalingOptions& scaling, std::ostream* log,
                   const char* label) {
-  MakeDirectory(directory);
+  MakeDirectories(directory);
   std::vector<NetworkAnalysis> wrapped;
   for (const ProfileAnalysis& run : runs) {
     NetworkAnalysis analysis;
     analysis.surface = run;
     wrapped.push_back(analysis);
   }
-  MakeDirectory(directory + "/r000");
+  MakeDirectories(directory + "/r000");
   WriteProfileAnalysis(directory + "/r000", runs.front());
   const EnsembleAnalysis ensemble = AnalyzeEnsemble(wrapped, scaling);
   WriteEnsembleAnalysis(directory, ensemble);
