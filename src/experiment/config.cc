@@ -301,6 +301,28 @@ struct EnumSpelling<LineSearchInterpolation> {
   }
 };
 
+template <>
+struct EnumSpelling<NonlinearCgType> {
+  static const char* ToString(NonlinearCgType v) {
+    return NonlinearCgTypeToString(v);
+  }
+  static bool FromString(const std::string& s, NonlinearCgType* v) {
+    return StringToNonlinearCgType(s, v);
+  }
+  static std::vector<std::string> Names() { return NonlinearCgTypeNames(); }
+};
+
+template <>
+struct EnumSpelling<TrustRegionStrategy> {
+  static const char* ToString(TrustRegionStrategy v) {
+    return TrustRegionStrategyToString(v);
+  }
+  static bool FromString(const std::string& s, TrustRegionStrategy* v) {
+    return StringToTrustRegionStrategy(s, v);
+  }
+  static std::vector<std::string> Names() { return TrustRegionStrategyNames(); }
+};
+
 // ---------------------------------------------------------------------------
 // Codecs: how a value of each C++ type is read from and written to YAML.
 
@@ -520,6 +542,18 @@ const std::vector<KeySpec>& KeyTable() {
     Key("relax.min_step_size", [](auto& c) -> auto& { return c.relax.min_step_size; }, GreaterThan(0)),
     Key("relax.max_line_search_iterations", [](auto& c) -> auto& { return c.relax.max_line_search_iterations; }, AtLeast(1)),
     Key("relax.max_direction_restarts", [](auto& c) -> auto& { return c.relax.max_direction_restarts; }, AtLeast(0)),
+    Key("relax.nonlinear_cg", [](auto& c) -> auto& { return c.relax.nonlinear_cg; }),
+    Key("relax.trust_region_strategy", [](auto& c) -> auto& { return c.relax.trust_region_strategy; }),
+    Key("relax.fire_dt_start", [](auto& c) -> auto& { return c.relax.fire_dt_start; }, GreaterThan(0)),
+    Key("relax.fire_dt_max", [](auto& c) -> auto& { return c.relax.fire_dt_max; }, GreaterThan(0)),
+    Key("relax.fire_dt_min", [](auto& c) -> auto& { return c.relax.fire_dt_min; }, GreaterThan(0)),
+    Key("relax.fire_n_delay", [](auto& c) -> auto& { return c.relax.fire_n_delay; }, AtLeast(0)),
+    Key("relax.fire_f_inc", [](auto& c) -> auto& { return c.relax.fire_f_inc; }, GreaterThan(1)),
+    Key("relax.fire_f_dec", [](auto& c) -> auto& { return c.relax.fire_f_dec; }, Open(0, 1)),
+    Key("relax.fire_alpha_start", [](auto& c) -> auto& { return c.relax.fire_alpha_start; }, Open(0, 1)),
+    Key("relax.fire_f_alpha", [](auto& c) -> auto& { return c.relax.fire_f_alpha; }, LeftOpenClosed(0, 1)),
+    Key("relax.fire_max_step", [](auto& c) -> auto& { return c.relax.fire_max_step; }, GreaterThan(0)),
+    Key("relax.fire_n_negative_max", [](auto& c) -> auto& { return c.relax.fire_n_negative_max; }, AtLeast(1)),
     Key("relax.function_tolerance", [](auto& c) -> auto& { return c.relax.function_tolerance; }, AtLeast(0)),
     Key("relax.parameter_tolerance", [](auto& c) -> auto& { return c.relax.parameter_tolerance; }, AtLeast(0)),
     Key("relax.max_restarts", [](auto& c) -> auto& { return c.relax.max_restarts; }, AtLeast(0)),

@@ -27,7 +27,17 @@ class CompensatedSum {
     }
     sum_ = total;
   }
+  // Adds another compensated sum (its sum and its compensation).
+  void Add(const CompensatedSum& other) {
+    Add(other.sum_);
+    compensation_ += other.compensation_;
+  }
   double Result() const { return sum_ + compensation_; }
+  // this - reference, accurate to about one rounding of the difference
+  // rather than of the sums (their leading parts cancel exactly when close).
+  double Minus(const CompensatedSum& reference) const {
+    return (sum_ - reference.sum_) + (compensation_ - reference.compensation_);
+  }
 
  private:
   double sum_ = 0.0;

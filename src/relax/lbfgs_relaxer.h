@@ -5,7 +5,10 @@
 
 #include <vector>
 
+#include "ceres/problem.h"
+#include "ceres/solver.h"
 #include "network/network.h"
+#include "relax/ceres_common.h"
 #include "relax/convergence.h"
 #include "relax/relaxer.h"
 
@@ -18,6 +21,11 @@ namespace gelnet {
 void RelaxWithCeresProblem(const Network& network, const RelaxOptions& options,
                            ConvergenceMonitor* monitor, std::vector<double>* u,
                            RelaxSummary* summary);
+
+// One ceres::Solve of a Problem, its summary reduced to a SegmentResult.
+// Throws std::invalid_argument if Ceres rejects the options.
+SegmentResult SolveSegment(const ceres::Solver::Options& solver_options,
+                           ceres::Problem* problem);
 
 }  // namespace gelnet
 

@@ -2,11 +2,17 @@
 
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <stdexcept>
+
+#include "glog/logging.h"
 
 #include "relax/convergence.h"
 #include "relax/energy.h"
+#include "relax/fire_relaxer.h"
+#include "relax/gradient_relaxer.h"
 #include "relax/lbfgs_relaxer.h"
+#include "relax/trust_region_relaxer.h"
 
 namespace gelnet {
 namespace {
@@ -19,6 +25,20 @@ struct EnumName {
 
 constexpr EnumName<MinimizerType> kMinimizerNames[] = {
     {MinimizerType::kLbfgs, "lbfgs"},
+    {MinimizerType::kFusedLbfgs, "fused_lbfgs"},
+    {MinimizerType::kSteepestDescent, "steepest_descent"},
+    {MinimizerType::kNonlinearCg, "nonlinear_cg"},
+    {MinimizerType::kTrustRegion, "trust_region"},
+    {MinimizerType::kFire, "fire"},
+};
+constexpr EnumName<NonlinearCgType> kNonlinearCgNames[] = {
+    {NonlinearCgType::kFletcherReeves, "fletcher_reeves"},
+    {NonlinearCgType::kPolakRibiere, "polak_ribiere"},
+    {NonlinearCgType::kHestenesStiefel, "hestenes_stiefel"},
+};
+constexpr EnumName<TrustRegionStrategy> kTrustRegionNames[] = {
+    {TrustRegionStrategy::kLevenbergMarquardt, "levenberg_marquardt"},
+    {TrustRegionStrategy::kDogleg, "dogleg"},
 };
 constexpr EnumName<LineSearchType> kLineSearchNames[] = {
     {LineSearchType::kWolfe, "wolfe"},
@@ -72,6 +92,26 @@ bool StringToMinimizerType(const std::string& name, MinimizerType* type) {
   return FromName(kMinimizerNames, name, type);
 }
 std::vector<std::string> MinimizerTypeNames() { return Names(kMinimizerNames); }
+
+const char* NonlinearCgTypeToString(NonlinearCgType type) {
+  return ToName(kNonlinearCgNames, type);
+}
+bool StringToNonlinearCgType(const std::string& name, NonlinearCgType* type) {
+  return FromName(kNonlinearCgNames, name, type);
+}
+std::vector<std::string> NonlinearCgTypeNames() {
+  return Names(kNonlinearCgNames);
+}
+const char* TrustRegionStrategyToString(TrustRegionStrategy type) {
+  return ToName(kTrustRegionNames, type);
+}
+bool StringToTrustRegionStrategy(const std::string& name,
+                                 TrustRegionStrategy* type) {
+  return FromName(kTrustRegionNames, name, type);
+}
+std::vector<std::string> TrustRegionStrategyNames() {
+  return Names(kTrustRegionNames);
+}
 
 const char* LineSearchTypeToString(LineSearchType type) {
   return ToName(kLineSearchNames, type);
@@ -151,6 +191,26 @@ bool RelaxOptions::IsValid(std::string* error) const {
     return fail(Format("parameter_tolerance must be >= 0, got %g",
                        parameter_tolerance));
   }
+  if (!(fire_dt_min > 0.0 && fire_dt_min <= fire_dt_start &&
+        fire_dt_start <= fire_dt_max)) {
+    return fail(
+        Format("need 0 < fire_dt_min <= fire_dt_start <= fire_dt_max, "
+               "got dt_start %g and dt_max %g",
+               fire_dt_start, fire_dt_max));
+  }
+  if (fire_n_delay < 0) return fail("fire_n_delay must be >= 0");
+  if (!(fire_f_inc > 1.0)) return fail("fire_f_inc must be > 1");
+  if (!(fire_f_dec > 0.0 && fire_f_dec < 1.0)) {
+    return fail("fire_f_dec must be in (0, 1)");
+  }
+  if (!(fire_alpha_start > 0.0 && fire_alpha_start < 1.0)) {
+    return fail("fire_alpha_start must be in (0, 1)");
+  }
+  if (!(fire_f_alpha > 0.0 && fire_f_alpha <= 1.0)) {
+    return fail("fire_f_alpha must be in (0, 1]");
+  }
+  if (!(fire_max_step > 0.0)) return fail("fire_max_step must be > 0");
+  if (fire_n_negative_max < 1) return fail("fire_n_negative_max must be >= 1");
   if (max_restarts < 0) {
     return fail(Format("max_restarts must be >= 0, got %g", max_restarts));
   }
@@ -175,9 +235,18 @@ std::string RelaxSummary::BriefReport() const {
   return buffer;
 }
 
+// Ceres reports some events (e.g. nonlinear CG restarts) through glog
+// warnings that ignore logging_type = SILENT; gelnet reports through its
+// summary and progress lines instead, so only glog errors are let through.
+void QuietCeresLogging() {
+  static std::once_flag once;
+  std::call_once(once, [] { FLAGS_minloglevel = google::GLOG_ERROR; });
+}
+
 RelaxSummary Relax(const Network& network, const RelaxOptions& options,
                    std::vector<double>* displacement,
                    const ProgressSink& progress) {
+  QuietCeresLogging();
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   const size_t size = 2 * static_cast<size_t>(network.num_nodes());
@@ -209,6 +278,19 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& options,
       case MinimizerType::kLbfgs:
         RelaxWithCeresProblem(network, options, &monitor, displacement,
                               &summary);
+        break;
+      case MinimizerType::kFusedLbfgs:
+      case MinimizerType::kSteepestDescent:
+      case MinimizerType::kNonlinearCg:
+        RelaxWithGradientProblem(network, options, &monitor, displacement,
+                                 &summary);
+        break;
+      case MinimizerType::kTrustRegion:
+        RelaxWithTrustRegion(network, options, &monitor, displacement,
+                             &summary);
+        break;
+      case MinimizerType::kFire:
+        RelaxWithFire(network, options, &monitor, displacement, &summary);
         break;
     }
   }

@@ -21,7 +21,27 @@ enum class MinimizerType {
   // r = sqrt(k) (l - l0), minimised by Ceres' LINE_SEARCH / LBFGS: the
   // reference implementation.
   kLbfgs,
+  // Ceres GradientProblemSolver / LBFGS over one fused, threaded
+  // energy-and-gradient pass over all springs (relax/fused_energy.h).
+  kFusedLbfgs,
+  // The same fused function with Ceres' STEEPEST_DESCENT directions.
+  kSteepestDescent,
+  // The same with Ceres' NONLINEAR_CONJUGATE_GRADIENT directions
+  // (RelaxOptions::nonlinear_cg).
+  kNonlinearCg,
+  // Ceres TRUST_REGION (RelaxOptions::trust_region_strategy) on the residual
+  // Problem with SPARSE_NORMAL_CHOLESKY (SuiteSparse CHOLMOD).
+  kTrustRegion,
+  // FIRE 2.0 (Guenole et al., Comput. Mater. Sci. 175, 109584 (2020)) on the
+  // fused energy and gradient.
+  kFire,
 };
+
+// Ceres' nonlinear conjugate gradient variants.
+enum class NonlinearCgType { kFletcherReeves, kPolakRibiere, kHestenesStiefel };
+
+// Ceres' trust-region strategies.
+enum class TrustRegionStrategy { kLevenbergMarquardt, kDogleg };
 
 // Ceres' line-search types (ceres::LineSearchType).
 enum class LineSearchType { kWolfe, kArmijo };
@@ -36,6 +56,13 @@ bool StringToLineSearchType(const std::string& name, LineSearchType* type);
 const char* LineSearchInterpolationToString(LineSearchInterpolation type);
 bool StringToLineSearchInterpolation(const std::string& name,
                                      LineSearchInterpolation* type);
+const char* NonlinearCgTypeToString(NonlinearCgType type);
+bool StringToNonlinearCgType(const std::string& name, NonlinearCgType* type);
+const char* TrustRegionStrategyToString(TrustRegionStrategy type);
+bool StringToTrustRegionStrategy(const std::string& name,
+                                 TrustRegionStrategy* type);
+std::vector<std::string> NonlinearCgTypeNames();
+std::vector<std::string> TrustRegionStrategyNames();
 // Every accepted spelling, for error messages and documentation.
 std::vector<std::string> MinimizerTypeNames();
 std::vector<std::string> LineSearchTypeNames();
@@ -107,6 +134,37 @@ struct RelaxOptions {
   // before the run ends in failure. Requires >= 0.
   int max_direction_restarts = 5;
 
+  // Ceres nonlinear_conjugate_gradient_type, for minimizer nonlinear_cg.
+  NonlinearCgType nonlinear_cg = NonlinearCgType::kPolakRibiere;
+
+  // Ceres trust_region_strategy_type, for minimizer trust_region.
+  TrustRegionStrategy trust_region_strategy =
+      TrustRegionStrategy::kLevenbergMarquardt;
+
+  // FIRE 2.0 (minimizer fire; Guenole et al. 2020, Table 1 and Algorithm 2;
+  // unit masses, time in units of 1/sqrt(k l^2)). Initial, largest and
+  // smallest time step. Require 0 < dt_min <= dt_start <= dt_max.
+  double fire_dt_start = 0.05;
+  double fire_dt_max = 0.5;
+  double fire_dt_min = 0.001;
+  // Steps with P = F.v > 0 before dt may grow again after a P <= 0 event.
+  // Requires >= 0.
+  int fire_n_delay = 20;
+  // dt *= f_inc (> 1) while P > 0 after the delay; dt *= f_dec (in (0, 1)) on
+  // P <= 0.
+  double fire_f_inc = 1.1;
+  double fire_f_dec = 0.5;
+  // Mixing v <- (1 - alpha) v + alpha |v| F/|F|, alpha reset to alpha_start
+  // (in (0, 1)) on P <= 0 and multiplied by f_alpha (in (0, 1]) while P > 0.
+  double fire_alpha_start = 0.25;
+  double fire_f_alpha = 0.99;
+  // Largest displacement of any coordinate in one step (lattice units).
+  // Requires > 0.
+  double fire_max_step = 0.1;
+  // Stop (stalled) after this many consecutive steps with P <= 0. Requires
+  // >= 1.
+  int fire_n_negative_max = 2000;
+
   // Ceres function_tolerance: Ceres stops ("function tolerance reached") when
   // |dE| / E falls below this. 0 disables the test, so only the force
   // criterion ends a healthy run. Requires >= 0.
@@ -170,6 +228,8 @@ struct RelaxSummary {
   double line_search_seconds = 0.0;
   double minimizer_other_seconds = 0.0;
   double postprocessor_seconds = 0.0;
+  // Trust region only: time in the sparse linear solver (CHOLMOD).
+  double linear_solver_seconds = 0.0;
 
   std::string BriefReport() const;
 };

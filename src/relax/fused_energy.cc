@@ -1,0 +1,149 @@
+#include "relax/fused_energy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "relax/thread_pool.h"
+
+namespace gelnet {
+namespace {
+
+// Reference bond vectors by orientation (BondDirection).
+constexpr double kDirectionX[3] = {1.0, 0.5, -0.5};
+constexpr double kDirectionY[3] = {0.0, kRowHeight, kRowHeight};
+
+}  // namespace
+
+FusedEnergy::FusedEnergy(const Network& network, int threads)
+    : pool_(std::make_unique<ThreadPool>(std::max(1, threads))) {
+  free_index_.assign(network.num_nodes(), -1);
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (!network.node_fixed[n]) {
+      free_index_[n] = static_cast<int32_t>(num_free_++);
+    }
+  }
+  CompensatedSum fixed;
+  for (int64_t s = 0; s < network.num_springs(); ++s) {
+    const int32_t a = free_index_[network.spring_a[s]];
+    const int32_t b = free_index_[network.spring_b[s]];
+    double dx, dy;
+    ReferenceBondVector(network.spring_direction[s], &dx, &dy);
+    if (a >= 0 && b >= 0) {
+      a_.push_back(a);
+      b_.push_back(b);
+      direction_.push_back(static_cast<uint8_t>(network.spring_direction[s]));
+      rest_length_.push_back(network.rest_length[s]);
+      stiffness_.push_back(network.stiffness[s]);
+    } else if (a >= 0 || b >= 0) {
+      const double sign = b >= 0 ? 1.0 : -1.0;
+      single_node_.push_back(b >= 0 ? b : a);
+      single_dx_.push_back(sign * dx);
+      single_dy_.push_back(sign * dy);
+      single_rest_length_.push_back(network.rest_length[s]);
+      single_stiffness_.push_back(network.stiffness[s]);
+    } else {
+      double gx, gy;
+      fixed.Add(EvaluateSpring(dx, dy, network.rest_length[s],
+                               network.stiffness[s], &gx, &gy));
+    }
+  }
+  fixed_energy_ = fixed.Result();
+  const int t_count = pool_->size();
+  const int64_t springs = static_cast<int64_t>(a_.size());
+  for (int t = 0; t <= t_count; ++t)
+    chunk_begin_.push_back(springs * t / t_count);
+  thread_gradient_.resize(t_count);
+  for (int t = 1; t < t_count; ++t) {
+    thread_gradient_[t].assign(2 * num_free_, 0.0);
+  }
+  thread_energy_.resize(t_count);
+}
+
+FusedEnergy::~FusedEnergy() = default;
+
+int FusedEnergy::threads() const { return pool_->size(); }
+
+void FusedEnergy::ToParameters(const std::vector<double>& u, double* x) const {
+  for (size_t n = 0; n < free_index_.size(); ++n) {
+    if (free_index_[n] < 0) continue;
+    x[2 * free_index_[n]] = u[2 * n];
+    x[2 * free_index_[n] + 1] = u[2 * n + 1];
+  }
+}
+
+void FusedEnergy::FromParameters(const double* x,
+                                 std::vector<double>* u) const {
+  u->assign(2 * free_index_.size(), 0.0);
+  for (size_t n = 0; n < free_index_.size(); ++n) {
+    if (free_index_[n] < 0) continue;
+    (*u)[2 * n] = x[2 * free_index_[n]];
+    (*u)[2 * n + 1] = x[2 * free_index_[n] + 1];
+  }
+}
+
+CompensatedSum FusedEnergy::Evaluate(const double* x, double* gradient) const {
+  const int t_count = pool_->size();
+  const int64_t n_parameters = 2 * num_free_;
+  pool_->Run([&](int t) {
+    double* g = gradient == nullptr ? nullptr
+                : t == 0            ? gradient
+                                    : thread_gradient_[t].data();
+    if (g != nullptr) std::memset(g, 0, sizeof(double) * n_parameters);
+    CompensatedSum energy;
+    const int32_t* a = a_.data();
+    const int32_t* b = b_.data();
+    const uint8_t* direction = direction_.data();
+    const double* rest_length = rest_length_.data();
+    const double* stiffness = stiffness_.data();
+    for (int64_t s = chunk_begin_[t]; s < chunk_begin_[t + 1]; ++s) {
+      const int64_t ia = 2 * int64_t{a[s]};
+      const int64_t ib = 2 * int64_t{b[s]};
+      const double dx = kDirectionX[direction[s]] + x[ib] - x[ia];
+      const double dy = kDirectionY[direction[s]] + x[ib + 1] - x[ia + 1];
+      const double length = std::sqrt(dx * dx + dy * dy);
+      const double stretch = length - rest_length[s];
+      const double k_stretch = stiffness[s] * stretch;
+      energy.Add(0.5 * k_stretch * stretch);
+      if (g == nullptr) continue;
+      const double scale = length > 0.0 ? k_stretch / length : 0.0;
+      const double gx = scale * dx;
+      const double gy = scale * dy;
+      g[ib] += gx;
+      g[ib + 1] += gy;
+      g[ia] -= gx;
+      g[ia + 1] -= gy;
+    }
+    if (t == 0) {
+      // The few springs with one fixed end.
+      for (size_t s = 0; s < single_node_.size(); ++s) {
+        const int64_t i = 2 * int64_t{single_node_[s]};
+        double gx, gy;
+        energy.Add(EvaluateSpring(
+            single_dx_[s] + x[i], single_dy_[s] + x[i + 1],
+            single_rest_length_[s], single_stiffness_[s], &gx, &gy));
+        if (g == nullptr) continue;
+        g[i] += gx;
+        g[i + 1] += gy;
+      }
+    }
+    thread_energy_[t] = energy;
+  });
+  if (gradient != nullptr && t_count > 1) {
+    // Add the private buffers in thread order, in parallel over entries.
+    pool_->Run([&](int t) {
+      const int64_t begin = n_parameters * t / t_count;
+      const int64_t end = n_parameters * (t + 1) / t_count;
+      for (int u = 1; u < t_count; ++u) {
+        const double* source = thread_gradient_[u].data();
+        for (int64_t i = begin; i < end; ++i) gradient[i] += source[i];
+      }
+    });
+  }
+  CompensatedSum total;
+  total.Add(fixed_energy_);
+  for (int t = 0; t < t_count; ++t) total.Add(thread_energy_[t]);
+  return total;
+}
+
+}  // namespace gelnet
