@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "experiment/analyze.h"
+#include "experiment/compare.h"
 #include "experiment/config.h"
 #include "experiment/runner.h"
 #include "experiment/synthetic_study.h"
@@ -190,6 +191,26 @@ int main(int argc, char** argv) {
   synthetic->add_option("--q", synthetic_orders,
                         "orders q of C_q, e.g. --q 0.5,1,2,4");
 
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "run every minimiser (or --minimizers) on the same networks of a YAML "
+      "experiment; writes OUT/<minimizer>/ and OUT/comparison.csv");
+  std::string compare_config;
+  std::string compare_out;
+  std::string compare_minimizers;
+  std::vector<std::string> compare_overrides;
+  bool compare_overwrite = false;
+  compare->add_option("config", compare_config, "experiment YAML file")
+      ->required();
+  compare->add_option("--out", compare_out,
+                      "output directory (default results/<name>_compare)");
+  compare->add_option("--minimizers", compare_minimizers,
+                      "comma-separated minimisers (default: all)");
+  compare->add_option("--set", compare_overrides, "override a key")
+      ->take_all();
+  compare->add_flag("--overwrite", compare_overwrite,
+                    "recompute tasks already done");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -202,6 +223,45 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) {
       return Run(config_path, out_dir, overrides, quiet, overwrite);
+    }
+    if (compare->parsed()) {
+      gelnet::ExperimentConfig config =
+          gelnet::LoadExperimentConfig(compare_config, compare_overrides);
+      config.relax.quiet = true;
+      std::vector<gelnet::MinimizerType> minimizers;
+      std::string list = compare_minimizers;
+      if (list.empty()) {
+        for (const std::string& name : gelnet::MinimizerTypeNames()) {
+          list += (list.empty() ? "" : ",") + name;
+        }
+      }
+      size_t start = 0;
+      while (start <= list.size()) {
+        const size_t comma = list.find(',', start);
+        const std::string name = list.substr(
+            start, comma == std::string::npos ? std::string::npos
+                                              : comma - start);
+        gelnet::MinimizerType type;
+        if (!gelnet::StringToMinimizerType(name, &type)) {
+          std::string allowed;
+          for (const std::string& n : gelnet::MinimizerTypeNames()) {
+            allowed += (allowed.empty() ? "" : ", ") + n;
+          }
+          throw gelnet::AnalyzeInputError("--minimizers: unknown minimizer '" +
+                                          name + "'; allowed: " + allowed);
+        }
+        minimizers.push_back(type);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      const std::string out =
+          compare_out.empty() ? "results/" + config.name + "_compare"
+                              : compare_out;
+      const auto rows = gelnet::RunComparison(config, minimizers, out,
+                                              compare_overwrite, &std::cout);
+      std::cout << gelnet::ComparisonTable(rows, config.analysis.scaling.q)
+                << "written " << out << "/comparison.csv" << std::endl;
+      return 0;
     }
     if (synthetic->parsed()) {
       if (!synthetic_orders.empty()) {

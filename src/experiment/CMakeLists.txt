@@ -1,6 +1,7 @@
 add_library(gelnet_experiment
   analysis_files.cc
   analyze.cc
+  compare.cc
   config.cc
   files.cc
   network_file.cc

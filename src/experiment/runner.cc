@@ -164,6 +164,8 @@ RunReport RunExperiment(const ExperimentConfig& config,
         WriteNetworkFile(JoinPath(task_dir, "network.h5"), network,
                          displacement);
       }
+      WriteFileAtomically(JoinPath(task_dir, "trace.csv"),
+                          TraceCsv(result.relax.trace));
       if (config.analysis.enabled) {
         const NetworkAnalysis analysis = AnalyzeNetwork(
             network, RelaxedPositions(network, displacement), config.analysis);

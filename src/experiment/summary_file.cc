@@ -156,6 +156,16 @@ RealizationResult ParseSummaryYaml(const std::string& text,
   return result;
 }
 
+std::string TraceCsv(const std::vector<TracePoint>& trace) {
+  std::ostringstream csv;
+  csv << "iteration,seconds,energy,max_force\n";
+  for (const TracePoint& point : trace) {
+    csv << point.iteration << ',' << Exact(point.seconds) << ','
+        << Exact(point.energy) << ',' << Exact(point.max_force) << '\n';
+  }
+  return csv.str();
+}
+
 std::string RunsCsv(const std::vector<RealizationResult>& results) {
   std::ostringstream csv;
   csv << "vacancy_concentration,realization,seed,lx,ly,vacancies,"

@@ -42,6 +42,9 @@ std::string SummaryYaml(const RealizationResult& result);
 RealizationResult ParseSummaryYaml(const std::string& text,
                                    const std::string& source);
 
+// trace.csv: iteration,seconds,energy,max_force (RelaxSummary::trace).
+std::string TraceCsv(const std::vector<TracePoint>& trace);
+
 // One header line and one row per result, comma-separated, for
 // numpy.genfromtxt(path, delimiter=",", names=True, dtype=None).
 std::string RunsCsv(const std::vector<RealizationResult>& results);

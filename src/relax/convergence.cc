@@ -26,8 +26,14 @@ bool ConvergenceMonitor::Observe(int64_t iteration, double energy,
   iteration_ = iteration;
   energy_ = energy;
   max_force_ = max_force;
+  const double seconds = ElapsedSeconds();
+  if (trace_.empty() ||
+      iteration >= trace_.back().iteration * 1.02 + 1 ||
+      seconds >= trace_.back().seconds * 1.02 + 0.01) {
+    trace_.push_back({iteration, seconds, energy, max_force});
+  }
   if (!quiet_) {
-    const double elapsed = ElapsedSeconds();
+    const double elapsed = seconds;
     if (iteration == 0 ||
         elapsed - last_print_seconds_ >= progress_interval_seconds_) {
       Print("");
@@ -37,6 +43,9 @@ bool ConvergenceMonitor::Observe(int64_t iteration, double energy,
 }
 
 void ConvergenceMonitor::Finish() {
+  if (!trace_.empty() && trace_.back().iteration != iteration_) {
+    trace_.push_back({iteration_, ElapsedSeconds(), energy_, max_force_});
+  }
   if (!quiet_ && last_print_iteration_ != iteration_) Print(" (final)");
 }
 

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "relax/relaxer.h"
 
@@ -28,6 +29,10 @@ class ConvergenceMonitor {
 
   double ElapsedSeconds() const;
 
+  // The sampled history (see RelaxSummary::trace); Finish() adds the last
+  // state.
+  const std::vector<TracePoint>& trace() const { return trace_; }
+
  private:
   void Print(const char* tag);
 
@@ -42,6 +47,7 @@ class ConvergenceMonitor {
   int64_t iteration_ = 0;
   double energy_ = 0.0;
   double max_force_ = 0.0;
+  std::vector<TracePoint> trace_;
 };
 
 }  // namespace gelnet

@@ -194,6 +194,14 @@ struct RelaxOptions {
   bool IsValid(std::string* error) const;
 };
 
+// One sample of a relaxation's history.
+struct TracePoint {
+  int64_t iteration = 0;
+  double seconds = 0.0;  // since the start of Relax()
+  double energy = 0.0;
+  double max_force = 0.0;
+};
+
 // What one relaxation did. Energies are totals over all springs, including
 // springs whose both ends are fixed.
 struct RelaxSummary {
@@ -230,6 +238,10 @@ struct RelaxSummary {
   double postprocessor_seconds = 0.0;
   // Trust region only: time in the sparse linear solver (CHOLMOD).
   double linear_solver_seconds = 0.0;
+  // Energy and max force against iteration and time, sampled about
+  // logarithmically (iteration 0, then whenever the iteration count or the
+  // elapsed time has grown by 2%), and the final state.
+  std::vector<TracePoint> trace;
 
   std::string BriefReport() const;
 };
