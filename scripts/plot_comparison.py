@@ -23,7 +23,8 @@ def main():
     variants = sorted(d for d in os.listdir(args.directory)
                       if os.path.isdir(os.path.join(args.directory, d)))
     concentrations = sorted({os.path.basename(p) for v in variants for p in
-                             glob.glob(os.path.join(args.directory, v, "c*"))})
+                             glob.glob(os.path.join(args.directory, v, "c*"))
+                             if os.path.isdir(p)})
     fig, axes = plt.subplots(2, max(1, len(concentrations)),
                              figsize=(6 * max(1, len(concentrations)), 8),
                              squeeze=False)
