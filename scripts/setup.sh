@@ -15,6 +15,7 @@ packages=(
   libhdf5-dev           # network.h5 (HDF5's C++ API)
   libcli11-dev          # command line
   libgtest-dev          # tests
+  libbenchmark-dev      # benchmarks/
   python3-numpy python3-h5py python3-matplotlib  # scripts/ and the CLI test
   time                  # /usr/bin/time for scripts/measure_baseline.sh
 )

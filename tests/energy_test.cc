@@ -9,7 +9,9 @@
 
 #include "gtest/gtest.h"
 #include "network/network.h"
+#include "relax/fused_energy.h"
 #include "relax/spring_cost.h"
+#include "relax/spring_problem.h"
 
 namespace gelnet {
 namespace {
@@ -248,6 +250,74 @@ TEST(CompensatedSum, RecoversWhatNaiveSummationLoses) {
   }
   EXPECT_EQ(naive, 1.0);
   EXPECT_NEAR(sum.Result(), 1.0 + 1e-10, 1e-16);
+}
+
+TEST(FusedEnergy, AgreesWithTheReferenceEvaluationToRounding) {
+  for (const double c : {0.0, 0.3}) {
+    for (const int threads : {1, 2, 3}) {
+      const Network network = SmallNetwork(c, 21);
+      const std::vector<double> u = RandomDisplacement(network, 0.4, 8);
+      std::vector<double> gradient;
+      const double energy = NetworkEnergy(network, u, &gradient);
+      const FusedEnergy fused(network, threads);
+      std::vector<double> x(fused.num_parameters()), fused_gradient(x.size());
+      fused.ToParameters(u, x.data());
+      const double fused_energy =
+          fused.Evaluate(x.data(), fused_gradient.data()).Result();
+      EXPECT_NEAR(fused_energy, energy, 1e-12 * energy);
+      std::vector<double> mapped;
+      fused.FromParameters(fused_gradient.data(), &mapped);
+      double scale = 0.0;
+      for (double g : gradient) scale = std::max(scale, std::fabs(g));
+      for (size_t i = 0; i < gradient.size(); ++i) {
+        EXPECT_NEAR(mapped[i], gradient[i], 1e-12 * scale)
+            << "c " << c << " threads " << threads << " coordinate " << i;
+      }
+      std::vector<double> round_trip;
+      fused.FromParameters(x.data(), &round_trip);
+      EXPECT_EQ(round_trip, u);
+    }
+  }
+}
+
+TEST(FusedEnergy, IsBitwiseDeterministicForAGivenThreadCount) {
+  const Network network = SmallNetwork(0.1, 4);
+  const std::vector<double> u = RandomDisplacement(network, 0.3, 2);
+  const FusedEnergy fused(network, 2);
+  std::vector<double> x(fused.num_parameters()), g1(x.size()), g2(x.size());
+  fused.ToParameters(u, x.data());
+  const double e1 = fused.Evaluate(x.data(), g1.data()).Result();
+  const double e2 = fused.Evaluate(x.data(), g2.data()).Result();
+  EXPECT_EQ(e1, e2);
+  EXPECT_EQ(g1, g2);
+}
+
+TEST(SpringProblem, CeresCostPlusReferenceIsTheEnergyAndGradientAgrees) {
+  const Network network = SmallNetwork(0.2, 13);
+  std::vector<double> u = RandomDisplacement(network, 0.3, 6);
+  SpringProblem spring_problem(network, &u);
+  const double reference = spring_problem.ResetReference();
+  // Move away from the reference, then compare E and dE/du with gelnet's.
+  for (size_t i = 0; i < u.size(); ++i) {
+    if (!network.node_fixed[i / 2]) u[i] += 0.01 * std::cos(1.0 * i);
+  }
+  double cost = 0.0;
+  std::vector<double> ceres_gradient;
+  ceres::Problem::EvaluateOptions options;
+  ASSERT_TRUE(spring_problem.problem()->Evaluate(options, &cost, nullptr,
+                                                 &ceres_gradient, nullptr));
+  std::vector<double> gradient;
+  const double energy = NetworkEnergy(network, u, &gradient);
+  EXPECT_NEAR(cost + reference, energy, 1e-12 * energy);
+  // Ceres orders the gradient by parameter block: the free nodes in order.
+  size_t k = 0;
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.node_fixed[n]) continue;
+    EXPECT_NEAR(ceres_gradient[k], gradient[2 * n], 1e-12);
+    EXPECT_NEAR(ceres_gradient[k + 1], gradient[2 * n + 1], 1e-12);
+    k += 2;
+  }
+  EXPECT_EQ(k, ceres_gradient.size());
 }
 
 }  // namespace

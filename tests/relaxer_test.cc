@@ -2,6 +2,7 @@
 #include "relax/relaxer.h"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -204,6 +205,67 @@ TEST(MinimizerType, StringConvertersRoundTrip) {
   }
   MinimizerType type;
   EXPECT_FALSE(StringToMinimizerType("bfgs", &type));
+}
+
+TEST(Relax, FusedLbfgsFollowsTheReferenceIteratesAtFirst) {
+  // Same network and options: the residual path and the fused path hand Ceres
+  // the same function (up to rounding), so L-BFGS takes the same first steps.
+  const Network network = MakeNetwork(16, 12, 0.0, 31);
+  RelaxOptions options;
+  options.quiet = true;
+  options.max_iterations = 12;
+  std::vector<double> u_reference, u_fused;
+  const RelaxSummary reference = Relax(network, options, &u_reference);
+  options.minimizer = MinimizerType::kFusedLbfgs;
+  const RelaxSummary fused = Relax(network, options, &u_fused);
+  ASSERT_EQ(reference.trace.size(), fused.trace.size());
+  for (size_t i = 0; i < reference.trace.size(); ++i) {
+    ASSERT_EQ(reference.trace[i].iteration, fused.trace[i].iteration);
+    EXPECT_NEAR(fused.trace[i].energy, reference.trace[i].energy,
+                1e-9 * reference.trace[i].energy)
+        << "iteration " << reference.trace[i].iteration;
+  }
+  EXPECT_NEAR(fused.energy, reference.energy, 1e-9 * reference.energy);
+}
+
+TEST(Relax, FusedLbfgsIsDeterministicOnTwoThreads) {
+  const Network network = MakeNetwork(12, 10, 0.2, 5);
+  RelaxOptions options;
+  options.quiet = true;
+  options.minimizer = MinimizerType::kFusedLbfgs;
+  options.threads = 2;
+  std::vector<double> u1, u2;
+  const RelaxSummary first = Relax(network, options, &u1);
+  const RelaxSummary second = Relax(network, options, &u2);
+  EXPECT_EQ(first.iterations, second.iterations);
+  EXPECT_EQ(u1, u2);
+}
+
+TEST(RelaxStatistical, EveryMinimizerReachesTheSameEnergyPerSpringWithinNoise) {
+  // Different minimisers stop in different nearby minima of a frustrated
+  // network; over three 12 x 10 networks their mean energies per spring
+  // agree within 5% (measured: 0.0510 to 0.0521, L-BFGS highest).
+  const std::vector<std::string> names = MinimizerTypeNames();
+  std::vector<double> mean(names.size(), 0.0);
+  for (int seed = 1; seed <= 3; ++seed) {
+    const Network network = MakeNetwork(12, 10, 0.0, 100 + seed);
+    for (size_t m = 0; m < names.size(); ++m) {
+      RelaxOptions options;
+      options.quiet = true;
+      options.force_tolerance = 1e-5;
+      options.max_iterations = 1000000;
+      ASSERT_TRUE(StringToMinimizerType(names[m], &options.minimizer));
+      std::vector<double> u;
+      const RelaxSummary summary = Relax(network, options, &u);
+      ASSERT_TRUE(summary.converged)
+          << names[m] << " " << summary.BriefReport();
+      mean[m] += summary.energy / network.num_springs() / 3.0;
+    }
+  }
+  for (size_t m = 0; m < names.size(); ++m) {
+    std::printf("%-17s mean E/spring %.6f\n", names[m].c_str(), mean[m]);
+    EXPECT_NEAR(mean[m], mean[0], 0.05 * mean[0]) << names[m];
+  }
 }
 
 }  // namespace

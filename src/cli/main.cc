@@ -206,8 +206,7 @@ int main(int argc, char** argv) {
                       "output directory (default results/<name>_compare)");
   compare->add_option("--minimizers", compare_minimizers,
                       "comma-separated minimisers (default: all)");
-  compare->add_option("--set", compare_overrides, "override a key")
-      ->take_all();
+  compare->add_option("--set", compare_overrides, "override a key")->take_all();
   compare->add_flag("--overwrite", compare_overwrite,
                     "recompute tasks already done");
 
@@ -238,9 +237,9 @@ int main(int argc, char** argv) {
       size_t start = 0;
       while (start <= list.size()) {
         const size_t comma = list.find(',', start);
-        const std::string name = list.substr(
-            start, comma == std::string::npos ? std::string::npos
-                                              : comma - start);
+        const std::string name =
+            list.substr(start, comma == std::string::npos ? std::string::npos
+                                                          : comma - start);
         gelnet::MinimizerType type;
         if (!gelnet::StringToMinimizerType(name, &type)) {
           std::string allowed;
@@ -254,9 +253,9 @@ int main(int argc, char** argv) {
         if (comma == std::string::npos) break;
         start = comma + 1;
       }
-      const std::string out =
-          compare_out.empty() ? "results/" + config.name + "_compare"
-                              : compare_out;
+      const std::string out = compare_out.empty()
+                                  ? "results/" + config.name + "_compare"
+                                  : compare_out;
       const auto rows = gelnet::RunComparison(config, minimizers, out,
                                               compare_overwrite, &std::cout);
       std::cout << gelnet::ComparisonTable(rows, config.analysis.scaling.q)

@@ -36,8 +36,9 @@ int RowOf(const CsvTable& table, double c) {
 }  // namespace
 
 std::vector<ComparisonRow> RunComparison(
-    const ExperimentConfig& config, const std::vector<MinimizerType>& minimizers,
-    const std::string& out_dir, bool overwrite, std::ostream* log) {
+    const ExperimentConfig& config,
+    const std::vector<MinimizerType>& minimizers, const std::string& out_dir,
+    bool overwrite, std::ostream* log) {
   std::vector<ComparisonRow> rows;
   for (const MinimizerType minimizer : minimizers) {
     ExperimentConfig variant = config;
@@ -45,8 +46,8 @@ std::vector<ComparisonRow> RunComparison(
     const std::string variant_dir =
         JoinPath(out_dir, MinimizerTypeToString(minimizer));
     if (log != nullptr) {
-      *log << "== " << MinimizerTypeToString(minimizer) << " -> "
-           << variant_dir << std::endl;
+      *log << "== " << MinimizerTypeToString(minimizer) << " -> " << variant_dir
+           << std::endl;
     }
     RunOptions run_options;
     run_options.out_dir = variant_dir;
@@ -70,9 +71,8 @@ std::vector<ComparisonRow> RunComparison(
             ConcentrationKey(c)) {
           continue;
         }
-        const double e = result.springs > 0
-                             ? result.relax.energy / result.springs
-                             : 0.0;
+        const double e =
+            result.springs > 0 ? result.relax.energy / result.springs : 0.0;
         ++row.realizations;
         row.converged += result.relax.converged ? 1 : 0;
         row.iterations += result.relax.iterations;
@@ -91,9 +91,10 @@ std::vector<ComparisonRow> RunComparison(
         row.wall_seconds /= n;
         row.energy_per_spring = sum / n;
         row.energy_per_spring_error =
-            n > 1 ? std::sqrt(std::max(0.0, (sum_squares - n * sum / n * sum / n) /
-                                                (n - 1)) /
-                              n)
+            n > 1 ? std::sqrt(
+                        std::max(0.0, (sum_squares - n * sum / n * sum / n) /
+                                          (n - 1)) /
+                        n)
                   : 0.0;
         row.ms_per_iteration =
             iterations_total > 0 ? 1e3 * seconds_total / iterations_total : 0;
@@ -132,9 +133,8 @@ std::vector<ComparisonRow> RunComparison(
         << Number(row.vacancy_concentration) << ',' << row.realizations << ','
         << row.converged << ',' << Number(row.iterations) << ','
         << Number(row.evaluations) << ',' << Number(row.wall_seconds) << ','
-        << Number(row.ms_per_iteration) << ','
-        << Number(row.energy_per_spring) << ','
-        << Number(row.energy_per_spring_error) << ','
+        << Number(row.ms_per_iteration) << ',' << Number(row.energy_per_spring)
+        << ',' << Number(row.energy_per_spring_error) << ','
         << Number(row.max_force) << ',' << Number(row.width_saturation);
     for (double h : row.hurst) csv << ',' << Number(h);
     csv << '\n';
@@ -153,7 +153,8 @@ std::string ComparisonTable(const std::vector<ComparisonRow>& rows,
                 "E/spring", "max_force", "w_sat");
   table << line;
   for (double value : q) {
-    std::snprintf(line, sizeof(line), " %6s", ("H_" + Number(value).substr(0, 4)).c_str());
+    std::snprintf(line, sizeof(line), " %6s",
+                  ("H_" + Number(value).substr(0, 4)).c_str());
     table << line;
   }
   table << '\n';

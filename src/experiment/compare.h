@@ -34,8 +34,9 @@ struct ComparisonRow {
 // order minimisers x concentrations). Needs config.analysis.enabled for the
 // structural columns (they are NaN otherwise).
 std::vector<ComparisonRow> RunComparison(
-    const ExperimentConfig& config, const std::vector<MinimizerType>& minimizers,
-    const std::string& out_dir, bool overwrite, std::ostream* log);
+    const ExperimentConfig& config,
+    const std::vector<MinimizerType>& minimizers, const std::string& out_dir,
+    bool overwrite, std::ostream* log);
 
 // The rows as the table printed by gelnet compare.
 std::string ComparisonTable(const std::vector<ComparisonRow>& rows,

@@ -96,23 +96,34 @@ CompensatedSum FusedEnergy::Evaluate(const double* x, double* gradient) const {
     const uint8_t* direction = direction_.data();
     const double* rest_length = rest_length_.data();
     const double* stiffness = stiffness_.data();
-    for (int64_t s = chunk_begin_[t]; s < chunk_begin_[t + 1]; ++s) {
-      const int64_t ia = 2 * int64_t{a[s]};
-      const int64_t ib = 2 * int64_t{b[s]};
-      const double dx = kDirectionX[direction[s]] + x[ib] - x[ia];
-      const double dy = kDirectionY[direction[s]] + x[ib + 1] - x[ia + 1];
-      const double length = std::sqrt(dx * dx + dy * dy);
-      const double stretch = length - rest_length[s];
-      const double k_stretch = stiffness[s] * stretch;
-      energy.Add(0.5 * k_stretch * stretch);
-      if (g == nullptr) continue;
-      const double scale = length > 0.0 ? k_stretch / length : 0.0;
-      const double gx = scale * dx;
-      const double gy = scale * dy;
-      g[ib] += gx;
-      g[ib + 1] += gy;
-      g[ia] -= gx;
-      g[ia + 1] -= gy;
+    // Energies are summed plainly within blocks of kBlock springs (a block
+    // sum of small positive terms carries a relative error of at most
+    // kBlock eps) and the block sums with compensation: the accuracy of a
+    // compensated sum at a fraction of its cost in the inner loop.
+    constexpr int64_t kBlock = 256;
+    const int64_t end = chunk_begin_[t + 1];
+    for (int64_t block = chunk_begin_[t]; block < end; block += kBlock) {
+      const int64_t block_end = std::min(end, block + kBlock);
+      double block_energy = 0.0;
+      for (int64_t s = block; s < block_end; ++s) {
+        const int64_t ia = 2 * int64_t{a[s]};
+        const int64_t ib = 2 * int64_t{b[s]};
+        const double dx = kDirectionX[direction[s]] + x[ib] - x[ia];
+        const double dy = kDirectionY[direction[s]] + x[ib + 1] - x[ia + 1];
+        const double length = std::sqrt(dx * dx + dy * dy);
+        const double stretch = length - rest_length[s];
+        const double k_stretch = stiffness[s] * stretch;
+        block_energy += k_stretch * stretch;
+        if (g == nullptr) continue;
+        const double scale = length > 0.0 ? k_stretch / length : 0.0;
+        const double gx = scale * dx;
+        const double gy = scale * dy;
+        g[ib] += gx;
+        g[ib + 1] += gy;
+        g[ia] -= gx;
+        g[ia + 1] -= gy;
+      }
+      energy.Add(0.5 * block_energy);
     }
     if (t == 0) {
       // The few springs with one fixed end.
