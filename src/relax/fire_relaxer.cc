@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -107,18 +108,18 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
   while (!converged) {
     if (iteration >= options.max_iterations) {
       summary->termination = "max_iterations";
-      summary->termination_message =
-          Sentence("FIRE reached the iteration limit of %.0f with max force "
-                   "%.3e.",
-                   static_cast<double>(options.max_iterations), max_force);
+      summary->termination_message = Sentence(
+          "FIRE reached the iteration limit of %.0f with max force "
+          "%.3e.",
+          static_cast<double>(options.max_iterations), max_force);
       break;
     }
     if (monitor->ElapsedSeconds() >= options.max_wall_seconds) {
       summary->termination = "max_wall_seconds";
-      summary->termination_message =
-          Sentence("FIRE reached the wall-clock limit of %g s with max force "
-                   "%.3e.",
-                   options.max_wall_seconds, max_force);
+      summary->termination_message = Sentence(
+          "FIRE reached the wall-clock limit of %g s with max force "
+          "%.3e.",
+          options.max_wall_seconds, max_force);
       break;
     }
     ++iteration;
@@ -160,10 +161,10 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
     // v <- v + dt F, then v <- (1 - alpha) v + alpha |v| F/|F|.
     const double new_v_squared =
         v_squared + 2.0 * dt * power + dt * dt * force_squared;
-    const double mix = force_squared > 0.0
-                           ? alpha * std::sqrt(std::max(new_v_squared, 0.0) /
-                                               force_squared)
-                           : 0.0;
+    const double mix =
+        force_squared > 0.0
+            ? alpha * std::sqrt(std::max(new_v_squared, 0.0) / force_squared)
+            : 0.0;
     const double keep = 1.0 - alpha;
     double v_max = 0.0;
     for (int64_t i = 0; i < n; ++i) {
@@ -185,9 +186,9 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
 
   if (converged) {
     summary->termination = "force_tolerance";
-    summary->termination_message = Sentence(
-        "FIRE met the force tolerance: max force %.3e < %.1e.", max_force,
-        options.force_tolerance);
+    summary->termination_message =
+        Sentence("FIRE met the force tolerance: max force %.3e < %.1e.",
+                 max_force, options.force_tolerance);
   }
   summary->iterations = iteration;
   summary->evaluations = evaluations;

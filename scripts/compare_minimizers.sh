@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# End-to-end comparison of every minimiser on the same networks, at several
+# sizes: runs `gelnet compare` per size (c = 0, one realisation, force 1e-6,
+# each run capped at MAX_SECONDS of wall time) and collects the rows into
+# OUT/minimizers.csv. The README's table comes from it.
+#
+#   bash scripts/compare_minimizers.sh [OUT] [MAX_SECONDS] [SIZES...]
+#
+# SIZES default: 64x48 128x96 256x192 512x384.
+set -euo pipefail
+out=${1:-results/minimizers}
+cap=${2:-600}
+shift $(( $# > 2 ? 2 : $# )) || true
+sizes=("$@")
+[ ${#sizes[@]} -gt 0 ] || sizes=(64x48 128x96 256x192 512x384)
+root=$(cd "$(dirname "$0")/.." && pwd)
+gelnet=${GELNET:-$root/build/gelnet}
+mkdir -p "$out"
+table="$out/minimizers.csv"
+rm -f "$table"
+for size in "${sizes[@]}"; do
+  lx=${size%x*}; ly=${size#*x}
+  echo "== $size"
+  "$gelnet" compare "$root/config/default.yaml" --out "$out/$size" \
+    --set name="compare_$size" --set network.lx="$lx" --set network.ly="$ly" \
+    --set "network.vacancy_concentrations=[0.0]" --set network.realizations=1 \
+    --set relax.max_iterations=10000000 --set relax.max_wall_seconds="$cap" \
+    --set output.network=false | tail -8
+  if [ ! -f "$table" ]; then
+    head -1 "$out/$size/comparison.csv" | sed 's/^/lx,ly,/' > "$table"
+  fi
+  tail -n +2 "$out/$size/comparison.csv" | sed "s/^/$lx,$ly,/" >> "$table"
+done
+echo "written $table"
