@@ -144,9 +144,9 @@ struct RelaxOptions {
   // FIRE 2.0 (minimizer fire; Guenole et al. 2020, Table 1 and Algorithm 2;
   // unit masses, time in units of 1/sqrt(k l^2)). Initial, largest and
   // smallest time step. Require 0 < dt_min <= dt_start <= dt_max.
-  double fire_dt_start = 0.05;
-  double fire_dt_max = 0.5;
-  double fire_dt_min = 0.001;
+  double fire_dt_start = 0.002;
+  double fire_dt_max = 0.02;
+  double fire_dt_min = 0.00004;
   // Steps with P = F.v > 0 before dt may grow again after a P <= 0 event.
   // Requires >= 0.
   int fire_n_delay = 20;
@@ -157,7 +157,7 @@ struct RelaxOptions {
   // Mixing v <- (1 - alpha) v + alpha |v| F/|F|, alpha reset to alpha_start
   // (in (0, 1)) on P <= 0 and multiplied by f_alpha (in (0, 1]) while P > 0.
   double fire_alpha_start = 0.25;
-  double fire_f_alpha = 0.99;
+  double fire_f_alpha = 0.999;
   // Largest displacement of any coordinate in one step (lattice units).
   // Requires > 0.
   double fire_max_step = 0.1;
