@@ -56,7 +56,7 @@ std::string Sentence(const char* format, double a, double b) {
 // that step only; dt itself is unchanged. |v + dt F|^2 is formed from
 // |v|^2, F.v and |F|^2 (all non-negative terms whenever P > 0; v is exactly
 // dt F otherwise), so a step takes one pass over the gradient after the
-// evaluation and two over v and x.
+// evaluation and one over v and x.
 void RelaxWithFire(const Network& network, const RelaxOptions& options,
                    ConvergenceMonitor* monitor, std::vector<double>* u,
                    RelaxSummary* summary) {
@@ -71,25 +71,36 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
   const Clock::time_point loop_start = Clock::now();
   double evaluation_seconds = 0.0;
   int64_t evaluations = 0;
-  // E(x) and g = dE/dx; returns E, and the max |g_i|, F.v, |F|^2 and |v|^2.
-  double max_force = 0.0, power = 0.0, force_squared = 0.0, v_squared = 0.0;
+  // E(x) and g = dE/dx; returns E and sets the max |g_i|, P = F.v and
+  // |F|^2. Four partial sums per quantity break the add-latency chains (a
+  // fixed order, so the result is deterministic).
+  double max_force = 0.0, power = 0.0, force_squared = 0.0;
   auto evaluate = [&]() {
     const Clock::time_point t0 = Clock::now();
     const double e = energy.Evaluate(x.data(), gradient.data()).Result();
     evaluation_seconds += SecondsSince(t0);
     ++evaluations;
-    double fmax = 0.0, p = 0.0, ff = 0.0, vv = 0.0;
-    for (int64_t i = 0; i < n; ++i) {
-      const double g = gradient[i];
-      fmax = std::max(fmax, std::fabs(g));
-      p -= g * v[i];
-      ff += g * g;
-      vv += v[i] * v[i];
+    double fmax[4] = {0.0, 0.0, 0.0, 0.0};
+    double p[4] = {0.0, 0.0, 0.0, 0.0};
+    double ff[4] = {0.0, 0.0, 0.0, 0.0};
+    const double* g = gradient.data();
+    const double* vel = v.data();
+    int64_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+      for (int k = 0; k < 4; ++k) {
+        fmax[k] = std::max(fmax[k], std::fabs(g[i + k]));
+        p[k] -= g[i + k] * vel[i + k];
+        ff[k] += g[i + k] * g[i + k];
+      }
     }
-    max_force = fmax;
-    power = p;
-    force_squared = ff;
-    v_squared = vv;
+    for (; i < n; ++i) {
+      fmax[0] = std::max(fmax[0], std::fabs(g[i]));
+      p[0] -= g[i] * vel[i];
+      ff[0] += g[i] * g[i];
+    }
+    max_force = std::max(std::max(fmax[0], fmax[1]), std::max(fmax[2], fmax[3]));
+    power = (p[0] + p[1]) + (p[2] + p[3]);
+    force_squared = (ff[0] + ff[1]) + (ff[2] + ff[3]);
     return e;
   };
 
@@ -97,6 +108,8 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
   double alpha = options.fire_alpha_start;
   // Effective time step of the last step taken (after the step limit).
   double dt_last = 0.0;
+  // |v|^2, kept up to date by the integration pass.
+  double v_squared = 0.0;
   int64_t n_positive = 0;
   int64_t n_negative = 0;
   int64_t iteration = 0;
@@ -148,11 +161,11 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
         }
         alpha = options.fire_alpha_start;
       }
-      if (dt_last > 0.0) {
-        const double back = 0.5 * dt_last;
-        for (int64_t i = 0; i < n; ++i) x[i] -= back * v[i];
+      const double back = 0.5 * dt_last;
+      for (int64_t i = 0; i < n; ++i) {
+        x[i] -= back * v[i];
+        v[i] = 0.0;
       }
-      std::fill(v.begin(), v.end(), 0.0);
       power = 0.0;
       v_squared = 0.0;
     }
@@ -165,18 +178,40 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
             ? alpha * std::sqrt(std::max(new_v_squared, 0.0) / force_squared)
             : 0.0;
     const double keep = 1.0 - alpha;
-    double v_max = 0.0;
-    for (int64_t i = 0; i < n; ++i) {
-      const double g = gradient[i];
-      const double vi = keep * (v[i] - dt * g) - mix * g;
-      v[i] = vi;
-      v_max = std::max(v_max, std::fabs(vi));
+    // One pass: new v, x += dt v, max |v_i| and |v|^2; if the step limit
+    // applies (rare: large forces early on), x is corrected afterwards.
+    double v_max[2] = {0.0, 0.0};
+    double vv[2] = {0.0, 0.0};
+    {
+      const double* g = gradient.data();
+      double* vel = v.data();
+      double* pos = x.data();
+      int64_t i = 0;
+      for (; i + 2 <= n; i += 2) {
+        for (int k = 0; k < 2; ++k) {
+          const double vi = keep * (vel[i + k] - dt * g[i + k]) - mix * g[i + k];
+          vel[i + k] = vi;
+          pos[i + k] += dt * vi;
+          v_max[k] = std::max(v_max[k], std::fabs(vi));
+          vv[k] += vi * vi;
+        }
+      }
+      for (; i < n; ++i) {
+        const double vi = keep * (vel[i] - dt * g[i]) - mix * g[i];
+        vel[i] = vi;
+        pos[i] += dt * vi;
+        v_max[0] = std::max(v_max[0], std::fabs(vi));
+        vv[0] += vi * vi;
+      }
     }
+    v_squared = vv[0] + vv[1];
+    const double v_largest = std::max(v_max[0], v_max[1]);
     double dt_step = dt;
-    if (dt * v_max > options.fire_max_step) {
-      dt_step = options.fire_max_step / v_max;
+    if (dt * v_largest > options.fire_max_step) {
+      dt_step = options.fire_max_step / v_largest;
+      const double correction = dt_step - dt;
+      for (int64_t i = 0; i < n; ++i) x[i] += correction * v[i];
     }
-    for (int64_t i = 0; i < n; ++i) x[i] += dt_step * v[i];
     dt_last = dt_step;
 
     e = evaluate();

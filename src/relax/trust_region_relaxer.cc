@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ceres/iteration_callback.h"
 #include "ceres/sized_cost_function.h"
@@ -51,11 +52,19 @@ class OffsetGuard final : public ceres::IterationCallback {
   void Start(double floor) {
     floor_ = floor;
     tripped_ = false;
+    costs_.clear();
+  }
+  // The decrease of Ceres' cost over the last n iterations of the solve.
+  double TailDrop(size_t n) const {
+    if (costs_.size() < 2) return 0.0;
+    const size_t first = costs_.size() > n ? costs_.size() - 1 - n : 0;
+    return std::max(0.0, costs_[first] - costs_.back());
   }
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& iteration) override {
     radius_ = iteration.trust_region_radius;
     final_cost_ = iteration.cost;
+    costs_.push_back(iteration.cost);
     static const int trace = EnvI("TR_TRACE", 0);
     if (trace > 0 && iteration.iteration % trace == 0) {
       std::fprintf(stderr,
@@ -81,6 +90,7 @@ class OffsetGuard final : public ceres::IterationCallback {
   bool tripped_ = false;
   double radius_ = 0.0;
   double final_cost_ = 0.0;
+  std::vector<double> costs_;
 };
 
 }  // namespace
@@ -141,8 +151,8 @@ void RelaxWithTrustRegion(const Network& network, const RelaxOptions& options,
   const int sub_iterations = EnvI("TR_SUBITER", 100000000);
   const double offset_factor = EnvD("TR_OFFSET_FACTOR", 4.0);
   const int carry_radius = EnvI("TR_CARRY", 1);
-  const bool full_offset = EnvI("TR_FULL_OFFSET", 1) != 0;
-  const bool no_guard = EnvI("TR_NOGUARD", 1) != 0;
+  const bool full_offset = EnvI("TR_FULL_OFFSET", 0) != 0;
+  const bool no_guard = EnvI("TR_NOGUARD", 0) != 0;
 
   ForceToleranceCallback callback(monitor);
   OffsetGuard guard;
@@ -151,7 +161,11 @@ void RelaxWithTrustRegion(const Network& network, const RelaxOptions& options,
 
   double linear_solver_seconds = 0.0;
   double radius = initial_radius;
-  double last_drop = -1.0;
+  double last_drop = 0.0;
+  double tail_drop = 0.0;
+  int segments = 0;
+  const double tail_factor = EnvD("TR_TAIL_FACTOR", 100.0);
+  const size_t tail_n = EnvI("TR_TAIL_N", 20);
   int sub_solves = 0;
   RunSegments(
       options, monitor, &callback,
@@ -173,18 +187,22 @@ void RelaxWithTrustRegion(const Network& network, const RelaxOptions& options,
           const double reference = spring_problem.ResetReference();
           double offset = 0.0;
           if (num_offsets > 0) {
-            offset = last_drop < 0.0 || full_offset
-                         ? reference
-                         : std::min(reference,
-                                    std::max(offset_factor * last_drop,
-                                             1e-12 * reference));
+            if (segments == 0 || full_offset) {
+              offset = reference;
+            } else if (total.iterations == 0) {
+              offset = std::min(reference,
+                                std::max(tail_factor * tail_drop,
+                                         1e-14 * reference));
+            } else {
+              offset = std::min(reference, offset_factor * last_drop);
+            }
             for (size_t i = 0; i < num_offsets; ++i) {
               offsets[i].set_cost(offset / num_offsets);
             }
           }
           callback.StartSegment(summary->iterations + total.iterations,
                                 reference - offset);
-          guard.Start(num_offsets > 0 && !no_guard
+          guard.Start(num_offsets > 0 && !no_guard && offset < reference
                           ? 0.25 * offset
                           : -std::numeric_limits<double>::infinity());
           const int cap = std::min(remaining, sub_iterations);
@@ -210,6 +228,7 @@ void RelaxWithTrustRegion(const Network& network, const RelaxOptions& options,
           ++sub_solves;
           radius = std::max(guard.radius(), 1e-8);
           last_drop = std::max(0.0, offset - guard.final_cost());
+          tail_drop = guard.TailDrop(tail_n);
           total.iterations += result.iterations;
           total.evaluations += result.evaluations;
           total.gradient_evaluations += result.gradient_evaluations;
@@ -237,6 +256,7 @@ void RelaxWithTrustRegion(const Network& network, const RelaxOptions& options,
               result.message.find("time") == std::string::npos;
           if (!guard.tripped() && !hit_local_cap) break;
         }
+        ++segments;
         if (std::getenv("TR_DEBUG")) {
           std::fprintf(stderr, "segment: %lld iterations, %s\n",
                        static_cast<long long>(total.iterations),
