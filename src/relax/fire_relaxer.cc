@@ -53,7 +53,9 @@ std::string Sentence(const char* format, double a, double b) {
 //     stop if max_i |F_i| < force_tolerance, or at the iteration / time cap
 //
 // The step limit shortens the effective time step dt' = dt |s| / |dt v| of
-// that step only; dt itself is unchanged. |v + dt F|^2 is formed from
+// that step only; dt itself is unchanged. The half-step correction uses dt'
+// of the step that produced v (as LAMMPS' min_style fire does), i.e. it
+// undoes half of the displacement actually made. |v + dt F|^2 is formed from
 // |v|^2, F.v and |F|^2 (all non-negative terms whenever P > 0; v is exactly
 // dt F otherwise), so a step takes one pass over the gradient after the
 // evaluation and one over v and x.
@@ -98,7 +100,8 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
       p[0] -= g[i] * vel[i];
       ff[0] += g[i] * g[i];
     }
-    max_force = std::max(std::max(fmax[0], fmax[1]), std::max(fmax[2], fmax[3]));
+    max_force =
+        std::max(std::max(fmax[0], fmax[1]), std::max(fmax[2], fmax[3]));
     power = (p[0] + p[1]) + (p[2] + p[3]);
     force_squared = (ff[0] + ff[1]) + (ff[2] + ff[3]);
     return e;
@@ -189,7 +192,8 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
       int64_t i = 0;
       for (; i + 2 <= n; i += 2) {
         for (int k = 0; k < 2; ++k) {
-          const double vi = keep * (vel[i + k] - dt * g[i + k]) - mix * g[i + k];
+          const double vi =
+              keep * (vel[i + k] - dt * g[i + k]) - mix * g[i + k];
           vel[i + k] = vi;
           pos[i + k] += dt * vi;
           v_max[k] = std::max(v_max[k], std::fabs(vi));

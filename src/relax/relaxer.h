@@ -141,7 +141,8 @@ struct RelaxOptions {
   TrustRegionStrategy trust_region_strategy =
       TrustRegionStrategy::kLevenbergMarquardt;
 
-  // FIRE 2.0 (minimizer fire; Guenole et al. 2020, Table 1 and Algorithm 2;
+  // FIRE 2.0 (minimizer fire; Guenole et al. 2020, Algorithm 2; Table 1's
+  // values except dt (scaled to the stiffest springs) and f_alpha (0.999);
   // unit masses, time in units of 1/sqrt(k l^2)). Initial, largest and
   // smallest time step. Require 0 < dt_min <= dt_start <= dt_max.
   double fire_dt_start = 0.002;
