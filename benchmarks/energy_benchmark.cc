@@ -7,8 +7,8 @@
 //
 // Counters: springs, and for the fused path the bytes it must touch per
 // evaluation (25 bytes per spring of SoA data, plus 48 bytes per free node:
-// x read, gradient zeroed and written, and with 2 threads one private
-// gradient buffer zeroed, written and added) as a rate.
+// x read, gradient zeroed and written; the overlap buffers of the second
+// thread, about one lattice row, are not counted) as a rate.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -79,7 +79,7 @@ void BM_FusedPathEvaluate(benchmark::State& state) {
   }
   const double free_nodes = static_cast<double>(network.num_free_nodes());
   const double bytes =
-      25.0 * network.num_springs() + (threads > 1 ? 80.0 : 48.0) * free_nodes;
+      25.0 * network.num_springs() + 48.0 * free_nodes;
   state.counters["springs"] = static_cast<double>(network.num_springs());
   state.counters["bytes_per_eval"] = bytes;
   state.counters["bandwidth"] =

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "relax/thread_pool.h"
 
@@ -49,15 +50,61 @@ FusedEnergy::FusedEnergy(const Network& network, int threads)
     }
   }
   fixed_energy_ = fixed.Result();
+  PartitionAmongThreads();
+}
+
+void FusedEnergy::PartitionAmongThreads() {
   const int t_count = pool_->size();
   const int64_t springs = static_cast<int64_t>(a_.size());
-  for (int t = 0; t <= t_count; ++t)
-    chunk_begin_.push_back(springs * t / t_count);
-  thread_gradient_.resize(t_count);
-  for (int t = 1; t < t_count; ++t) {
-    thread_gradient_[t].assign(2 * num_free_, 0.0);
+  chunk_begin_.assign(t_count + 1, 0);
+  for (int t = 0; t <= t_count; ++t) chunk_begin_[t] = springs * t / t_count;
+  chunk_direct_begin_.assign(t_count, 0);
+  node_begin_.assign(t_count + 1, 0);
+  overlap_begin_.assign(t_count, 0);
+  overlap_end_.assign(t_count, 0);
+  thread_gradient_.assign(t_count, {});
+  thread_energy_.assign(t_count, CompensatedSum());
+  // Thread 0 writes straight into the gradient; so does thread t for every
+  // spring from chunk_direct_begin_[t] on, whose nodes all lie above every
+  // node touched by threads 0 .. t-1. The few springs at the start of a
+  // chunk that share nodes with earlier chunks go to a small private buffer
+  // that is added after the pass, in thread order.
+  int32_t max_node_so_far = -1;
+  for (const int32_t node : single_node_)
+    max_node_so_far = std::max(max_node_so_far, node);
+  for (int t = 0; t < t_count; ++t) {
+    const int64_t begin = chunk_begin_[t];
+    const int64_t end = chunk_begin_[t + 1];
+    int64_t direct = begin;
+    if (t > 0) {
+      for (int64_t s = end - 1; s >= begin; --s) {
+        if (std::min(a_[s], b_[s]) <= max_node_so_far) {
+          direct = s + 1;
+          break;
+        }
+      }
+    }
+    chunk_direct_begin_[t] = direct;
+    node_begin_[t] = max_node_so_far + 1;
+    if (t == 0) node_begin_[t] = 0;
+    int32_t low = std::numeric_limits<int32_t>::max(), high = -1;
+    for (int64_t s = begin; s < direct; ++s) {
+      low = std::min({low, a_[s], b_[s]});
+      high = std::max({high, a_[s], b_[s]});
+    }
+    if (high >= low) {
+      overlap_begin_[t] = low;
+      overlap_end_[t] = high + 1;
+      thread_gradient_[t].assign(2 * int64_t{high + 1 - low}, 0.0);
+    }
+    for (int64_t s = begin; s < end; ++s)
+      max_node_so_far = std::max({max_node_so_far, a_[s], b_[s]});
   }
-  thread_energy_.resize(t_count);
+  node_begin_[t_count] = static_cast<int32_t>(num_free_);
+  // A thread's direct springs stay inside its zeroed node range
+  // [node_begin_[t], node_begin_[t+1]).
+  for (int t = 1; t <= t_count; ++t)
+    node_begin_[t] = std::max(node_begin_[t], node_begin_[t - 1]);
 }
 
 FusedEnergy::~FusedEnergy() = default;
@@ -84,47 +131,23 @@ void FusedEnergy::FromParameters(const double* x,
 
 CompensatedSum FusedEnergy::Evaluate(const double* x, double* gradient) const {
   const int t_count = pool_->size();
-  const int64_t n_parameters = 2 * num_free_;
   pool_->Run([&](int t) {
-    double* g = gradient == nullptr ? nullptr
-                : t == 0            ? gradient
-                                    : thread_gradient_[t].data();
-    if (g != nullptr) std::memset(g, 0, sizeof(double) * n_parameters);
-    CompensatedSum energy;
-    const int32_t* a = a_.data();
-    const int32_t* b = b_.data();
-    const uint8_t* direction = direction_.data();
-    const double* rest_length = rest_length_.data();
-    const double* stiffness = stiffness_.data();
-    // Energies are summed plainly within blocks of kBlock springs (a block
-    // sum of small positive terms carries a relative error of at most
-    // kBlock eps) and the block sums with compensation: the accuracy of a
-    // compensated sum at a fraction of its cost in the inner loop.
-    constexpr int64_t kBlock = 256;
-    const int64_t end = chunk_begin_[t + 1];
-    for (int64_t block = chunk_begin_[t]; block < end; block += kBlock) {
-      const int64_t block_end = std::min(end, block + kBlock);
-      double block_energy = 0.0;
-      for (int64_t s = block; s < block_end; ++s) {
-        const int64_t ia = 2 * int64_t{a[s]};
-        const int64_t ib = 2 * int64_t{b[s]};
-        const double dx = kDirectionX[direction[s]] + x[ib] - x[ia];
-        const double dy = kDirectionY[direction[s]] + x[ib + 1] - x[ia + 1];
-        const double length = std::sqrt(dx * dx + dy * dy);
-        const double stretch = length - rest_length[s];
-        const double k_stretch = stiffness[s] * stretch;
-        block_energy += k_stretch * stretch;
-        if (g == nullptr) continue;
-        const double scale = length > 0.0 ? k_stretch / length : 0.0;
-        const double gx = scale * dx;
-        const double gy = scale * dy;
-        g[ib] += gx;
-        g[ib + 1] += gy;
-        g[ia] -= gx;
-        g[ia + 1] -= gy;
+    double* overlap = nullptr;
+    if (gradient != nullptr) {
+      std::memset(gradient + 2 * int64_t{node_begin_[t]}, 0,
+                  sizeof(double) * 2 *
+                      int64_t{node_begin_[t + 1] - node_begin_[t]});
+      if (!thread_gradient_[t].empty()) {
+        std::memset(thread_gradient_[t].data(), 0,
+                    sizeof(double) * thread_gradient_[t].size());
+        // Indexed by parameter, valid over [overlap_begin_, overlap_end_).
+        overlap = thread_gradient_[t].data() - 2 * int64_t{overlap_begin_[t]};
       }
-      energy.Add(0.5 * block_energy);
     }
+    CompensatedSum energy;
+    energy.Add(SpringRange(x, overlap, chunk_begin_[t], chunk_direct_begin_[t]));
+    energy.Add(SpringRange(x, gradient, chunk_direct_begin_[t],
+                           chunk_begin_[t + 1]));
     if (t == 0) {
       // The few springs with one fixed end.
       for (size_t s = 0; s < single_node_.size(); ++s) {
@@ -133,28 +156,65 @@ CompensatedSum FusedEnergy::Evaluate(const double* x, double* gradient) const {
         energy.Add(EvaluateSpring(
             single_dx_[s] + x[i], single_dy_[s] + x[i + 1],
             single_rest_length_[s], single_stiffness_[s], &gx, &gy));
-        if (g == nullptr) continue;
-        g[i] += gx;
-        g[i + 1] += gy;
+        if (gradient == nullptr) continue;
+        gradient[i] += gx;
+        gradient[i + 1] += gy;
       }
     }
     thread_energy_[t] = energy;
   });
-  if (gradient != nullptr && t_count > 1) {
-    // Add the private buffers in thread order, in parallel over entries.
-    pool_->Run([&](int t) {
-      const int64_t begin = n_parameters * t / t_count;
-      const int64_t end = n_parameters * (t + 1) / t_count;
-      for (int u = 1; u < t_count; ++u) {
-        const double* source = thread_gradient_[u].data();
-        for (int64_t i = begin; i < end; ++i) gradient[i] += source[i];
-      }
-    });
+  if (gradient != nullptr) {
+    // The overlap buffers, in thread order (deterministic).
+    for (int t = 1; t < t_count; ++t) {
+      const double* source = thread_gradient_[t].data();
+      const int64_t offset = 2 * int64_t{overlap_begin_[t]};
+      for (size_t i = 0; i < thread_gradient_[t].size(); ++i)
+        gradient[offset + i] += source[i];
+    }
   }
   CompensatedSum total;
   total.Add(fixed_energy_);
   for (int t = 0; t < t_count; ++t) total.Add(thread_energy_[t]);
   return total;
+}
+
+CompensatedSum FusedEnergy::SpringRange(const double* x, double* g,
+                                        int64_t begin, int64_t end) const {
+  CompensatedSum energy;
+  const int32_t* a = a_.data();
+  const int32_t* b = b_.data();
+  const uint8_t* direction = direction_.data();
+  const double* rest_length = rest_length_.data();
+  const double* stiffness = stiffness_.data();
+  // Energies are summed plainly within blocks of kBlock springs (a block
+  // sum of small positive terms carries a relative error of at most
+  // kBlock eps) and the block sums with compensation: the accuracy of a
+  // compensated sum at a fraction of its cost in the inner loop.
+  constexpr int64_t kBlock = 256;
+  for (int64_t block = begin; block < end; block += kBlock) {
+    const int64_t block_end = std::min(end, block + kBlock);
+    double block_energy = 0.0;
+    for (int64_t s = block; s < block_end; ++s) {
+      const int64_t ia = 2 * int64_t{a[s]};
+      const int64_t ib = 2 * int64_t{b[s]};
+      const double dx = kDirectionX[direction[s]] + x[ib] - x[ia];
+      const double dy = kDirectionY[direction[s]] + x[ib + 1] - x[ia + 1];
+      const double length = std::sqrt(dx * dx + dy * dy);
+      const double stretch = length - rest_length[s];
+      const double k_stretch = stiffness[s] * stretch;
+      block_energy += k_stretch * stretch;
+      if (g == nullptr) continue;
+      const double scale = length > 0.0 ? k_stretch / length : 0.0;
+      const double gx = scale * dx;
+      const double gy = scale * dy;
+      g[ib] += gx;
+      g[ib + 1] += gy;
+      g[ia] -= gx;
+      g[ia + 1] -= gy;
+    }
+    energy.Add(0.5 * block_energy);
+  }
+  return energy;
 }
 
 }  // namespace gelnet

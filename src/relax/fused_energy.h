@@ -23,9 +23,12 @@ class ThreadPool;
 // (zero at |d| = 0), with x = 0 at fixed nodes. Springs between two free
 // nodes are held as SoA arrays in lattice order (a, b, orientation, l0, k:
 // 25 bytes each) and split into one contiguous chunk per thread; each thread
-// sums its energies with compensation and its gradient into a private
-// buffer, and the buffers are added in thread order, so the result is
-// deterministic for a given thread count.
+// sums its energies with compensation and writes its gradient straight into
+// the output for the nodes only it touches; the springs at the start of a
+// chunk that share nodes with earlier chunks (about one lattice row) go to a
+// small private buffer added after the pass in thread order, so the result
+// is deterministic for a given thread count and each evaluation touches the
+// gradient once.
 class FusedEnergy {
  public:
   FusedEnergy(const Network& network, int threads);
@@ -45,6 +48,12 @@ class FusedEnergy {
   CompensatedSum Evaluate(const double* x, double* gradient) const;
 
  private:
+  void PartitionAmongThreads();
+  // Energy of the two-free springs [begin, end); gradient added to g
+  // (indexed by parameter) if not null.
+  CompensatedSum SpringRange(const double* x, double* g, int64_t begin,
+                             int64_t end) const;
+
   int64_t num_free_ = 0;
   // Parameter-node index of every node, -1 for fixed nodes.
   std::vector<int32_t> free_index_;
@@ -61,9 +70,15 @@ class FusedEnergy {
       single_stiffness_;
   double fixed_energy_ = 0.0;
   std::unique_ptr<ThreadPool> pool_;
-  // Chunk boundaries into the two-free spring arrays, one chunk per thread.
+  // Chunk boundaries into the two-free spring arrays, one chunk per thread,
+  // and within chunk t the first spring that writes straight to the output.
   std::vector<int64_t> chunk_begin_;
-  // Private gradient buffers of threads 1 .. T-1.
+  std::vector<int64_t> chunk_direct_begin_;
+  // Thread t zeroes and owns gradient nodes [node_begin_[t], node_begin_[t+1]).
+  std::vector<int32_t> node_begin_;
+  // Node range of thread t's overlap buffer.
+  std::vector<int32_t> overlap_begin_, overlap_end_;
+  // Overlap buffers (empty for thread 0).
   mutable std::vector<std::vector<double>> thread_gradient_;
   mutable std::vector<CompensatedSum> thread_energy_;
 };
