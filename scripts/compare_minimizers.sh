@@ -6,7 +6,9 @@
 #
 #   bash scripts/compare_minimizers.sh [OUT] [MAX_SECONDS] [SIZES...]
 #
-# SIZES default: 64x48 128x96 256x192 512x384.
+# SIZES default: 64x48 128x96 256x192 512x384. MINIMIZERS (environment,
+# comma-separated) restricts the minimisers; a size written as
+# 256x192:lbfgs,fused_lbfgs restricts them for that size only.
 set -euo pipefail
 out=${1:-results/minimizers}
 cap=${2:-600}
@@ -18,14 +20,19 @@ gelnet=${GELNET:-$root/build/gelnet}
 mkdir -p "$out"
 table="$out/minimizers.csv"
 rm -f "$table"
-for size in "${sizes[@]}"; do
+for entry in "${sizes[@]}"; do
+  size=${entry%%:*}
+  only=${MINIMIZERS:-}
+  [ "$entry" = "$size" ] || only=${entry#*:}
   lx=${size%x*}; ly=${size#*x}
+  select=()
+  [ -z "$only" ] || select=(--minimizers "$only")
   echo "== $size"
   "$gelnet" compare "$root/config/default.yaml" --out "$out/$size" \
     --set name="compare_$size" --set network.lx="$lx" --set network.ly="$ly" \
     --set "network.vacancy_concentrations=[0.0]" --set network.realizations=1 \
     --set relax.max_iterations=10000000 --set relax.max_wall_seconds="$cap" \
-    --set output.network=false | tail -8
+    --set output.network=false "${select[@]}" | tail -10
   if [ ! -f "$table" ]; then
     head -1 "$out/$size/comparison.csv" | sed 's/^/lx,ly,/' > "$table"
   fi

@@ -250,6 +250,50 @@ status=$?
 "$gelnet" run --help > "$work/help.log" 2>&1
 [ $? -eq 0 ] && grep -q -- "--set" "$work/help.log" && pass "--help exits 0 and documents --set" || fail "--help exits 0 and documents --set"
 
+# --- gelnet compare, and relax.minimizer as a list ---------------------------------
+cat > "$work/compare.yaml" <<'YAML'
+name: cmp
+seed: 11
+network:
+  lx: 12
+  ly: 10
+  vacancy_concentrations: [0.0, 0.2]
+  realizations: 2
+relax:
+  force_tolerance: 1.0e-6
+  threads: 1
+output:
+  network: false
+YAML
+"$gelnet" compare "$work/compare.yaml" --out "$work/cmp" --minimizers lbfgs,fused_lbfgs > "$work/cmp.log" 2>&1
+[ $? -eq 0 ] && [ -f "$work/cmp/comparison.csv" ] && [ -f "$work/cmp/lbfgs/runs.csv" ] && [ -f "$work/cmp/fused_lbfgs/runs.csv" ] \
+  && pass "compare writes comparison.csv and one directory per minimiser" || { fail "compare writes comparison.csv"; cat "$work/cmp.log"; }
+grep -q "fused_lbfgs" "$work/cmp.log" && pass "compare prints its table" || fail "compare prints its table"
+# Same networks: the same seeds in both runs.csv; both converge to the same
+# energy per spring (the minimum of each network is reached by both).
+if $py - "$work/cmp" <<'PY'
+import sys, numpy as np
+d = sys.argv[1]
+t = np.genfromtxt(d + "/comparison.csv", delimiter=",", names=True, dtype=None, encoding=None, deletechars="")
+assert t.shape == (4,), t.shape
+assert set(t["minimizer"]) == {"lbfgs", "fused_lbfgs"}
+assert all(t["converged"] == t["realizations"]), t["converged"]
+a = np.genfromtxt(d + "/lbfgs/runs.csv", delimiter=",", names=True, dtype=None, encoding=None)
+b = np.genfromtxt(d + "/fused_lbfgs/runs.csv", delimiter=",", names=True, dtype=None, encoding=None)
+assert list(a["seed"]) == list(b["seed"])
+for c in (0.0, 0.2):
+    ea = t["energy_per_spring"][(t["minimizer"] == "lbfgs") & (t["vacancy_concentration"] == c)][0]
+    eb = t["energy_per_spring"][(t["minimizer"] == "fused_lbfgs") & (t["vacancy_concentration"] == c)][0]
+    assert abs(ea - eb) <= 1e-3 * ea, (c, ea, eb)
+PY
+then pass "compare: same seeds, same energies, loads in NumPy"; else fail "compare: same seeds, same energies, loads in NumPy"; fi
+$py "$(dirname "$0")/../scripts/plot_comparison.py" "$work/cmp" -o "$work/cmp.png" > /dev/null 2>&1
+[ -s "$work/cmp.png" ] && pass "plot_comparison.py writes a PNG" || fail "plot_comparison.py writes a PNG"
+"$gelnet" run "$work/compare.yaml" --out "$work/cmp_list" --set "relax.minimizer=[fused_lbfgs, lbfgs]" > "$work/cmp_list.log" 2>&1
+[ $? -eq 0 ] && [ -f "$work/cmp_list/comparison.csv" ] && [ -d "$work/cmp_list/fused_lbfgs" ] && [ -d "$work/cmp_list/lbfgs" ] \
+  && [ ! -d "$work/cmp_list/fire" ] && pass "run with relax.minimizer as a list compares those minimisers" \
+  || { fail "run with relax.minimizer as a list compares those minimisers"; cat "$work/cmp_list.log"; }
+
 # --- gelnet synthetic (paper Fig. 9a) --------------------------------------------
 "$gelnet" synthetic --out "$work/synthetic" --levels 8 --realizations 2 --q 1,2 > "$work/synthetic.log" 2>&1
 [ $? -eq 0 ] && [ -f "$work/synthetic/self_affine/hurst.csv" ] && [ -f "$work/synthetic/with_jumps/r000/surface.csv" ] \

@@ -513,6 +513,41 @@ TEST(Config, RejectsEmptyConcentrationList) {
               "network.vacancy_concentrations", "must not be empty");
 }
 
+TEST(Config, AcceptsMinimizerList) {
+  const ExperimentConfig one =
+      ParseExperimentConfig("relax:\n  minimizer: fire\n", kSource);
+  EXPECT_EQ(one.relax.minimizer, MinimizerType::kFire);
+  EXPECT_EQ(one.minimizers, std::vector<MinimizerType>{MinimizerType::kFire});
+  const ExperimentConfig list = ParseExperimentConfig(
+      "relax:\n  minimizer: [fused_lbfgs, lbfgs, fire]\n", kSource);
+  EXPECT_EQ(list.relax.minimizer, MinimizerType::kFusedLbfgs);
+  EXPECT_EQ(list.minimizers,
+            (std::vector<MinimizerType>{MinimizerType::kFusedLbfgs,
+                                        MinimizerType::kLbfgs,
+                                        MinimizerType::kFire}));
+  // A list round-trips through the resolved YAML, and an override with one
+  // name turns it back into a single minimiser.
+  const ExperimentConfig again =
+      ParseExperimentConfig(ResolvedConfigYaml(list), "resolved");
+  EXPECT_EQ(again.minimizers, list.minimizers);
+  const ExperimentConfig single = ParseExperimentConfig(
+      "relax:\n  minimizer: [fused_lbfgs, lbfgs]\n", kSource,
+      {"relax.minimizer=lbfgs"});
+  EXPECT_EQ(single.relax.minimizer, MinimizerType::kLbfgs);
+  EXPECT_EQ(single.minimizers.size(), 1u);
+}
+
+TEST(Config, RejectsBadMinimizerList) {
+  ExpectError(ErrorOf("relax:\n  minimizer:\n    - lbfgs\n    - bfgs\n"), 4,
+              "relax.minimizer", "element 1: unknown value 'bfgs'");
+  ExpectError(ErrorOf("relax:\n  minimizer: [lbfgs, fire, lbfgs]\n"), 2,
+              "relax.minimizer", "element 2: duplicate value 'lbfgs'");
+  ExpectError(ErrorOf("relax:\n  minimizer: []\n"), 2, "relax.minimizer",
+              "must not be an empty list");
+  ExpectError(ErrorOf("relax:\n  minimizer: [[lbfgs]]\n"), 2,
+              "relax.minimizer", "element 0: expected one of");
+}
+
 TEST(Config, RejectsUnknownEnumListingAllowed) {
   const ConfigError error = ErrorOf("relax:\n  minimizer: bfgs_typo\n");
   ExpectError(error, 2, "relax.minimizer", "unknown value 'bfgs_typo'");

@@ -21,10 +21,31 @@ namespace {
 constexpr int kExitRuntimeError = 1;
 constexpr int kExitBadInput = 2;
 
+// Every minimiser of `minimizers` on the same networks into OUT/<minimizer>/,
+// then the table and OUT/comparison.csv.
+int Compare(gelnet::ExperimentConfig config,
+            const std::vector<gelnet::MinimizerType>& minimizers,
+            std::string out_dir, bool overwrite) {
+  config.relax.quiet = true;
+  if (out_dir.empty()) out_dir = "results/" + config.name + "_compare";
+  const auto rows = gelnet::RunComparison(config, minimizers, out_dir,
+                                          overwrite, &std::cout);
+  std::cout << gelnet::ComparisonTable(rows, config.analysis.scaling.q)
+            << "written " << out_dir << "/comparison.csv" << std::endl;
+  return 0;
+}
+
 int Run(const std::string& config_path, std::string out_dir,
         const std::vector<std::string>& overrides, bool quiet, bool overwrite) {
   gelnet::ExperimentConfig config =
       gelnet::LoadExperimentConfig(config_path, overrides);
+  if (config.minimizers.size() > 1) {
+    std::cout << "gelnet run " << config_path << ": relax.minimizer lists "
+              << config.minimizers.size()
+              << " minimisers; comparing them on the same networks"
+              << std::endl;
+    return Compare(config, config.minimizers, out_dir, overwrite);
+  }
   if (quiet) config.relax.quiet = true;
   if (out_dir.empty()) out_dir = "results/" + config.name;
   gelnet::RunOptions options;
@@ -205,7 +226,7 @@ int main(int argc, char** argv) {
   compare->add_option("--out", compare_out,
                       "output directory (default results/<name>_compare)");
   compare->add_option("--minimizers", compare_minimizers,
-                      "comma-separated minimisers (default: all)");
+                      "comma-separated minimisers (default: relax.minimizer when it is a list, else all)");
   compare->add_option("--set", compare_overrides, "override a key")->take_all();
   compare->add_flag("--overwrite", compare_overwrite,
                     "recompute tasks already done");
@@ -226,9 +247,14 @@ int main(int argc, char** argv) {
     if (compare->parsed()) {
       gelnet::ExperimentConfig config =
           gelnet::LoadExperimentConfig(compare_config, compare_overrides);
-      config.relax.quiet = true;
       std::vector<gelnet::MinimizerType> minimizers;
       std::string list = compare_minimizers;
+      if (list.empty() && config.minimizers.size() > 1) {
+        for (const gelnet::MinimizerType type : config.minimizers) {
+          list += (list.empty() ? "" : ",") +
+                  std::string(gelnet::MinimizerTypeToString(type));
+        }
+      }
       if (list.empty()) {
         for (const std::string& name : gelnet::MinimizerTypeNames()) {
           list += (list.empty() ? "" : ",") + name;
@@ -253,14 +279,7 @@ int main(int argc, char** argv) {
         if (comma == std::string::npos) break;
         start = comma + 1;
       }
-      const std::string out = compare_out.empty()
-                                  ? "results/" + config.name + "_compare"
-                                  : compare_out;
-      const auto rows = gelnet::RunComparison(config, minimizers, out,
-                                              compare_overwrite, &std::cout);
-      std::cout << gelnet::ComparisonTable(rows, config.analysis.scaling.q)
-                << "written " << out << "/comparison.csv" << std::endl;
-      return 0;
+      return Compare(config, minimizers, compare_out, compare_overwrite);
     }
     if (synthetic->parsed()) {
       if (!synthetic_orders.empty()) {

@@ -43,6 +43,7 @@ std::vector<ComparisonRow> RunComparison(
   for (const MinimizerType minimizer : minimizers) {
     ExperimentConfig variant = config;
     variant.relax.minimizer = minimizer;
+    variant.minimizers = {minimizer};
     const std::string variant_dir =
         JoinPath(out_dir, MinimizerTypeToString(minimizer));
     if (log != nullptr) {

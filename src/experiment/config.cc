@@ -516,6 +516,64 @@ KeySpec Key(std::string path, Access access, Bounds bounds = Unbounded()) {
   return spec;
 }
 
+// relax.minimizer: one minimiser, or a list of distinct ones to compare on
+// the same networks (ExperimentConfig::minimizers; relax.minimizer is then
+// the first).
+KeySpec MinimizerKey() {
+  KeySpec spec;
+  spec.path = "relax.minimizer";
+  spec.parse = [](const YAML::Node& node, const Site& site,
+                  ExperimentConfig* config) {
+    using EnumCodec = Codec<MinimizerType>;
+    if (!node.IsSequence()) {
+      config->relax.minimizer = EnumCodec::Parse(node, site, Unbounded());
+      config->minimizers = {config->relax.minimizer};
+      return;
+    }
+    if (node.size() == 0) site.Fail("must not be an empty list");
+    std::vector<MinimizerType> minimizers;
+    for (size_t i = 0; i < node.size(); ++i) {
+      Site element_site = site;
+      if (site.line > 0 && LineOf(node[i]) > 0) {
+        element_site.line = LineOf(node[i]);
+      }
+      const std::string prefix = "element " + std::to_string(i) + ": ";
+      if (!node[i].IsScalar()) {
+        element_site.Fail(prefix + "expected one of " +
+                          JoinNames(MinimizerTypeNames()) + ", got " +
+                          DescribeNode(node[i]));
+      }
+      MinimizerType type{};
+      if (!StringToMinimizerType(node[i].Scalar(), &type)) {
+        element_site.Fail(prefix + "unknown value '" + node[i].Scalar() +
+                          "'; allowed values: " +
+                          JoinNames(MinimizerTypeNames()));
+      }
+      for (size_t j = 0; j < minimizers.size(); ++j) {
+        if (minimizers[j] == type) {
+          element_site.Fail(prefix + "duplicate value '" + node[i].Scalar() +
+                            "' (same as element " + std::to_string(j) + ")");
+        }
+      }
+      minimizers.push_back(type);
+    }
+    config->minimizers = minimizers;
+    config->relax.minimizer = minimizers.front();
+  };
+  spec.emit = [](const ExperimentConfig& config, YAML::Emitter* out) {
+    if (config.minimizers.size() <= 1) {
+      *out << std::string(MinimizerTypeToString(config.relax.minimizer));
+      return;
+    }
+    *out << YAML::Flow << YAML::BeginSeq;
+    for (const MinimizerType type : config.minimizers) {
+      *out << std::string(MinimizerTypeToString(type));
+    }
+    *out << YAML::EndSeq;
+  };
+  return spec;
+}
+
 // clang-format off
 const std::vector<KeySpec>& KeyTable() {
   static const auto* const kTable = new std::vector<KeySpec>{
@@ -526,7 +584,7 @@ const std::vector<KeySpec>& KeyTable() {
     Key("network.gamma", [](auto& c) -> auto& { return c.network.gamma; }, GreaterThan(0)),
     Key("network.vacancy_concentrations", [](auto& c) -> auto& { return c.vacancy_concentrations; }, ClosedOpen(0, 1)),
     Key("network.realizations", [](auto& c) -> auto& { return c.realizations; }, AtLeast(1)),
-    Key("relax.minimizer", [](auto& c) -> auto& { return c.relax.minimizer; }),
+    MinimizerKey(),
     Key("relax.force_tolerance", [](auto& c) -> auto& { return c.relax.force_tolerance; }, GreaterThan(0)),
     Key("relax.max_iterations", [](auto& c) -> auto& { return c.relax.max_iterations; }, AtLeast(0)),
     Key("relax.max_wall_seconds", [](auto& c) -> auto& { return c.relax.max_wall_seconds; }, GreaterThan(0)),

@@ -56,6 +56,10 @@ struct ExperimentConfig {
   // Realisations per concentration. Requires >= 1.
   int realizations = 1;
   RelaxOptions relax;
+  // relax.minimizer given as a list: the minimisers to compare on the same
+  // networks (`gelnet run` then runs a comparison); relax.minimizer is the
+  // first. Empty or one element: a single run with relax.minimizer.
+  std::vector<MinimizerType> minimizers;
   AnalysisOptions analysis;
   OutputOptions output;
 };
