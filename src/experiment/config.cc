@@ -302,6 +302,39 @@ struct EnumSpelling<LineSearchInterpolation> {
 };
 
 template <>
+struct EnumSpelling<PreconditionerType> {
+  static const char* ToString(PreconditionerType v) {
+    return PreconditionerTypeToString(v);
+  }
+  static bool FromString(const std::string& s, PreconditionerType* v) {
+    return StringToPreconditionerType(s, v);
+  }
+  static std::vector<std::string> Names() { return PreconditionerTypeNames(); }
+};
+
+template <>
+struct EnumSpelling<FactorOrdering> {
+  static const char* ToString(FactorOrdering v) {
+    return FactorOrderingToString(v);
+  }
+  static bool FromString(const std::string& s, FactorOrdering* v) {
+    return StringToFactorOrdering(s, v);
+  }
+  static std::vector<std::string> Names() { return FactorOrderingNames(); }
+};
+
+template <>
+struct EnumSpelling<FactorPrecision> {
+  static const char* ToString(FactorPrecision v) {
+    return FactorPrecisionToString(v);
+  }
+  static bool FromString(const std::string& s, FactorPrecision* v) {
+    return StringToFactorPrecision(s, v);
+  }
+  static std::vector<std::string> Names() { return FactorPrecisionNames(); }
+};
+
+template <>
 struct EnumSpelling<NonlinearCgType> {
   static const char* ToString(NonlinearCgType v) {
     return NonlinearCgTypeToString(v);
@@ -612,6 +645,13 @@ const std::vector<KeySpec>& KeyTable() {
     Key("relax.fire_f_alpha", [](auto& c) -> auto& { return c.relax.fire_f_alpha; }, LeftOpenClosed(0, 1)),
     Key("relax.fire_max_step", [](auto& c) -> auto& { return c.relax.fire_max_step; }, GreaterThan(0)),
     Key("relax.fire_n_negative_max", [](auto& c) -> auto& { return c.relax.fire_n_negative_max; }, AtLeast(1)),
+    Key("relax.preconditioner", [](auto& c) -> auto& { return c.relax.preconditioner; }),
+    Key("relax.factor_ordering", [](auto& c) -> auto& { return c.relax.factor_ordering; }),
+    Key("relax.factor_precision", [](auto& c) -> auto& { return c.relax.factor_precision; }),
+    Key("relax.preconditioner_shift", [](auto& c) -> auto& { return c.relax.preconditioner_shift; }, GreaterThan(0)),
+    Key("relax.refresh_forces", [](auto& c) -> auto& { return c.relax.refresh_forces; }, AtLeast(0)),
+    Key("relax.refresh_stall_iterations", [](auto& c) -> auto& { return c.relax.refresh_stall_iterations; }, AtLeast(0)),
+    Key("relax.newton_max_step", [](auto& c) -> auto& { return c.relax.newton_max_step; }, GreaterThan(0)),
     Key("relax.function_tolerance", [](auto& c) -> auto& { return c.relax.function_tolerance; }, AtLeast(0)),
     Key("relax.parameter_tolerance", [](auto& c) -> auto& { return c.relax.parameter_tolerance; }, AtLeast(0)),
     Key("relax.max_restarts", [](auto& c) -> auto& { return c.relax.max_restarts; }, AtLeast(0)),

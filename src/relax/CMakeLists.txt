@@ -1,3 +1,9 @@
+# CHOLMOD (SuiteSparse), for the preconditioner of preconditioned_lbfgs and
+# the Newton matrix of newton; Ceres links it too (SPARSE_NORMAL_CHOLESKY).
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+
 add_library(gelnet_relax
   ceres_common.cc
   convergence.cc
@@ -6,8 +12,14 @@ add_library(gelnet_relax
   fused_energy.cc
   gradient_relaxer.cc
   lbfgs_relaxer.cc
+  newton_relaxer.cc
+  preconditioned_relaxer.cc
   relaxer.cc
+  sparse_cholesky.cc
+  spring_hessian.cc
   spring_problem.cc
   thread_pool.cc
   trust_region_relaxer.cc)
-target_link_libraries(gelnet_relax PUBLIC gelnet_network PRIVATE Ceres::ceres Threads::Threads)
+target_include_directories(gelnet_relax PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(gelnet_relax PUBLIC gelnet_network
+  PRIVATE Ceres::ceres Threads::Threads ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})

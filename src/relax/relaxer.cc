@@ -15,6 +15,8 @@
 #include "relax/fire_relaxer.h"
 #include "relax/gradient_relaxer.h"
 #include "relax/lbfgs_relaxer.h"
+#include "relax/newton_relaxer.h"
+#include "relax/preconditioned_relaxer.h"
 #include "relax/trust_region_relaxer.h"
 
 namespace gelnet {
@@ -33,6 +35,20 @@ constexpr EnumName<MinimizerType> kMinimizerNames[] = {
     {MinimizerType::kNonlinearCg, "nonlinear_cg"},
     {MinimizerType::kTrustRegion, "trust_region"},
     {MinimizerType::kFire, "fire"},
+    {MinimizerType::kPreconditionedLbfgs, "preconditioned_lbfgs"},
+    {MinimizerType::kNewton, "newton"},
+};
+constexpr EnumName<PreconditionerType> kPreconditionerNames[] = {
+    {PreconditionerType::kCholeskyClipped, "cholesky_clipped"},
+    {PreconditionerType::kJacobi, "jacobi"},
+};
+constexpr EnumName<FactorOrdering> kOrderingNames[] = {
+    {FactorOrdering::kMetis, "metis"},
+    {FactorOrdering::kAmd, "amd"},
+};
+constexpr EnumName<FactorPrecision> kPrecisionNames[] = {
+    {FactorPrecision::kSingle, "single"},
+    {FactorPrecision::kDouble, "double"},
 };
 constexpr EnumName<NonlinearCgType> kNonlinearCgNames[] = {
     {NonlinearCgType::kFletcherReeves, "fletcher_reeves"},
@@ -95,6 +111,33 @@ bool StringToMinimizerType(const std::string& name, MinimizerType* type) {
   return FromName(kMinimizerNames, name, type);
 }
 std::vector<std::string> MinimizerTypeNames() { return Names(kMinimizerNames); }
+
+const char* PreconditionerTypeToString(PreconditionerType type) {
+  return ToName(kPreconditionerNames, type);
+}
+bool StringToPreconditionerType(const std::string& name,
+                                PreconditionerType* type) {
+  return FromName(kPreconditionerNames, name, type);
+}
+std::vector<std::string> PreconditionerTypeNames() {
+  return Names(kPreconditionerNames);
+}
+const char* FactorOrderingToString(FactorOrdering type) {
+  return ToName(kOrderingNames, type);
+}
+bool StringToFactorOrdering(const std::string& name, FactorOrdering* type) {
+  return FromName(kOrderingNames, name, type);
+}
+std::vector<std::string> FactorOrderingNames() { return Names(kOrderingNames); }
+const char* FactorPrecisionToString(FactorPrecision type) {
+  return ToName(kPrecisionNames, type);
+}
+bool StringToFactorPrecision(const std::string& name, FactorPrecision* type) {
+  return FromName(kPrecisionNames, name, type);
+}
+std::vector<std::string> FactorPrecisionNames() {
+  return Names(kPrecisionNames);
+}
 
 const char* NonlinearCgTypeToString(NonlinearCgType type) {
   return ToName(kNonlinearCgNames, type);
@@ -214,6 +257,22 @@ bool RelaxOptions::IsValid(std::string* error) const {
   }
   if (!(fire_max_step > 0.0)) return fail("fire_max_step must be > 0");
   if (fire_n_negative_max < 1) return fail("fire_n_negative_max must be >= 1");
+  if (!(preconditioner_shift > 0.0) || !std::isfinite(preconditioner_shift)) {
+    return fail(Format("preconditioner_shift must be > 0, got %g",
+                       preconditioner_shift));
+  }
+  for (const double force : refresh_forces) {
+    if (!(force >= 0.0)) {
+      return fail(Format("refresh_forces must be >= 0, got %g", force));
+    }
+  }
+  if (refresh_stall_iterations < 0) {
+    return fail(Format("refresh_stall_iterations must be >= 0, got %g",
+                       refresh_stall_iterations));
+  }
+  if (!(newton_max_step > 0.0)) {
+    return fail(Format("newton_max_step must be > 0, got %g", newton_max_step));
+  }
   if (max_restarts < 0) {
     return fail(Format("max_restarts must be >= 0, got %g", max_restarts));
   }
@@ -305,6 +364,13 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& options,
         break;
       case MinimizerType::kFire:
         RelaxWithFire(network, options, &monitor, displacement, &summary);
+        break;
+      case MinimizerType::kPreconditionedLbfgs:
+        RelaxWithPreconditionedLbfgs(network, options, &monitor, displacement,
+                                     &summary);
+        break;
+      case MinimizerType::kNewton:
+        RelaxWithNewton(network, options, &monitor, displacement, &summary);
         break;
     }
   }

@@ -35,7 +35,31 @@ enum class MinimizerType {
   // FIRE 2.0 (Guenole et al., Comput. Mater. Sci. 175, 109584 (2020)) on the
   // fused energy and gradient.
   kFire,
+  // Ceres GradientProblemSolver / LBFGS in preconditioned coordinates
+  // z = L' P (x - x_base), P_perm' L L' P_perm the clipped spring Hessian
+  // (RelaxOptions::preconditioner), re-factorised by the refresh rule
+  // (relax/preconditioned_relaxer.h).
+  kPreconditionedLbfgs,
+  // Newton steps with the full spring Hessian, shifted by a multiple of the
+  // identity until CHOLMOD factorises it, and a backtracking line search.
+  kNewton,
 };
+
+// The preconditioner of preconditioned_lbfgs.
+enum class PreconditionerType {
+  // Sparse Cholesky factor of the spring Hessian with the negative geometric
+  // stiffness clipped (relax/spring_hessian.h), by CHOLMOD.
+  kCholeskyClipped,
+  // The diagonal of the same matrix.
+  kJacobi,
+};
+
+// Fill-reducing ordering of the sparse Cholesky factorisations.
+enum class FactorOrdering { kMetis, kAmd };
+
+// Precision of the stored factor used in the triangular solves of
+// preconditioned_lbfgs (CHOLMOD factorises in double either way).
+enum class FactorPrecision { kSingle, kDouble };
 
 // Ceres' nonlinear conjugate gradient variants.
 enum class NonlinearCgType { kFletcherReeves, kPolakRibiere, kHestenesStiefel };
@@ -61,6 +85,16 @@ bool StringToNonlinearCgType(const std::string& name, NonlinearCgType* type);
 const char* TrustRegionStrategyToString(TrustRegionStrategy type);
 bool StringToTrustRegionStrategy(const std::string& name,
                                  TrustRegionStrategy* type);
+const char* PreconditionerTypeToString(PreconditionerType type);
+bool StringToPreconditionerType(const std::string& name,
+                                PreconditionerType* type);
+const char* FactorOrderingToString(FactorOrdering type);
+bool StringToFactorOrdering(const std::string& name, FactorOrdering* type);
+const char* FactorPrecisionToString(FactorPrecision type);
+bool StringToFactorPrecision(const std::string& name, FactorPrecision* type);
+std::vector<std::string> PreconditionerTypeNames();
+std::vector<std::string> FactorOrderingNames();
+std::vector<std::string> FactorPrecisionNames();
 std::vector<std::string> NonlinearCgTypeNames();
 std::vector<std::string> TrustRegionStrategyNames();
 // Every accepted spelling, for error messages and documentation.
@@ -166,6 +200,34 @@ struct RelaxOptions {
   // >= 1.
   int fire_n_negative_max = 2000;
 
+  // preconditioned_lbfgs: the preconditioner P (see PreconditionerType).
+  PreconditionerType preconditioner = PreconditionerType::kCholeskyClipped;
+  // preconditioned_lbfgs and newton: fill-reducing ordering of CHOLMOD's
+  // symbolic analysis (done once per relaxation, re-used by every
+  // factorisation of the same pattern).
+  FactorOrdering factor_ordering = FactorOrdering::kMetis;
+  // preconditioned_lbfgs: precision of the factor in the two triangular
+  // solves of every evaluation. single halves the bytes moved; the function
+  // and gradient handed to Ceres stay consistent (the same float factor maps
+  // z to x and the gradient back).
+  FactorPrecision factor_precision = FactorPrecision::kSingle;
+  // preconditioned_lbfgs: every diagonal entry of the clipped Hessian is
+  // raised by preconditioner_shift times its mean diagonal entry before
+  // factorising, which makes P positive definite when dangling or floppy
+  // parts (vacancies) leave the clipped Hessian singular. Requires > 0.
+  double preconditioner_shift = 1e-6;
+  // preconditioned_lbfgs: re-factorise P at the current configuration (and
+  // restart L-BFGS memory) the first time the max force falls below each of
+  // these forces. Each must be >= 0; 0 never triggers.
+  std::vector<double> refresh_forces = {1e-2, 1e-4};
+  // preconditioned_lbfgs: also re-factorise when the max force has not
+  // halved for this many iterations since the last refresh or halving.
+  // Requires >= 0; 0 disables the stall rule.
+  int refresh_stall_iterations = 300;
+  // newton: largest change of any coordinate in one Newton step (the step is
+  // scaled down to it). Requires > 0.
+  double newton_max_step = 0.25;
+
   // Ceres function_tolerance: Ceres stops ("function tolerance reached") when
   // |dE| / E falls below this. 0 disables the test, so only the force
   // criterion ends a healthy run. Requires >= 0.
@@ -237,8 +299,28 @@ struct RelaxSummary {
   double line_search_seconds = 0.0;
   double minimizer_other_seconds = 0.0;
   double postprocessor_seconds = 0.0;
-  // Trust region only: time in the sparse linear solver (CHOLMOD).
+  // trust_region: time in the sparse linear solver (CHOLMOD);
+  // preconditioned_lbfgs and newton: time in CHOLMOD's analysis and
+  // factorisations (the triangular solves are part of evaluation_seconds for
+  // preconditioned_lbfgs).
   double linear_solver_seconds = 0.0;
+  // preconditioned_lbfgs and newton: numeric factorisations (including
+  // failed attempts of newton's shift search), non-zeros of the factor L.
+  int factorizations = 0;
+  int64_t factor_nonzeros = 0;
+  // preconditioned_lbfgs: time in the triangular solves.
+  double solve_seconds = 0.0;
+  // preconditioned_lbfgs: one entry per refresh of the preconditioner
+  // after the first factorisation: iteration, total energy at the end of
+  // the segment before it and at the start of the segment after it, and
+  // the max force there.
+  struct Refresh {
+    int64_t iteration = 0;
+    double energy_before = 0.0;
+    double energy_after = 0.0;
+    double max_force = 0.0;
+  };
+  std::vector<Refresh> refreshes;
   // Energy and max force against iteration and time, sampled about
   // logarithmically (iteration 0, then whenever the iteration count or the
   // elapsed time has grown by 2%), and the final state.

@@ -1,0 +1,352 @@
+// Tests of the spring Hessian, the CHOLMOD factor and its triangular solves,
+// the preconditioned function of preconditioned_lbfgs, its refresh rule, and
+// the jacobi and newton variants.
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "network/network.h"
+#include "relax/energy.h"
+#include "relax/fused_energy.h"
+#include "relax/preconditioned_relaxer.h"
+#include "relax/relaxer.h"
+#include "relax/sparse_cholesky.h"
+#include "relax/spring_hessian.h"
+
+namespace gelnet {
+namespace {
+
+Network MakeNetwork(int lx, int ly, double c, uint64_t seed) {
+  NetworkOptions options;
+  options.lx = lx;
+  options.ly = ly;
+  options.vacancy_concentration = c;
+  return BuildNetwork(options, seed);
+}
+
+// The dense symmetric matrix of a SpringHessian's upper triangle.
+std::vector<std::vector<double>> Dense(const SpringHessian& h) {
+  const int64_t n = h.size();
+  std::vector<std::vector<double>> a(n, std::vector<double>(n, 0.0));
+  for (int64_t j = 0; j < n; ++j) {
+    for (int64_t p = h.column_begin()[j]; p < h.column_begin()[j + 1]; ++p) {
+      const int64_t i = h.row_index()[p];
+      EXPECT_LE(i, j);
+      a[i][j] += h.values()[p];
+      if (i != j) a[j][i] += h.values()[p];
+    }
+  }
+  return a;
+}
+
+std::vector<double> RandomVector(int64_t n, double scale, uint64_t seed) {
+  std::mt19937_64 engine(seed);
+  std::uniform_real_distribution<double> uniform(-scale, scale);
+  std::vector<double> v(n);
+  for (double& value : v) value = uniform(engine);
+  return v;
+}
+
+TEST(SpringHessian, FullHessianMatchesFiniteDifferencesOfTheFusedGradient) {
+  const Network network = MakeNetwork(6, 5, 0.1, 4);
+  const FusedEnergy energy(network, 1);
+  const int64_t n = energy.num_parameters();
+  const std::vector<double> x = RandomVector(n, 0.2, 1);
+  SpringHessian hessian(network);
+  hessian.Assemble(x.data(), HessianKind::kFull, 0.0);
+  const auto a = Dense(hessian);
+  const double h = 1e-6;
+  std::vector<double> plus(n), minus(n), xp(x), xm(x);
+  for (int64_t j = 0; j < n; ++j) {
+    xp[j] = x[j] + h;
+    xm[j] = x[j] - h;
+    energy.Evaluate(xp.data(), plus.data());
+    energy.Evaluate(xm.data(), minus.data());
+    xp[j] = xm[j] = x[j];
+    for (int64_t i = 0; i < n; ++i) {
+      EXPECT_NEAR(a[i][j], (plus[i] - minus[i]) / (2 * h), 1e-5 * (1 + std::fabs(a[i][j])))
+          << "entry " << i << ", " << j;
+    }
+  }
+}
+
+// Nodes 0 (fixed) and 1, 2 (free); spring A from 0 to 1 along (1/2, sqrt3/2)
+// with l0 = 2, k = 1/2 (length 1: compressed, geometric factor 1 - 2 = -1);
+// spring B from 1 to 2 along (1, 0) with l0 = 1/2, k = 2 (stretched,
+// geometric factor 1/2).
+Network TwoSprings() {
+  Network network;
+  network.lx = 3;
+  network.ly = 2;
+  network.node_site = {0, 3, 4};
+  network.node_fixed = {1, 0, 0};
+  network.spring_a = {0, 1};
+  network.spring_b = {1, 2};
+  network.spring_image_shift = {0, 0};
+  network.spring_direction = {BondDirection::kUpRight, BondDirection::kRight};
+  network.rest_length = {2.0, 0.5};
+  network.stiffness = {0.5, 2.0};
+  return network;
+}
+
+TEST(SpringHessian, TwoSpringBlocksMatchTheHandComputedClippedAndFullForms) {
+  const Network network = TwoSprings();
+  SpringHessian hessian(network);
+  ASSERT_EQ(hessian.size(), 4);
+  const std::vector<double> x(4, 0.0);
+  const double s = std::sqrt(3.0) / 4.0;
+  // Spring A, u = (1/2, sqrt3/2): clipped K = k u u' = 0.5 [1/4 s; s 3/4];
+  // full K = k (2 u u' - I) = 0.5 [-1/2 2s; 2s 1/2].
+  // Spring B, u = (1, 0): K = 2 [1/2 I + 1/2 u u'] = [2 0; 0 1] either way.
+  hessian.Assemble(x.data(), HessianKind::kClipped, 0.0);
+  auto a = Dense(hessian);
+  const double clipped[4][4] = {{2.0 + 0.125, 0.5 * s, -2.0, 0.0},
+                                {0.5 * s, 1.0 + 0.375, 0.0, -1.0},
+                                {-2.0, 0.0, 2.0, 0.0},
+                                {0.0, -1.0, 0.0, 1.0}};
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) EXPECT_NEAR(a[i][j], clipped[i][j], 1e-15);
+  }
+  hessian.Assemble(x.data(), HessianKind::kFull, 0.0);
+  a = Dense(hessian);
+  EXPECT_NEAR(a[0][0], 2.0 - 0.25, 1e-15);
+  EXPECT_NEAR(a[0][1], s, 1e-15);
+  EXPECT_NEAR(a[1][1], 1.0 + 0.25, 1e-15);
+  // A relative shift adds that fraction of the mean diagonal to the diagonal.
+  hessian.Assemble(x.data(), HessianKind::kClipped, 0.1);
+  const double mean = (2.125 + 1.375 + 2.0 + 1.0) / 4.0;
+  EXPECT_NEAR(hessian.mean_diagonal(), mean, 1e-15);
+  EXPECT_NEAR(Dense(hessian)[3][3], 1.0 + 0.1 * mean, 1e-15);
+}
+
+double RelativeDifference(const std::vector<double>& a,
+                          const std::vector<double>& b) {
+  double difference = 0.0, norm = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    difference = std::max(difference, std::fabs(a[i] - b[i]));
+    norm = std::max(norm, std::fabs(b[i]));
+  }
+  return difference / norm;
+}
+
+class SparseCholeskySolves
+    : public ::testing::TestWithParam<std::tuple<FactorPrecision, int>> {};
+
+TEST_P(SparseCholeskySolves, OwnTriangularSolvesMatchCholmodSolve) {
+  const auto [precision, threads] = GetParam();
+  // Large enough for the two-thread split of the elimination tree.
+  const Network network = MakeNetwork(40, 30, 0.0, 9);
+  SpringHessian hessian(network);
+  const std::vector<double> x = RandomVector(hessian.size(), 0.1, 2);
+  hessian.Assemble(x.data(), HessianKind::kClipped, 1e-6);
+  SparseCholesky factor(hessian, FactorOrdering::kMetis, precision, threads);
+  ASSERT_TRUE(factor.Factorize(hessian));
+  EXPECT_GT(factor.factor_nonzeros(), hessian.nonzeros());
+  const std::vector<double> b = RandomVector(hessian.size(), 1.0, 3);
+  std::vector<double> mine(b.size()), cholmod(b.size());
+  const double tolerance =
+      precision == FactorPrecision::kSingle ? 1e-4 : 1e-12;
+  factor.SolveL(b.data(), mine.data());
+  factor.CholmodSolve(SparseCholesky::kSystemL, b.data(), cholmod.data());
+  EXPECT_LT(RelativeDifference(mine, cholmod), tolerance);
+  factor.SolveLt(b.data(), mine.data());
+  factor.CholmodSolve(SparseCholesky::kSystemLt, b.data(), cholmod.data());
+  EXPECT_LT(RelativeDifference(mine, cholmod), tolerance);
+  factor.Solve(b.data(), mine.data());
+  factor.CholmodSolve(SparseCholesky::kSystemA, b.data(), cholmod.data());
+  EXPECT_LT(RelativeDifference(mine, cholmod), 100 * tolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    PrecisionsAndThreads, SparseCholeskySolves,
+    ::testing::Combine(::testing::Values(FactorPrecision::kDouble,
+                                         FactorPrecision::kSingle),
+                       ::testing::Values(1, 2)));
+
+TEST(SparseCholesky, ReportsAnIndefiniteMatrix) {
+  const Network network = TwoSprings();
+  SpringHessian hessian(network);
+  const std::vector<double> x(4, 0.0);
+  // Spring A's full block has eigenvalue -1/2 along (-sqrt3/2, 1/2); with
+  // spring B's the matrix is still indefinite.
+  hessian.Assemble(x.data(), HessianKind::kFull, 0.0);
+  SparseCholesky factor(hessian, FactorOrdering::kAmd, FactorPrecision::kDouble,
+                        1);
+  EXPECT_FALSE(factor.Factorize(hessian));
+  hessian.Assemble(x.data(), HessianKind::kClipped, 0.0);
+  EXPECT_TRUE(factor.Factorize(hessian));
+}
+
+class PreconditionedFunction
+    : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+
+TEST_P(PreconditionedFunction, GradientIsTheMappedTrueGradient) {
+  const auto [preconditioner, precision] = GetParam();
+  const Network network = MakeNetwork(16, 12, 0.3, 21);
+  RelaxOptions options;
+  ASSERT_TRUE(StringToPreconditionerType(preconditioner, &options.preconditioner));
+  ASSERT_TRUE(StringToFactorPrecision(precision, &options.factor_precision));
+  options.threads = 2;
+  const FusedEnergy energy(network, 2);
+  const int64_t n = energy.num_parameters();
+  const std::vector<double> base = RandomVector(n, 0.05, 5);
+  auto p = MakePreconditioner(network, options);
+  ASSERT_TRUE(p->Refresh(base.data()));
+  PreconditionedEnergy function(&energy, p.get());
+  function.Rebase(base.data());
+  const std::vector<double> z = RandomVector(n, 0.01, 6);
+  double cost;
+  std::vector<double> gz(n);
+  function.Evaluate(z.data(), &cost, gz.data());
+  // The true gradient at x(z), mapped by M' = L^-1 P (CHOLMOD's own solve)
+  // or D^-1/2.
+  std::vector<double> x(n), g(n), expected(n);
+  function.ToDisplacements(z.data(), x.data());
+  energy.Evaluate(x.data(), g.data());
+  double largest = 0.0;
+  for (const double value : g) largest = std::max(largest, std::fabs(value));
+  EXPECT_DOUBLE_EQ(function.MaxForceAt(z.data()), largest);
+  if (options.preconditioner == PreconditionerType::kCholeskyClipped) {
+    auto* cholesky = static_cast<CholeskyPreconditioner*>(p.get());
+    cholesky->factor()->CholmodSolve(SparseCholesky::kSystemL, g.data(),
+                                     expected.data());
+  } else {
+    p->MapGradient(g.data(), expected.data());
+  }
+  const double tolerance = precision == "single" ? 1e-5 : 1e-13;
+  EXPECT_LT(RelativeDifference(gz, expected), tolerance);
+  // And it is the derivative of f: central differences along a direction.
+  const std::vector<double> d = RandomVector(n, 1.0, 7);
+  // Single-precision solves round x(z) to float accuracy (~5e-4 here).
+  const double h = precision == "single" ? 1e-5 : 1e-6;
+  std::vector<double> zp(z), zm(z);
+  for (int64_t i = 0; i < n; ++i) {
+    zp[i] += h * d[i];
+    zm[i] -= h * d[i];
+  }
+  double fp, fm, directional = 0.0;
+  function.Evaluate(zp.data(), &fp, nullptr);
+  function.Evaluate(zm.data(), &fm, nullptr);
+  for (int64_t i = 0; i < n; ++i) directional += gz[i] * d[i];
+  EXPECT_NEAR((fp - fm) / (2 * h), directional,
+              (precision == "single" ? 1e-3 : 1e-6) * std::fabs(directional));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Variants, PreconditionedFunction,
+    ::testing::Values(std::make_tuple("cholesky_clipped", "double"),
+                      std::make_tuple("cholesky_clipped", "single"),
+                      std::make_tuple("jacobi", "double")),
+    [](const auto& info) {
+      return std::get<0>(info.param) + "_" + std::get<1>(info.param);
+    });
+
+struct Variant {
+  const char* name;
+  const char* minimizer;
+  const char* preconditioner;
+  const char* precision;
+  const char* ordering;
+};
+
+class PreconditionedVariants : public ::testing::TestWithParam<Variant> {
+ protected:
+  RelaxOptions Options() const {
+    RelaxOptions options;
+    EXPECT_TRUE(StringToMinimizerType(GetParam().minimizer, &options.minimizer));
+    EXPECT_TRUE(StringToPreconditionerType(GetParam().preconditioner,
+                                           &options.preconditioner));
+    EXPECT_TRUE(
+        StringToFactorPrecision(GetParam().precision, &options.factor_precision));
+    EXPECT_TRUE(
+        StringToFactorOrdering(GetParam().ordering, &options.factor_ordering));
+    options.quiet = true;
+    options.threads = 2;
+    return options;
+  }
+};
+
+TEST_P(PreconditionedVariants, ConvergesWithoutVacancies) {
+  const Network network = MakeNetwork(32, 24, 0.0, 11);
+  const RelaxOptions options = Options();
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_TRUE(summary.converged) << summary.BriefReport();
+  EXPECT_GE(summary.factorizations, 1);
+}
+
+TEST_P(PreconditionedVariants, ConvergesWithFloppyDanglingParts) {
+  // c = 0.3 leaves dangling chains and floppy corners: the clipped Hessian
+  // is singular there and only the shift makes P positive definite.
+  for (const uint64_t seed : {3u, 4u, 5u}) {
+    const Network network = MakeNetwork(24, 16, 0.3, seed);
+    ASSERT_GT(network.vacancies, 0);
+    const RelaxOptions options = Options();
+    std::vector<double> u;
+    const RelaxSummary summary = Relax(network, options, &u);
+    EXPECT_TRUE(summary.converged) << "seed " << seed << ": "
+                                   << summary.BriefReport() << " "
+                                   << summary.termination_message;
+    EXPECT_LT(summary.energy, summary.initial_energy);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Minimizers, PreconditionedVariants,
+    ::testing::Values(
+        Variant{"cholesky_single_metis", "preconditioned_lbfgs",
+                "cholesky_clipped", "single", "metis"},
+        Variant{"cholesky_double_amd", "preconditioned_lbfgs",
+                "cholesky_clipped", "double", "amd"},
+        Variant{"jacobi", "preconditioned_lbfgs", "jacobi", "double", "metis"},
+        Variant{"newton", "newton", "cholesky_clipped", "double", "metis"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(PreconditionedLbfgs, ARefreshNeverIncreasesTheEnergy) {
+  // Frequent refreshes: at every force decade and after 20 stalled
+  // iterations.
+  for (const double c : {0.0, 0.3}) {
+    const Network network = MakeNetwork(24, 16, c, 17);
+    RelaxOptions options;
+    options.minimizer = MinimizerType::kPreconditionedLbfgs;
+    options.quiet = true;
+    options.refresh_forces = {1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5};
+    options.refresh_stall_iterations = 20;
+    std::vector<double> u;
+    const RelaxSummary summary = Relax(network, options, &u);
+    EXPECT_TRUE(summary.converged) << summary.BriefReport();
+    ASSERT_GE(summary.refreshes.size(), 3u);
+    EXPECT_EQ(summary.factorizations,
+              static_cast<int>(summary.refreshes.size()) + 1);
+    for (const auto& refresh : summary.refreshes) {
+      EXPECT_LE(refresh.energy_after, refresh.energy_before)
+          << "refresh at iteration " << refresh.iteration;
+    }
+    // Nor does anything else: the energy falls monotonically along the run.
+    for (size_t i = 1; i < summary.trace.size(); ++i) {
+      EXPECT_LE(summary.trace[i].energy,
+                summary.trace[i - 1].energy * (1 + 1e-14))
+          << "trace point " << i;
+    }
+  }
+}
+
+TEST(PreconditionedLbfgs, RefreshesAtEachForceThresholdOnce) {
+  const Network network = MakeNetwork(32, 24, 0.0, 12);
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kPreconditionedLbfgs;
+  options.quiet = true;
+  options.refresh_forces = {1e-2, 1e-4};
+  options.refresh_stall_iterations = 0;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_TRUE(summary.converged);
+  ASSERT_EQ(summary.refreshes.size(), 2u);
+  EXPECT_LT(summary.refreshes[0].max_force, 1e-2);
+  EXPECT_GE(summary.refreshes[0].max_force, 1e-4);
+  EXPECT_LT(summary.refreshes[1].max_force, 1e-4);
+}
+
+}  // namespace
+}  // namespace gelnet
