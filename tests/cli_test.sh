@@ -289,6 +289,12 @@ PY
 then pass "compare: same seeds, same energies, loads in NumPy"; else fail "compare: same seeds, same energies, loads in NumPy"; fi
 $py "$(dirname "$0")/../scripts/plot_comparison.py" "$work/cmp" -o "$work/cmp.png" > /dev/null 2>&1
 [ -s "$work/cmp.png" ] && pass "plot_comparison.py writes a PNG" || fail "plot_comparison.py writes a PNG"
+$py "$(dirname "$0")/../scripts/time_to_energy.py" "$work/cmp" --gaps 1e-2 -o "$work/tte.csv" > "$work/tte.log" 2>&1
+# The reference reaches its own final energy (gap 1e-2) in every realisation,
+# at ratio 1 to itself.
+grep -Eq "^fused_lbfgs +0.000 +1e-02 +2/2 .* 1.0$" "$work/tte.log" && [ -s "$work/tte.csv" ] \
+  && pass "time_to_energy.py: the reference reaches its own energy at ratio 1" \
+  || { fail "time_to_energy.py: the reference reaches its own energy at ratio 1"; cat "$work/tte.log"; }
 "$gelnet" run "$work/compare.yaml" --out "$work/cmp_list" --set "relax.minimizer=[fused_lbfgs, lbfgs]" > "$work/cmp_list.log" 2>&1
 [ $? -eq 0 ] && [ -f "$work/cmp_list/comparison.csv" ] && [ -d "$work/cmp_list/fused_lbfgs" ] && [ -d "$work/cmp_list/lbfgs" ] \
   && [ ! -d "$work/cmp_list/fire" ] && pass "run with relax.minimizer as a list compares those minimisers" \
