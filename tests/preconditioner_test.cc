@@ -145,8 +145,11 @@ TEST_P(SparseCholeskySolves, OwnTriangularSolvesMatchCholmodSolve) {
   EXPECT_GT(factor.factor_nonzeros(), hessian.nonzeros());
   const std::vector<double> b = RandomVector(hessian.size(), 1.0, 3);
   std::vector<double> mine(b.size()), cholmod(b.size());
-  const double tolerance =
-      precision == FactorPrecision::kSingle ? 1e-4 : 1e-12;
+  // Rounding the factor to float (half) perturbs the solves by about
+  // 1e-7 (5e-4) times the growth of errors through the triangular solves.
+  const double tolerance = precision == FactorPrecision::kDouble   ? 1e-12
+                           : precision == FactorPrecision::kSingle ? 1e-4
+                                                                   : 2e-2;
   factor.SolveL(b.data(), mine.data());
   factor.CholmodSolve(SparseCholesky::kSystemL, b.data(), cholmod.data());
   EXPECT_LT(RelativeDifference(mine, cholmod), tolerance);
@@ -161,7 +164,8 @@ TEST_P(SparseCholeskySolves, OwnTriangularSolvesMatchCholmodSolve) {
 INSTANTIATE_TEST_SUITE_P(
     PrecisionsAndThreads, SparseCholeskySolves,
     ::testing::Combine(::testing::Values(FactorPrecision::kDouble,
-                                         FactorPrecision::kSingle),
+                                         FactorPrecision::kSingle,
+                                         FactorPrecision::kHalf),
                        ::testing::Values(1, 2)));
 
 TEST(SparseCholesky, ReportsAnIndefiniteMatrix) {
@@ -299,6 +303,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "cholesky_clipped", "single", "metis"},
         Variant{"cholesky_double_amd", "preconditioned_lbfgs",
                 "cholesky_clipped", "double", "amd"},
+        Variant{"cholesky_half_metis", "preconditioned_lbfgs",
+                "cholesky_clipped", "half", "metis"},
         Variant{"jacobi", "preconditioned_lbfgs", "jacobi", "double", "metis"},
         Variant{"newton", "newton", "cholesky_clipped", "double", "metis"}),
     [](const auto& info) { return std::string(info.param.name); });

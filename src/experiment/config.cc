@@ -645,6 +645,7 @@ const std::vector<KeySpec>& KeyTable() {
     Key("relax.fire_f_alpha", [](auto& c) -> auto& { return c.relax.fire_f_alpha; }, LeftOpenClosed(0, 1)),
     Key("relax.fire_max_step", [](auto& c) -> auto& { return c.relax.fire_max_step; }, GreaterThan(0)),
     Key("relax.fire_n_negative_max", [](auto& c) -> auto& { return c.relax.fire_n_negative_max; }, AtLeast(1)),
+    Key("relax.preconditioned_lbfgs_rank", [](auto& c) -> auto& { return c.relax.preconditioned_lbfgs_rank; }, AtLeast(1)),
     Key("relax.preconditioner", [](auto& c) -> auto& { return c.relax.preconditioner; }),
     Key("relax.factor_ordering", [](auto& c) -> auto& { return c.relax.factor_ordering; }),
     Key("relax.factor_precision", [](auto& c) -> auto& { return c.relax.factor_precision; }),

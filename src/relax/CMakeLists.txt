@@ -16,6 +16,7 @@ add_library(gelnet_relax
   preconditioned_relaxer.cc
   relaxer.cc
   sparse_cholesky.cc
+  supernodal_kernels.cc
   spring_hessian.cc
   spring_problem.cc
   thread_pool.cc
@@ -23,3 +24,5 @@ add_library(gelnet_relax
 target_include_directories(gelnet_relax PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(gelnet_relax PUBLIC gelnet_network
   PRIVATE Ceres::ceres Threads::Threads ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+# Vectorised reductions in the solve kernels without -ffast-math.
+set_source_files_properties(supernodal_kernels.cc PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")

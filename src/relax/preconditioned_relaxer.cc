@@ -264,6 +264,7 @@ void RelaxWithPreconditionedLbfgs(const Network& network,
 
   ceres::GradientProblemSolver::Options solver_options;
   SetLineSearchOptions(options, ceres::LBFGS, &solver_options);
+  solver_options.max_lbfgs_rank = options.preconditioned_lbfgs_rank;
   solver_options.update_state_every_iteration = true;
   ForceToleranceCallback force_callback(monitor);
   RefreshCallback callback(&force_callback, &function, z.data(), options);

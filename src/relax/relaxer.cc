@@ -49,6 +49,7 @@ constexpr EnumName<FactorOrdering> kOrderingNames[] = {
 constexpr EnumName<FactorPrecision> kPrecisionNames[] = {
     {FactorPrecision::kSingle, "single"},
     {FactorPrecision::kDouble, "double"},
+    {FactorPrecision::kHalf, "half"},
 };
 constexpr EnumName<NonlinearCgType> kNonlinearCgNames[] = {
     {NonlinearCgType::kFletcherReeves, "fletcher_reeves"},
@@ -257,6 +258,10 @@ bool RelaxOptions::IsValid(std::string* error) const {
   }
   if (!(fire_max_step > 0.0)) return fail("fire_max_step must be > 0");
   if (fire_n_negative_max < 1) return fail("fire_n_negative_max must be >= 1");
+  if (preconditioned_lbfgs_rank < 1) {
+    return fail(Format("preconditioned_lbfgs_rank must be >= 1, got %g",
+                       preconditioned_lbfgs_rank));
+  }
   if (!(preconditioner_shift > 0.0) || !std::isfinite(preconditioner_shift)) {
     return fail(Format("preconditioner_shift must be > 0, got %g",
                        preconditioner_shift));

@@ -59,7 +59,7 @@ enum class FactorOrdering { kMetis, kAmd };
 
 // Precision of the stored factor used in the triangular solves of
 // preconditioned_lbfgs (CHOLMOD factorises in double either way).
-enum class FactorPrecision { kSingle, kDouble };
+enum class FactorPrecision { kSingle, kDouble, kHalf };
 
 // Ceres' nonlinear conjugate gradient variants.
 enum class NonlinearCgType { kFletcherReeves, kPolakRibiere, kHestenesStiefel };
@@ -200,6 +200,12 @@ struct RelaxOptions {
   // >= 1.
   int fire_n_negative_max = 2000;
 
+  // preconditioned_lbfgs: Ceres max_lbfgs_rank in the preconditioned
+  // coordinates (lbfgs_rank is that of the other L-BFGS minimisers). Measured
+  // at 256 x 192: rank 3 / 5 / 8 / 20 took 551 / 402 / 496 / 630 iterations
+  // to 1e-6; with a good preconditioner old pairs add little and cost
+  // 4 vector passes each per iteration. Requires >= 1.
+  int preconditioned_lbfgs_rank = 5;
   // preconditioned_lbfgs: the preconditioner P (see PreconditionerType).
   PreconditionerType preconditioner = PreconditionerType::kCholeskyClipped;
   // preconditioned_lbfgs and newton: fill-reducing ordering of CHOLMOD's

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "cholmod.h"
+#include "relax/supernodal_kernels.h"
 #include "relax/thread_pool.h"
 
 namespace gelnet {
@@ -71,7 +72,7 @@ SparseCholesky::SparseCholesky(const SpringHessian& matrix,
   factor_nonzeros_ = static_cast<int64_t>(c.lnz);
   work_double_.assign(size_, 0.0);
   outside_double_.assign(size_, 0.0);
-  if (precision_ == FactorPrecision::kSingle) {
+  if (precision_ != FactorPrecision::kDouble) {
     work_float_.assign(size_, 0.0f);
     outside_float_.assign(size_, 0.0f);
   }
@@ -98,6 +99,9 @@ bool SparseCholesky::Factorize(const SpringHessian& matrix) {
     for (size_t k = 0; k < f->xsize; ++k) {
       values_float_[k] = static_cast<float>(x[k]);
     }
+  } else if (precision_ == FactorPrecision::kHalf) {
+    values_half_.resize(f->xsize);
+    ToHalf(static_cast<const double*>(f->x), f->xsize, values_half_.data());
   }
   if (pool_ != nullptr && split_.empty()) PlanSplit();
   return true;
@@ -173,14 +177,26 @@ void SparseCholesky::PlanSplit() {
     root = heaviest;
   }
   if (split_.empty()) return;
+  split_work_ = {0.0, 0.0, 0.0};
+  for (int64_t k = 0; k < nsuper; ++k) {
+    const int part = k >= split_[0] && k < split_[1]   ? 0
+                     : k >= split_[1] && k < split_[2] ? 1
+                                                       : 2;
+    split_work_[part] += static_cast<double>(work[k]) / total;
+  }
   // Rows not in the two groups' column ranges.
   for (int64_t j = 0; j < size_; ++j) {
     if (j < super[split_[0]] || j >= super[split_[2]]) top_rows_.push_back(j);
   }
 }
 
-template <typename Scalar>
-void SparseCholesky::Forward(const Scalar* values, Scalar* work, int64_t begin,
+// One supernode k holds columns j0 .. j0 + nc - 1 of L as a dense
+// column-major nr x nc block: rows s[pi[k]] .. (the first nc are j0 ..), the
+// diagonal block L11 on top of the off-diagonal rows L21. Forward:
+// y1 = L11^-1 b1, b2 -= L21 y1; backward: y1 = L11^-T (b1 - L21' y2), with
+// the dense parts in relax/supernodal_kernels.h.
+template <typename Storage, typename Scalar>
+void SparseCholesky::Forward(const Storage* values, Scalar* work, int64_t begin,
                              int64_t end, Scalar* outside) {
   const cholmod_factor* f = cholmod_->factor;
   const auto* super = static_cast<const Index*>(f->super);
@@ -188,77 +204,54 @@ void SparseCholesky::Forward(const Scalar* values, Scalar* work, int64_t begin,
   const auto* px = static_cast<const Index*>(f->px);
   const auto* s = static_cast<const Index*>(f->s);
   const Index low = super[begin], high = super[end];
-  Scalar gather[4096];
-  std::vector<Scalar> large;
+  std::vector<Scalar> update(f->maxesize > 0 ? f->maxesize : 1);
   for (int64_t k = begin; k < end; ++k) {
     const Index j0 = super[k];
     const Index columns = super[k + 1] - j0;
     const Index rows = pi[k + 1] - pi[k];
-    const Index* row = s + pi[k];
-    const Scalar* x = values + px[k];
-    Scalar* g = gather;
-    if (rows > 4096) {
-      large.resize(rows);
-      g = large.data();
-    }
-    for (Index r = 0; r < columns; ++r) g[r] = work[j0 + r];
-    for (Index r = columns; r < rows; ++r) g[r] = 0;
-    for (Index c = 0; c < columns; ++c) {
-      const Scalar* column = x + c * rows;
-      const Scalar y = g[c] / column[c];
-      g[c] = y;
-      for (Index r = c + 1; r < rows; ++r) g[r] -= column[r] * y;
-    }
-    for (Index r = 0; r < columns; ++r) work[j0 + r] = g[r];
+    const Index below = rows - columns;
+    if (static_cast<size_t>(below) > update.size()) update.resize(below);
+    SupernodeForward(values + px[k], rows, columns, work + j0, update.data());
+    const Index* target = s + pi[k] + columns;
     if (outside == nullptr) {
-      for (Index r = columns; r < rows; ++r) work[row[r]] += g[r];
+      for (Index r = 0; r < below; ++r) work[target[r]] -= update[r];
     } else {
-      for (Index r = columns; r < rows; ++r) {
-        const Index i = row[r];
+      for (Index r = 0; r < below; ++r) {
+        const Index i = target[r];
         if (i >= low && i < high) {
-          work[i] += g[r];
+          work[i] -= update[r];
         } else {
-          outside[i] += g[r];
+          outside[i] -= update[r];
         }
       }
     }
   }
 }
 
-template <typename Scalar>
-void SparseCholesky::Backward(const Scalar* values, Scalar* work,
+template <typename Storage, typename Scalar>
+void SparseCholesky::Backward(const Storage* values, Scalar* work,
                               int64_t begin, int64_t end) {
   const cholmod_factor* f = cholmod_->factor;
   const auto* super = static_cast<const Index*>(f->super);
   const auto* pi = static_cast<const Index*>(f->pi);
   const auto* px = static_cast<const Index*>(f->px);
   const auto* s = static_cast<const Index*>(f->s);
-  Scalar gather[4096];
-  std::vector<Scalar> large;
+  std::vector<Scalar> gathered(f->maxesize > 0 ? f->maxesize : 1);
   for (int64_t k = end - 1; k >= begin; --k) {
     const Index j0 = super[k];
     const Index columns = super[k + 1] - j0;
     const Index rows = pi[k + 1] - pi[k];
-    const Index* row = s + pi[k];
-    const Scalar* x = values + px[k];
-    Scalar* g = gather;
-    if (rows > 4096) {
-      large.resize(rows);
-      g = large.data();
-    }
-    for (Index r = 0; r < rows; ++r) g[r] = work[row[r]];
-    for (Index c = columns - 1; c >= 0; --c) {
-      const Scalar* column = x + c * rows;
-      Scalar sum = 0;
-      for (Index r = c + 1; r < rows; ++r) sum += column[r] * g[r];
-      g[c] = (g[c] - sum) / column[c];
-    }
-    for (Index r = 0; r < columns; ++r) work[j0 + r] = g[r];
+    const Index below = rows - columns;
+    if (static_cast<size_t>(below) > gathered.size()) gathered.resize(below);
+    const Index* source = s + pi[k] + columns;
+    for (Index r = 0; r < below; ++r) gathered[r] = work[source[r]];
+    SupernodeBackward(values + px[k], rows, columns, work + j0,
+                      gathered.data());
   }
 }
 
-template <typename Scalar>
-void SparseCholesky::ForwardAll(const Scalar* values,
+template <typename Storage, typename Scalar>
+void SparseCholesky::ForwardAll(const Storage* values,
                                 std::vector<Scalar>* work_vector) {
   Scalar* work = work_vector->data();
   const int64_t nsuper = static_cast<int64_t>(cholmod_->factor->nsuper);
@@ -289,8 +282,8 @@ void SparseCholesky::ForwardAll(const Scalar* values,
   Forward(values, work, split_[2], nsuper, static_cast<Scalar*>(nullptr));
 }
 
-template <typename Scalar>
-void SparseCholesky::BackwardAll(const Scalar* values,
+template <typename Storage, typename Scalar>
+void SparseCholesky::BackwardAll(const Storage* values,
                                  std::vector<Scalar>* work_vector) {
   Scalar* work = work_vector->data();
   const int64_t nsuper = static_cast<int64_t>(cholmod_->factor->nsuper);
@@ -311,11 +304,15 @@ void SparseCholesky::BackwardAll(const Scalar* values,
 
 void SparseCholesky::SolveL(const double* b, double* y) {
   const auto* perm = static_cast<const Index*>(cholmod_->factor->Perm);
-  if (precision_ == FactorPrecision::kSingle) {
+  if (precision_ != FactorPrecision::kDouble) {
     for (int64_t k = 0; k < size_; ++k) {
       work_float_[k] = static_cast<float>(b[perm[k]]);
     }
-    ForwardAll(values_float_.data(), &work_float_);
+    if (precision_ == FactorPrecision::kHalf) {
+      ForwardAll(values_half_.data(), &work_float_);
+    } else {
+      ForwardAll(values_float_.data(), &work_float_);
+    }
     for (int64_t k = 0; k < size_; ++k) y[k] = work_float_[k];
   } else {
     for (int64_t k = 0; k < size_; ++k) work_double_[k] = b[perm[k]];
@@ -326,11 +323,15 @@ void SparseCholesky::SolveL(const double* b, double* y) {
 
 void SparseCholesky::SolveLt(const double* y, double* x) {
   const auto* perm = static_cast<const Index*>(cholmod_->factor->Perm);
-  if (precision_ == FactorPrecision::kSingle) {
+  if (precision_ != FactorPrecision::kDouble) {
     for (int64_t k = 0; k < size_; ++k) {
       work_float_[k] = static_cast<float>(y[k]);
     }
-    BackwardAll(values_float_.data(), &work_float_);
+    if (precision_ == FactorPrecision::kHalf) {
+      BackwardAll(values_half_.data(), &work_float_);
+    } else {
+      BackwardAll(values_float_.data(), &work_float_);
+    }
     for (int64_t k = 0; k < size_; ++k) x[perm[k]] = work_float_[k];
   } else {
     std::memcpy(work_double_.data(), y, sizeof(double) * size_);

@@ -39,6 +39,10 @@ class SparseCholesky {
   int64_t factor_nonzeros() const { return factor_nonzeros_; }
   int64_t stored_values() const { return stored_values_; }
   double analysis_seconds() const { return analysis_seconds_; }
+  // True if the triangular solves run on two threads (see PlanSplit).
+  bool split() const { return !split_.empty(); }
+  // Fractions of the factor's values in the two groups and in the rest.
+  const std::vector<double>& split_work() const { return split_work_; }
 
   // y = L^-1 P b.
   void SolveL(const double* b, double* y);
@@ -52,16 +56,16 @@ class SparseCholesky {
   enum { kSystemL, kSystemLt, kSystemA };
 
  private:
-  template <typename Scalar>
-  void Forward(const Scalar* values, Scalar* work, int64_t begin,
+  template <typename Storage, typename Scalar>
+  void Forward(const Storage* values, Scalar* work, int64_t begin,
                int64_t end, Scalar* outside);
-  template <typename Scalar>
-  void Backward(const Scalar* values, Scalar* work, int64_t begin,
+  template <typename Storage, typename Scalar>
+  void Backward(const Storage* values, Scalar* work, int64_t begin,
                 int64_t end);
-  template <typename Scalar>
-  void ForwardAll(const Scalar* values, std::vector<Scalar>* work);
-  template <typename Scalar>
-  void BackwardAll(const Scalar* values, std::vector<Scalar>* work);
+  template <typename Storage, typename Scalar>
+  void ForwardAll(const Storage* values, std::vector<Scalar>* work);
+  template <typename Storage, typename Scalar>
+  void BackwardAll(const Storage* values, std::vector<Scalar>* work);
   void PlanSplit();
 
   struct Cholmod;
@@ -73,6 +77,8 @@ class SparseCholesky {
   double analysis_seconds_ = 0.0;
   // Single-precision copy of the supernodal values.
   std::vector<float> values_float_;
+  // Half-precision (binary16) copy, for FactorPrecision::kHalf.
+  std::vector<uint16_t> values_half_;
   std::vector<double> work_double_;
   std::vector<float> work_float_;
   std::vector<double> outside_double_;
@@ -84,6 +90,7 @@ class SparseCholesky {
   // Columns (rows) owned by the top part, where the second subtree's
   // updates are collected privately.
   std::vector<int64_t> top_rows_;
+  std::vector<double> split_work_;
   std::unique_ptr<ThreadPool> pool_;
 };
 

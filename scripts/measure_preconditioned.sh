@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# preconditioned_lbfgs and its comparison variants (README, "Preconditioned
+# L-BFGS"): relaxes one vacancy-free network per size to max force 1e-6 with
+# `gelnet run config/default.yaml --set ...` under /usr/bin/time -v and
+# appends one row per (variant, size) to CSV: iterations, wall time,
+# factorisations, nnz(L), time in CHOLMOD's factorisations and in the
+# triangular solves, peak resident memory.
+#
+#   bash scripts/measure_preconditioned.sh [CSV] [GELNET] [VARIANT:SIZES ...]
+#
+# VARIANT is one of the names below, SIZES a comma list of LXxLY, e.g.
+#   bash scripts/measure_preconditioned.sh data/preconditioned.csv build/gelnet \
+#     pcl:64x48,128x96,256x192,512x384,1024x768 jacobi:64x48,128x96
+# Default: every variant at the sizes where it finishes in minutes. Each run
+# is capped by relax.max_wall_seconds (MAX_WALL, default 900 s). The
+# 1024 x 768 run takes about 5-10 minutes and 3-4 GB; run one at a time.
+set -euo pipefail
+csv=${1:-data/preconditioned_lbfgs_$(date -u +%Y-%m-%d).csv}
+gelnet=${2:-build/gelnet}
+shift $(( $# > 2 ? 2 : $# )) || true
+specs=("$@")
+[ ${#specs[@]} -gt 0 ] || specs=(
+  pcl:64x48,128x96,256x192,512x384,1024x768
+  pcl_double:64x48,128x96,256x192,512x384
+  pcl_amd:64x48,128x96,256x192,512x384
+  jacobi:64x48,128x96,256x192
+  newton:64x48,128x96
+  fused_lbfgs:64x48,128x96)
+max_wall=${MAX_WALL:-900}
+root=$(cd "$(dirname "$0")/.." && pwd)
+config=$root/config/default.yaml
+work=${WORK:-/tmp/gelnet_measure_preconditioned}
+mkdir -p "$work" "$(dirname "$csv")"
+[ -f "$csv" ] || echo "variant,lx,ly,springs,minimizer,converged,iterations,evaluations,wall_seconds,ms_per_iteration,factorizations,factor_nonzeros,factorization_seconds,solve_seconds,max_force,energy_per_spring,peak_rss_mb" > "$csv"
+
+variant_sets() {
+  case $1 in
+    pcl) echo "relax.minimizer=preconditioned_lbfgs" ;;
+    pcl_double) echo "relax.minimizer=preconditioned_lbfgs relax.factor_precision=double" ;;
+    pcl_amd) echo "relax.minimizer=preconditioned_lbfgs relax.factor_ordering=amd" ;;
+    pcl_1thread) echo "relax.minimizer=preconditioned_lbfgs relax.threads=1" ;;
+    pcl_norefresh) echo "relax.minimizer=preconditioned_lbfgs relax.refresh_forces=[0] relax.refresh_stall_iterations=0" ;;
+    jacobi) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner=jacobi" ;;
+    newton) echo "relax.minimizer=newton" ;;
+    fused_lbfgs) echo "relax.minimizer=fused_lbfgs" ;;
+    *) echo "unknown variant $1" >&2; exit 2 ;;
+  esac
+}
+
+for spec in "${specs[@]}"; do
+  variant=${spec%%:*}
+  sets=()
+  for s in $(variant_sets "$variant") ${EXTRA_SETS:-}; do sets+=(--set "$s"); done
+  IFS=, read -ra sizes <<< "${spec#*:}"
+  for size in "${sizes[@]}"; do
+    lx=${size%x*}; ly=${size#*x}
+    dir="$work/${variant}_$size"
+    echo "== $variant $size"
+    /usr/bin/time -v nice "$gelnet" run "$config" --out "$dir" --overwrite -q \
+      --set name=measure_preconditioned --set network.lx="$lx" --set network.ly="$ly" \
+      --set "network.vacancy_concentrations=[0.0]" --set network.realizations=1 \
+      --set relax.max_iterations=10000000 --set relax.max_wall_seconds="$max_wall" \
+      --set analysis.enabled=false --set output.network=false "${sets[@]}" \
+      > "$dir.log" 2> "$dir.time" || true
+    rss_kb=$(awk '/Maximum resident/ {print $NF}' "$dir.time")
+    /usr/bin/python3 - "$variant" "$dir/c0.000/r000/summary.yaml" "$rss_kb" >> "$csv" <<'PY'
+import re, sys
+summary, nested = {}, {}
+for line in open(sys.argv[2]):
+    if not line.strip() or ":" not in line:
+        continue
+    key, _, value = line.strip().partition(":")
+    (nested if line.startswith("  ") else summary)[key] = value.strip().strip('"')
+message = summary.get("termination_message", "")
+def find(pattern):
+    m = re.search(pattern, message)
+    return m.group(1) if m else ""
+it = int(summary["iterations"])
+wall = float(summary["wall_seconds"])
+row = [sys.argv[1], summary["lx"], summary["ly"], summary["springs"],
+       summary["minimizer"], summary["converged"], it, summary["evaluations"],
+       "%.2f" % wall, "%.2f" % (1e3 * wall / max(it, 1)),
+       find(r"(\d+) factorisations"), find(r"nnz\(L\) (\d+)"),
+       find(r"factorisation ([\d.]+) s"), find(r"triangular solves ([\d.]+) s"),
+       summary["max_force"], summary["energy_per_spring"],
+       "%.0f" % (int(sys.argv[3]) / 1024)]
+print(",".join(str(x) for x in row))
+PY
+    tail -1 "$csv"
+  done
+done
