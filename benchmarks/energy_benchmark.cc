@@ -78,8 +78,7 @@ void BM_FusedPathEvaluate(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   const double free_nodes = static_cast<double>(network.num_free_nodes());
-  const double bytes =
-      25.0 * network.num_springs() + 48.0 * free_nodes;
+  const double bytes = 25.0 * network.num_springs() + 48.0 * free_nodes;
   state.counters["springs"] = static_cast<double>(network.num_springs());
   state.counters["bytes_per_eval"] = bytes;
   state.counters["bandwidth"] =

@@ -521,18 +521,17 @@ TEST(Config, AcceptsMinimizerList) {
   const ExperimentConfig list = ParseExperimentConfig(
       "relax:\n  minimizer: [fused_lbfgs, lbfgs, fire]\n", kSource);
   EXPECT_EQ(list.relax.minimizer, MinimizerType::kFusedLbfgs);
-  EXPECT_EQ(list.minimizers,
-            (std::vector<MinimizerType>{MinimizerType::kFusedLbfgs,
-                                        MinimizerType::kLbfgs,
-                                        MinimizerType::kFire}));
+  EXPECT_EQ(list.minimizers, (std::vector<MinimizerType>{
+                                 MinimizerType::kFusedLbfgs,
+                                 MinimizerType::kLbfgs, MinimizerType::kFire}));
   // A list round-trips through the resolved YAML, and an override with one
   // name turns it back into a single minimiser.
   const ExperimentConfig again =
       ParseExperimentConfig(ResolvedConfigYaml(list), "resolved");
   EXPECT_EQ(again.minimizers, list.minimizers);
-  const ExperimentConfig single = ParseExperimentConfig(
-      "relax:\n  minimizer: [fused_lbfgs, lbfgs]\n", kSource,
-      {"relax.minimizer=lbfgs"});
+  const ExperimentConfig single =
+      ParseExperimentConfig("relax:\n  minimizer: [fused_lbfgs, lbfgs]\n",
+                            kSource, {"relax.minimizer=lbfgs"});
   EXPECT_EQ(single.relax.minimizer, MinimizerType::kLbfgs);
   EXPECT_EQ(single.minimizers.size(), 1u);
 }
@@ -544,8 +543,8 @@ TEST(Config, RejectsBadMinimizerList) {
               "relax.minimizer", "element 2: duplicate value 'lbfgs'");
   ExpectError(ErrorOf("relax:\n  minimizer: []\n"), 2, "relax.minimizer",
               "must not be an empty list");
-  ExpectError(ErrorOf("relax:\n  minimizer: [[lbfgs]]\n"), 2,
-              "relax.minimizer", "element 0: expected one of");
+  ExpectError(ErrorOf("relax:\n  minimizer: [[lbfgs]]\n"), 2, "relax.minimizer",
+              "element 0: expected one of");
 }
 
 TEST(Config, RejectsUnknownEnumListingAllowed) {

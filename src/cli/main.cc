@@ -28,8 +28,8 @@ int Compare(gelnet::ExperimentConfig config,
             std::string out_dir, bool overwrite) {
   config.relax.quiet = true;
   if (out_dir.empty()) out_dir = "results/" + config.name + "_compare";
-  const auto rows = gelnet::RunComparison(config, minimizers, out_dir,
-                                          overwrite, &std::cout);
+  const auto rows =
+      gelnet::RunComparison(config, minimizers, out_dir, overwrite, &std::cout);
   std::cout << gelnet::ComparisonTable(rows, config.analysis.scaling.q)
             << "written " << out_dir << "/comparison.csv" << std::endl;
   return 0;
@@ -226,7 +226,8 @@ int main(int argc, char** argv) {
   compare->add_option("--out", compare_out,
                       "output directory (default results/<name>_compare)");
   compare->add_option("--minimizers", compare_minimizers,
-                      "comma-separated minimisers (default: relax.minimizer when it is a list, else all)");
+                      "comma-separated minimisers (default: relax.minimizer "
+                      "when it is a list, else all)");
   compare->add_option("--set", compare_overrides, "override a key")->take_all();
   compare->add_flag("--overwrite", compare_overwrite,
                     "recompute tasks already done");

@@ -134,9 +134,9 @@ CompensatedSum FusedEnergy::Evaluate(const double* x, double* gradient) const {
   pool_->Run([&](int t) {
     double* overlap = nullptr;
     if (gradient != nullptr) {
-      std::memset(gradient + 2 * int64_t{node_begin_[t]}, 0,
-                  sizeof(double) * 2 *
-                      int64_t{node_begin_[t + 1] - node_begin_[t]});
+      std::memset(
+          gradient + 2 * int64_t{node_begin_[t]}, 0,
+          sizeof(double) * 2 * int64_t{node_begin_[t + 1] - node_begin_[t]});
       if (!thread_gradient_[t].empty()) {
         std::memset(thread_gradient_[t].data(), 0,
                     sizeof(double) * thread_gradient_[t].size());
@@ -145,9 +145,10 @@ CompensatedSum FusedEnergy::Evaluate(const double* x, double* gradient) const {
       }
     }
     CompensatedSum energy;
-    energy.Add(SpringRange(x, overlap, chunk_begin_[t], chunk_direct_begin_[t]));
-    energy.Add(SpringRange(x, gradient, chunk_direct_begin_[t],
-                           chunk_begin_[t + 1]));
+    energy.Add(
+        SpringRange(x, overlap, chunk_begin_[t], chunk_direct_begin_[t]));
+    energy.Add(
+        SpringRange(x, gradient, chunk_direct_begin_[t], chunk_begin_[t + 1]));
     if (t == 0) {
       // The few springs with one fixed end.
       for (size_t s = 0; s < single_node_.size(); ++s) {
