@@ -163,9 +163,9 @@ TEST(Config, ParsesExampleConfig) {
 }
 
 TEST(Config, EmptyDocumentGivesDefaults) {
-  ExpectConfigsEqual(ParseExperimentConfig("", kSource), ExperimentConfig{});
-  ExpectConfigsEqual(ParseExperimentConfig("# nothing\n", kSource),
-                     ExperimentConfig{});
+  const ExperimentConfig defaults;
+  ExpectConfigsEqual(ParseExperimentConfig("", kSource), defaults);
+  ExpectConfigsEqual(ParseExperimentConfig("# nothing\n", kSource), defaults);
 }
 
 TEST(Config, OmittedKeysKeepStructDefaults) {
@@ -257,7 +257,8 @@ TEST(Config, ResolvedYamlRoundTripsNameThatLooksLikeNull) {
 }
 
 TEST(Config, ResolvedYamlListsEveryKeyInOrder) {
-  const std::string yaml = ResolvedConfigYaml(ExperimentConfig{});
+  const ExperimentConfig defaults;
+  const std::string yaml = ResolvedConfigYaml(defaults);
   const std::vector<std::string> keys = {
       "name:",
       "seed:",
