@@ -1,6 +1,36 @@
 #include "relax/ceres_common.h"
 
+#include <stdexcept>
+
 namespace gelnet {
+
+SegmentResult SolveGradientSegment(
+    const ceres::GradientProblemSolver::Options& solver_options,
+    const ceres::GradientProblem& problem, double* x) {
+  std::string error;
+  if (!solver_options.IsValid(&error)) {
+    throw std::invalid_argument("Ceres rejected the relax options: " + error);
+  }
+  ceres::GradientProblemSolver::Summary ceres_summary;
+  ceres::Solve(solver_options, problem, x, &ceres_summary);
+  SegmentResult result;
+  result.iterations = ceres_summary.iterations.empty()
+                          ? 0
+                          : ceres_summary.iterations.back().iteration;
+  result.evaluations = ceres_summary.num_cost_evaluations +
+                       ceres_summary.num_gradient_evaluations;
+  result.gradient_evaluations = ceres_summary.num_gradient_evaluations;
+  result.evaluation_seconds = ceres_summary.cost_evaluation_time_in_seconds +
+                              ceres_summary.gradient_evaluation_time_in_seconds;
+  result.line_search_seconds =
+      ceres_summary.line_search_polynomial_minimization_time_in_seconds;
+  result.minimizer_other_seconds = ceres_summary.total_time_in_seconds -
+                                   result.evaluation_seconds -
+                                   result.line_search_seconds;
+  result.termination_type = ceres_summary.termination_type;
+  result.message = ceres_summary.message;
+  return result;
+}
 
 void RunSegments(const RelaxOptions& options, ConvergenceMonitor* monitor,
                  ForceToleranceCallback* callback,

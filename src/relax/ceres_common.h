@@ -9,6 +9,8 @@
 #include <limits>
 #include <string>
 
+#include "ceres/gradient_problem.h"
+#include "ceres/gradient_problem_solver.h"
 #include "ceres/iteration_callback.h"
 #include "ceres/types.h"
 #include "relax/convergence.h"
@@ -131,6 +133,12 @@ struct SegmentResult {
   ceres::TerminationType termination_type = ceres::FAILURE;
   std::string message;
 };
+
+// One ceres::Solve of a GradientProblem from *x (throws std::invalid_argument
+// naming Ceres' complaint if the options are invalid), as a SegmentResult.
+SegmentResult SolveGradientSegment(
+    const ceres::GradientProblemSolver::Options& solver_options,
+    const ceres::GradientProblem& problem, double* x);
 
 // Runs segments until the force criterion holds, an iteration or time limit
 // ends the run, or a stall (Ceres ended by itself before the criterion) does

@@ -1,7 +1,5 @@
 #include "relax/gradient_relaxer.h"
 
-#include <stdexcept>
-
 #include "ceres/first_order_function.h"
 #include "ceres/gradient_problem.h"
 #include "ceres/gradient_problem_solver.h"
@@ -73,31 +71,7 @@ void RelaxWithGradientProblem(const Network& network,
                               function->ResetReference(x.data()));
         solver_options.max_num_iterations = max_iterations;
         solver_options.max_solver_time_in_seconds = max_seconds;
-        std::string error;
-        if (!solver_options.IsValid(&error)) {
-          throw std::invalid_argument("Ceres rejected the relax options: " +
-                                      error);
-        }
-        ceres::GradientProblemSolver::Summary ceres_summary;
-        ceres::Solve(solver_options, problem, x.data(), &ceres_summary);
-        SegmentResult result;
-        result.iterations = ceres_summary.iterations.empty()
-                                ? 0
-                                : ceres_summary.iterations.back().iteration;
-        result.evaluations = ceres_summary.num_cost_evaluations +
-                             ceres_summary.num_gradient_evaluations;
-        result.gradient_evaluations = ceres_summary.num_gradient_evaluations;
-        result.evaluation_seconds =
-            ceres_summary.cost_evaluation_time_in_seconds +
-            ceres_summary.gradient_evaluation_time_in_seconds;
-        result.line_search_seconds =
-            ceres_summary.line_search_polynomial_minimization_time_in_seconds;
-        result.minimizer_other_seconds = ceres_summary.total_time_in_seconds -
-                                         result.evaluation_seconds -
-                                         result.line_search_seconds;
-        result.termination_type = ceres_summary.termination_type;
-        result.message = ceres_summary.message;
-        return result;
+        return SolveGradientSegment(solver_options, problem, x.data());
       },
       summary);
   energy.FromParameters(x.data(), u);
