@@ -3,11 +3,12 @@
 // application of M and M' (the two triangular solves of every evaluation)
 // for each precision and thread count, against CHOLMOD's own cholmod_solve.
 //
-//   build/benchmarks/preconditioner_benchmark LX LY [REPEATS]
+//   build/benchmarks/preconditioner_benchmark LX LY [REPEATS [ORDERING PRECISION]]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <string>
 #include <vector>
 
 #include "network/network.h"
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
   options.lx = argc > 1 ? std::atoi(argv[1]) : 256;
   options.ly = argc > 2 ? std::atoi(argv[2]) : 192;
   const int repeats = argc > 3 ? std::atoi(argv[3]) : 20;
+  // Optional: only this ordering and precision (e.g. "metis half").
+  const std::string only_ordering = argc > 4 ? argv[4] : "";
+  const std::string only_precision = argc > 5 ? argv[5] : "";
   const Network network = BuildNetwork(options, 1);
   SpringHessian hessian(network);
   std::vector<double> x(hessian.size(), 0.0), b(hessian.size(), 1.0),
@@ -40,6 +44,12 @@ int main(int argc, char** argv) {
     for (const FactorPrecision precision :
          {FactorPrecision::kDouble, FactorPrecision::kSingle,
           FactorPrecision::kHalf}) {
+      if ((!only_ordering.empty() &&
+           only_ordering != FactorOrderingToString(ordering)) ||
+          (!only_precision.empty() &&
+           only_precision != FactorPrecisionToString(precision))) {
+        continue;
+      }
       for (const int threads : {1, 2}) {
         auto t = Clock::now();
         SparseCholesky factor(hessian, ordering, precision, threads);

@@ -38,6 +38,9 @@ variant_sets() {
     pcl) echo "relax.minimizer=preconditioned_lbfgs" ;;
     pcl_double) echo "relax.minimizer=preconditioned_lbfgs relax.factor_precision=double" ;;
     pcl_amd) echo "relax.minimizer=preconditioned_lbfgs relax.factor_ordering=amd" ;;
+    pcl_half) echo "relax.minimizer=preconditioned_lbfgs relax.factor_precision=half" ;;
+    pcl_rank20) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioned_lbfgs_rank=20" ;;
+    pcl_openblas) echo "relax.minimizer=preconditioned_lbfgs" ;;
     pcl_1thread) echo "relax.minimizer=preconditioned_lbfgs relax.threads=1" ;;
     pcl_norefresh) echo "relax.minimizer=preconditioned_lbfgs relax.refresh_forces=[0] relax.refresh_stall_iterations=0" ;;
     jacobi) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner=jacobi" ;;
@@ -56,6 +59,13 @@ for spec in "${specs[@]}"; do
     lx=${size%x*}; ly=${size#*x}
     dir="$work/${variant}_$size"
     echo "== $variant $size"
+    # pcl_openblas: CHOLMOD's BLAS from OpenBLAS (libopenblas0-pthread)
+    # whatever Debian's alternatives point libblas.so.3 to. Preloaded: a
+    # library path alone is not enough, because ATLAS's libf77blas (which
+    # Ceres pulls in) would still provide dgemm_, dsyrk_ and dtrsm_.
+    preload=""
+    [ "$variant" = pcl_openblas ] && preload=/usr/lib/x86_64-linux-gnu/openblas-pthread/libopenblas.so.0
+    LD_PRELOAD=$preload \
     /usr/bin/time -v nice "$gelnet" run "$config" --out "$dir" --overwrite -q \
       --set name=measure_preconditioned --set network.lx="$lx" --set network.ly="$ly" \
       --set "network.vacancy_concentrations=[0.0]" --set network.realizations=1 \

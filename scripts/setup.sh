@@ -18,6 +18,7 @@ packages=(
   libbenchmark-dev      # benchmarks/
   python3-numpy python3-h5py python3-matplotlib  # scripts/ and the CLI test
   time                  # /usr/bin/time for scripts/measure_baseline.sh
+  libopenblas0-pthread  # faster BLAS for CHOLMOD (README, "Preconditioned L-BFGS")
 )
 
 missing=()

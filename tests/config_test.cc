@@ -269,7 +269,7 @@ TEST(Config, ResolvedYamlListsEveryKeyInOrder) {
       "  vacancy_concentrations: [",
       "  realizations:",
       "relax:",
-      "  minimizer: lbfgs",
+      "  minimizer: preconditioned_lbfgs",
       "  force_tolerance:",
       "  max_iterations:",
       "  max_wall_seconds:",

@@ -218,6 +218,7 @@ TEST(Relax, FusedLbfgsFollowsTheReferenceIteratesAtFirst) {
   // the same function (up to rounding), so L-BFGS takes the same first steps.
   const Network network = MakeNetwork(16, 12, 0.0, 31);
   RelaxOptions options;
+  options.minimizer = MinimizerType::kLbfgs;
   options.quiet = true;
   options.max_iterations = 12;
   std::vector<double> u_reference, u_fused;

@@ -650,6 +650,7 @@ const std::vector<KeySpec>& KeyTable() {
     Key("relax.factor_ordering", [](auto& c) -> auto& { return c.relax.factor_ordering; }),
     Key("relax.factor_precision", [](auto& c) -> auto& { return c.relax.factor_precision; }),
     Key("relax.preconditioner_shift", [](auto& c) -> auto& { return c.relax.preconditioner_shift; }, GreaterThan(0)),
+    Key("relax.preconditioner_vacancy_shift", [](auto& c) -> auto& { return c.relax.preconditioner_vacancy_shift; }, GreaterThan(0)),
     Key("relax.refresh_forces", [](auto& c) -> auto& { return c.relax.refresh_forces; }, AtLeast(0)),
     Key("relax.refresh_stall_iterations", [](auto& c) -> auto& { return c.relax.refresh_stall_iterations; }, AtLeast(0)),
     Key("relax.newton_max_step", [](auto& c) -> auto& { return c.relax.newton_max_step; }, GreaterThan(0)),

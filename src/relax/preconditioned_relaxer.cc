@@ -118,10 +118,16 @@ class RefreshCallback final : public ceres::IterationCallback {
 
 // ---------------------------------------------------------------------------
 
+double PreconditionerShift(const Network& network,
+                           const RelaxOptions& options) {
+  return network.vacancies > 0 ? options.preconditioner_vacancy_shift
+                               : options.preconditioner_shift;
+}
+
 CholeskyPreconditioner::CholeskyPreconditioner(const Network& network,
                                                const RelaxOptions& options)
     : hessian_(network),
-      shift_(options.preconditioner_shift),
+      shift_(PreconditionerShift(network, options)),
       options_(options) {
   const auto start = Clock::now();
   factor_ = std::make_unique<SparseCholesky>(
@@ -159,7 +165,7 @@ int64_t CholeskyPreconditioner::factor_nonzeros() const {
 
 JacobiPreconditioner::JacobiPreconditioner(const Network& network,
                                            const RelaxOptions& options)
-    : hessian_(network), shift_(options.preconditioner_shift) {}
+    : hessian_(network), shift_(PreconditionerShift(network, options)) {}
 
 bool JacobiPreconditioner::Refresh(const double* x) {
   const auto start = Clock::now();

@@ -46,6 +46,10 @@ class Preconditioner {
   double factorization_seconds_ = 0.0;
 };
 
+// The relative diagonal shift of P: RelaxOptions::preconditioner_shift, or
+// preconditioner_vacancy_shift if the network has vacancies.
+double PreconditionerShift(const Network& network, const RelaxOptions& options);
+
 // P = clipped Hessian + shift, M = P_perm' L^-T by CHOLMOD (relax/
 // sparse_cholesky.h). If the factorisation fails (P numerically singular),
 // the shift is multiplied by 100 and the factorisation retried.

@@ -266,6 +266,11 @@ bool RelaxOptions::IsValid(std::string* error) const {
     return fail(Format("preconditioner_shift must be > 0, got %g",
                        preconditioner_shift));
   }
+  if (!(preconditioner_vacancy_shift > 0.0) ||
+      !std::isfinite(preconditioner_vacancy_shift)) {
+    return fail(Format("preconditioner_vacancy_shift must be > 0, got %g",
+                       preconditioner_vacancy_shift));
+  }
   for (const double force : refresh_forces) {
     if (!(force >= 0.0)) {
       return fail(Format("refresh_forces must be >= 0, got %g", force));

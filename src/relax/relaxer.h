@@ -103,7 +103,9 @@ std::vector<std::string> LineSearchTypeNames();
 std::vector<std::string> LineSearchInterpolationNames();
 
 struct RelaxOptions {
-  MinimizerType minimizer = MinimizerType::kLbfgs;
+  // The default is the fastest minimiser that converges at every size and
+  // vacancy concentration measured (README, "Preconditioned L-BFGS").
+  MinimizerType minimizer = MinimizerType::kPreconditionedLbfgs;
 
   // The convergence criterion shared by every minimiser: the run has converged
   // when max_i |dE/dx_i| over the free coordinates is below force_tolerance
@@ -212,16 +214,27 @@ struct RelaxOptions {
   // symbolic analysis (done once per relaxation, re-used by every
   // factorisation of the same pattern).
   FactorOrdering factor_ordering = FactorOrdering::kMetis;
-  // preconditioned_lbfgs: precision of the factor in the two triangular
-  // solves of every evaluation. single halves the bytes moved; the function
-  // and gradient handed to Ceres stay consistent (the same float factor maps
-  // z to x and the gradient back).
-  FactorPrecision factor_precision = FactorPrecision::kSingle;
+  // preconditioned_lbfgs: precision of the copy of the factor used in the
+  // two triangular solves of every evaluation (float arithmetic for half and
+  // single). half (IEEE binary16, F16C) moves a quarter of the bytes of
+  // double and leaves the iteration counts unchanged; the function and
+  // gradient handed to Ceres stay consistent (the same rounded factor maps z
+  // to x and the gradient back). Measured at 1024 x 768: 205 ms per pair of
+  // solves in half, about 2.5 times less than in single.
+  FactorPrecision factor_precision = FactorPrecision::kHalf;
   // preconditioned_lbfgs: every diagonal entry of the clipped Hessian is
   // raised by preconditioner_shift times its mean diagonal entry before
-  // factorising, which makes P positive definite when dangling or floppy
-  // parts (vacancies) leave the clipped Hessian singular. Requires > 0.
+  // factorising (networks without vacancies), or by
+  // preconditioner_vacancy_shift times it (networks with vacancies, where
+  // dangling and floppy parts leave the clipped Hessian singular). The shift
+  // must stay below the softest elastic mode of an intact plate (about
+  // (pi / 2 ly)^2 of the mean diagonal; 4e-6 at ly = 768), but floppy parts
+  // want much more: measured at 64 x 48, c = 0.3, shifts 1e-6 / 1e-3 / 1e-2 /
+  // 3e-2 / 1e-1 took 15-25k / 3.0-4.2k / 3.3k / 2.0-2.9k / 2.2-5.9k
+  // iterations; at c = 0, 256 x 192, 1e-6 / 1e-4 / 1e-3 took 404 / 462 / 660.
+  // Both require > 0.
   double preconditioner_shift = 1e-6;
+  double preconditioner_vacancy_shift = 1e-2;
   // preconditioned_lbfgs: re-factorise P at the current configuration (and
   // restart L-BFGS memory) the first time the max force falls below each of
   // these forces. Each must be >= 0; 0 never triggers.
@@ -274,7 +287,7 @@ struct TracePoint {
 // What one relaxation did. Energies are totals over all springs, including
 // springs whose both ends are fixed.
 struct RelaxSummary {
-  MinimizerType minimizer = MinimizerType::kLbfgs;
+  MinimizerType minimizer = MinimizerType::kPreconditionedLbfgs;
   int64_t iterations = 0;
   // Restarts after stalls (see RelaxOptions::max_restarts).
   int restarts = 0;
