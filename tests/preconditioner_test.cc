@@ -354,5 +354,15 @@ TEST(PreconditionedLbfgs, RefreshesAtEachForceThresholdOnce) {
   EXPECT_LT(summary.refreshes[1].max_force, 1e-4);
 }
 
+TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyShift) {
+  RelaxOptions options;
+  options.preconditioner_shift = 1e-6;
+  options.preconditioner_vacancy_shift = 1e-2;
+  EXPECT_EQ(PreconditionerShift(MakeNetwork(10, 8, 0.0, 1), options), 1e-6);
+  const Network holes = MakeNetwork(10, 8, 0.3, 1);
+  ASSERT_GT(holes.vacancies, 0);
+  EXPECT_EQ(PreconditionerShift(holes, options), 1e-2);
+}
+
 }  // namespace
 }  // namespace gelnet
