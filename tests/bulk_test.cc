@@ -14,6 +14,7 @@
 #include "network/lattice.h"
 #include "network/network.h"
 #include "network/random.h"
+#include "test_networks.h"
 
 namespace gelnet {
 namespace {
@@ -39,11 +40,7 @@ std::vector<double> ReferencePositions(const Network& network) {
 
 Network Lattice(int lx, int ly, double vacancy_concentration = 0.0,
                 uint64_t seed = 1) {
-  NetworkOptions options;
-  options.lx = lx;
-  options.ly = ly;
-  options.vacancy_concentration = vacancy_concentration;
-  return BuildNetwork(options, seed);
+  return MakeNetwork(lx, ly, vacancy_concentration, seed);
 }
 
 TEST(Bulk, OptionsValidation) {

@@ -12,16 +12,13 @@
 #include "relax/fused_energy.h"
 #include "relax/spring_cost.h"
 #include "relax/spring_problem.h"
+#include "test_networks.h"
 
 namespace gelnet {
 namespace {
 
 Network SmallNetwork(double c, uint64_t seed) {
-  NetworkOptions options;
-  options.lx = 6;
-  options.ly = 5;
-  options.vacancy_concentration = c;
-  return BuildNetwork(options, seed);
+  return MakeNetwork(6, 5, c, seed);
 }
 
 // Random displacements of free nodes, fixed nodes at zero.

@@ -13,17 +13,10 @@
 #include "relax/relaxer.h"
 #include "relax/sparse_cholesky.h"
 #include "relax/spring_hessian.h"
+#include "test_networks.h"
 
 namespace gelnet {
 namespace {
-
-Network MakeNetwork(int lx, int ly, double c, uint64_t seed) {
-  NetworkOptions options;
-  options.lx = lx;
-  options.ly = ly;
-  options.vacancy_concentration = c;
-  return BuildNetwork(options, seed);
-}
 
 // The dense symmetric matrix of a SpringHessian's upper triangle.
 std::vector<std::vector<double>> Dense(const SpringHessian& h) {
@@ -65,7 +58,8 @@ TEST(SpringHessian, FullHessianMatchesFiniteDifferencesOfTheFusedGradient) {
     energy.Evaluate(xm.data(), minus.data());
     xp[j] = xm[j] = x[j];
     for (int64_t i = 0; i < n; ++i) {
-      EXPECT_NEAR(a[i][j], (plus[i] - minus[i]) / (2 * h), 1e-5 * (1 + std::fabs(a[i][j])))
+      EXPECT_NEAR(a[i][j], (plus[i] - minus[i]) / (2 * h),
+                  1e-5 * (1 + std::fabs(a[i][j])))
           << "entry " << i << ", " << j;
     }
   }
@@ -189,7 +183,8 @@ TEST_P(PreconditionedFunction, GradientIsTheMappedTrueGradient) {
   const auto [preconditioner, precision] = GetParam();
   const Network network = MakeNetwork(16, 12, 0.3, 21);
   RelaxOptions options;
-  ASSERT_TRUE(StringToPreconditionerType(preconditioner, &options.preconditioner));
+  ASSERT_TRUE(
+      StringToPreconditionerType(preconditioner, &options.preconditioner));
   ASSERT_TRUE(StringToFactorPrecision(precision, &options.factor_precision));
   options.threads = 2;
   const FusedEnergy energy(network, 2);
@@ -258,11 +253,12 @@ class PreconditionedVariants : public ::testing::TestWithParam<Variant> {
  protected:
   RelaxOptions Options() const {
     RelaxOptions options;
-    EXPECT_TRUE(StringToMinimizerType(GetParam().minimizer, &options.minimizer));
+    EXPECT_TRUE(
+        StringToMinimizerType(GetParam().minimizer, &options.minimizer));
     EXPECT_TRUE(StringToPreconditionerType(GetParam().preconditioner,
                                            &options.preconditioner));
-    EXPECT_TRUE(
-        StringToFactorPrecision(GetParam().precision, &options.factor_precision));
+    EXPECT_TRUE(StringToFactorPrecision(GetParam().precision,
+                                        &options.factor_precision));
     EXPECT_TRUE(
         StringToFactorOrdering(GetParam().ordering, &options.factor_ordering));
     options.quiet = true;
@@ -289,9 +285,9 @@ TEST_P(PreconditionedVariants, ConvergesWithFloppyDanglingParts) {
     const RelaxOptions options = Options();
     std::vector<double> u;
     const RelaxSummary summary = Relax(network, options, &u);
-    EXPECT_TRUE(summary.converged) << "seed " << seed << ": "
-                                   << summary.BriefReport() << " "
-                                   << summary.termination_message;
+    EXPECT_TRUE(summary.converged)
+        << "seed " << seed << ": " << summary.BriefReport() << " "
+        << summary.termination_message;
     EXPECT_LT(summary.energy, summary.initial_energy);
   }
 }

@@ -10,17 +10,10 @@
 #include "gtest/gtest.h"
 #include "network/network.h"
 #include "relax/energy.h"
+#include "test_networks.h"
 
 namespace gelnet {
 namespace {
-
-Network MakeNetwork(int lx, int ly, double c, uint64_t seed) {
-  NetworkOptions options;
-  options.lx = lx;
-  options.ly = ly;
-  options.vacancy_concentration = c;
-  return BuildNetwork(options, seed);
-}
 
 class RelaxEveryMinimizer : public ::testing::TestWithParam<std::string> {
  protected:
