@@ -22,6 +22,19 @@ add_library(gelnet_relax
   thread_pool.cc
   trust_region_relaxer.cc)
 target_include_directories(gelnet_relax PRIVATE ${CHOLMOD_INCLUDE_DIR})
+# OpenBLAS (libopenblas0-pthread, installed by scripts/setup.sh) ahead of
+# Ceres: the first library in the executable's lookup order that defines
+# dgemm_/dsyrk_/dtrsm_ serves CHOLMOD, and Ceres' own link lists ATLAS's
+# libf77blas, which would otherwise win whatever Debian's alternatives say.
+find_file(OPENBLAS_LIBRARY libopenblas.so.0
+  PATHS /usr/lib/x86_64-linux-gnu
+  NO_DEFAULT_PATH)
+if(OPENBLAS_LIBRARY)
+  target_link_libraries(gelnet_relax PUBLIC
+    "-Wl,--no-as-needed" ${OPENBLAS_LIBRARY} "-Wl,--as-needed")
+else()
+  message(STATUS "OpenBLAS not found: CHOLMOD factorises with the default BLAS")
+endif()
 target_link_libraries(gelnet_relax PUBLIC gelnet_network
   PRIVATE Ceres::ceres Threads::Threads ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 # Vectorised reductions in the solve kernels without -ffast-math.
