@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
-#include <stdexcept>
 
 #include "ceres/first_order_function.h"
 #include "ceres/gradient_problem.h"
@@ -130,9 +129,9 @@ CholeskyPreconditioner::CholeskyPreconditioner(const Network& network,
       shift_(PreconditionerShift(network, options)),
       options_(options) {
   const auto start = Clock::now();
-  factor_ = std::make_unique<SparseCholesky>(
-      hessian_, options.factor_ordering, options.factor_precision,
-      options.threads);
+  factor_ = std::make_unique<SparseCholesky>(hessian_, options.factor_ordering,
+                                             options.factor_precision,
+                                             options.threads);
   factorization_seconds_ += SecondsSince(start);
 }
 
@@ -175,7 +174,8 @@ bool JacobiPreconditioner::Refresh(const double* x) {
   bool ok = true;
   for (int64_t j = 0; j < hessian_.size(); ++j) {
     // Rows ascend within a column: the diagonal entry is the last.
-    const double diagonal = hessian_.values()[hessian_.column_begin()[j + 1] - 1];
+    const double diagonal =
+        hessian_.values()[hessian_.column_begin()[j + 1] - 1];
     ok = ok && diagonal > 0.0;
     scale_[j] = diagonal > 0.0 ? 1.0 / std::sqrt(diagonal) : 1.0;
   }
@@ -310,33 +310,17 @@ void RelaxWithPreconditionedLbfgs(const Network& network,
           solver_options.max_num_iterations =
               static_cast<int>(max_iterations - total.iterations);
           solver_options.max_solver_time_in_seconds = seconds_left;
-          std::string error;
-          if (!solver_options.IsValid(&error)) {
-            throw std::invalid_argument("Ceres rejected the relax options: " +
-                                        error);
-          }
-          ceres::GradientProblemSolver::Summary ceres_summary;
-          ceres::Solve(solver_options, problem, z.data(), &ceres_summary);
+          const SegmentResult part =
+              SolveGradientSegment(solver_options, problem, z.data());
           function.ToDisplacements(z.data(), x.data());
-          const int64_t iterations =
-              ceres_summary.iterations.empty()
-                  ? 0
-                  : ceres_summary.iterations.back().iteration;
-          total.iterations += iterations;
-          total.evaluations += ceres_summary.num_cost_evaluations +
-                               ceres_summary.num_gradient_evaluations;
-          total.gradient_evaluations += ceres_summary.num_gradient_evaluations;
-          const double evaluation =
-              ceres_summary.cost_evaluation_time_in_seconds +
-              ceres_summary.gradient_evaluation_time_in_seconds;
-          const double line_search =
-              ceres_summary.line_search_polynomial_minimization_time_in_seconds;
-          total.evaluation_seconds += evaluation;
-          total.line_search_seconds += line_search;
-          total.minimizer_other_seconds +=
-              ceres_summary.total_time_in_seconds - evaluation - line_search;
-          total.termination_type = ceres_summary.termination_type;
-          total.message = ceres_summary.message;
+          total.iterations += part.iterations;
+          total.evaluations += part.evaluations;
+          total.gradient_evaluations += part.gradient_evaluations;
+          total.evaluation_seconds += part.evaluation_seconds;
+          total.line_search_seconds += part.line_search_seconds;
+          total.minimizer_other_seconds += part.minimizer_other_seconds;
+          total.termination_type = part.termination_type;
+          total.message = part.message;
           if (!callback.refresh_requested()) return total;
           RelaxSummary::Refresh refresh;
           refresh.iteration = summary->iterations + total.iterations;
@@ -346,7 +330,8 @@ void RelaxWithPreconditionedLbfgs(const Network& network,
           if (!preconditioner->Refresh(x.data())) {
             factor_failed = true;
             total.termination_type = ceres::FAILURE;
-            total.message = "a refreshed preconditioner is not positive definite";
+            total.message =
+                "a refreshed preconditioner is not positive definite";
             return total;
           }
           factorize = false;
