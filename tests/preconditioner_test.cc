@@ -2,6 +2,7 @@
 // the preconditioned function of preconditioned_lbfgs, its refresh rule, and
 // the jacobi and newton variants.
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "relax/relaxer.h"
 #include "relax/sparse_cholesky.h"
 #include "relax/spring_hessian.h"
+#include "relax/supernodal_kernels.h"
 #include "test_networks.h"
 
 namespace gelnet {
@@ -161,6 +163,161 @@ INSTANTIATE_TEST_SUITE_P(
                                          FactorPrecision::kSingle,
                                          FactorPrecision::kHalf),
                        ::testing::Values(1, 2)));
+
+// One random supernode block (column-major rows x columns, leading
+// dimension rows) stored as Storage, and the same rounded values as doubles.
+// The unused upper triangle of L11 and the padding after the block are NaN:
+// a kernel that reads them into a result fails.
+template <typename Storage>
+struct StoredBlock {
+  std::vector<Storage> stored;
+  std::vector<double> rounded;
+};
+
+template <typename Storage, typename Round>
+StoredBlock<Storage> MakeBlock(int64_t rows, int64_t columns,
+                               std::mt19937_64* engine, Round round) {
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> exact(rows * columns + kSupernodePadding, nan);
+  for (int64_t c = 0; c < columns; ++c) {
+    exact[c * rows + c] = 1.5 + 0.5 * uniform(*engine);
+    for (int64_t r = c + 1; r < rows; ++r) {
+      exact[c * rows + r] = 0.5 * uniform(*engine) / columns;
+    }
+  }
+  StoredBlock<Storage> block;
+  block.stored.resize(exact.size());
+  block.rounded.resize(exact.size());
+  for (size_t k = 0; k < exact.size(); ++k) {
+    block.stored[k] = round(exact[k], &block.rounded[k]);
+  }
+  return block;
+}
+
+// w1 <- L11^-1 w1, w2 <- w2 - L21 w1 (forward) or w1 <- L11^-T (w1 - L21' w2)
+// (backward), in double on the rounded values, by the textbook loops.
+std::vector<double> ReferenceSolve(const std::vector<double>& l, int64_t rows,
+                                   int64_t columns, std::vector<double> w,
+                                   bool forward) {
+  auto at = [&](int64_t r, int64_t c) { return l[c * rows + r]; };
+  if (forward) {
+    for (int64_t c = 0; c < columns; ++c) {
+      double sum = w[c];
+      for (int64_t k = 0; k < c; ++k) sum -= at(c, k) * w[k];
+      w[c] = sum / at(c, c);
+    }
+    for (int64_t r = columns; r < rows; ++r) {
+      for (int64_t k = 0; k < columns; ++k) w[r] -= at(r, k) * w[k];
+    }
+  } else {
+    for (int64_t c = columns - 1; c >= 0; --c) {
+      double sum = w[c];
+      for (int64_t r = c + 1; r < rows; ++r) sum -= at(r, c) * w[r];
+      w[c] = sum / at(c, c);
+    }
+  }
+  return w;
+}
+
+template <typename Storage, typename Scalar, typename Round>
+void CheckKernelsOnEveryShape(Round round, double tolerance) {
+  std::mt19937_64 engine(17);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  int shapes = 0;
+  for (int64_t rows = 1; rows <= 41; ++rows) {
+    for (int64_t columns = 1; columns <= std::min<int64_t>(rows, 13);
+         ++columns) {
+      const StoredBlock<Storage> block =
+          MakeBlock<Storage>(rows, columns, &engine, round);
+      std::vector<Scalar> inverse(columns);
+      for (int64_t c = 0; c < columns; ++c) {
+        inverse[c] =
+            Scalar(1) / static_cast<Scalar>(block.rounded[c * rows + c]);
+      }
+      std::vector<double> w(rows);
+      for (double& value : w) value = uniform(engine);
+      for (const bool forward : {true, false}) {
+        std::vector<Scalar> mine(rows + kSupernodePadding, Scalar(0));
+        for (int64_t r = 0; r < rows; ++r) mine[r] = static_cast<Scalar>(w[r]);
+        if (forward) {
+          SupernodeForward(block.stored.data(), inverse.data(), rows, columns,
+                           mine.data());
+        } else {
+          SupernodeBackward(block.stored.data(), inverse.data(), rows, columns,
+                            mine.data());
+        }
+        const std::vector<double> expected =
+            ReferenceSolve(block.rounded, rows, columns, w, forward);
+        for (int64_t r = 0; r < rows; ++r) {
+          ASSERT_NEAR(mine[r], expected[r], tolerance)
+              << (forward ? "forward" : "backward") << " rows " << rows
+              << " columns " << columns << " row " << r;
+        }
+      }
+      ++shapes;
+    }
+  }
+  EXPECT_EQ(shapes, 41 * 13 - 12 * 13 / 2);
+}
+
+// Blocks of four columns and their remainders, full and partial groups of
+// eight rows, for each storage precision.
+TEST(SupernodalKernels, SolveTheStoredBlockForEveryShape) {
+  CheckKernelsOnEveryShape<double, double>(
+      [](double x, double* rounded) {
+        *rounded = x;
+        return x;
+      },
+      1e-13);
+  CheckKernelsOnEveryShape<float, float>(
+      [](double x, double* rounded) {
+        const float value = static_cast<float>(x);
+        *rounded = value;
+        return value;
+      },
+      2e-6);
+  CheckKernelsOnEveryShape<uint16_t, float>(
+      [](double x, double* rounded) {
+        uint16_t half;
+        ToHalf(&x, 1, &half);
+        *rounded = HalfToFloat(half);
+        return half;
+      },
+      2e-6);
+}
+
+TEST(SupernodalKernels, HalfRoundsToNearestEvenAndOverflowsToInfinity) {
+  // 2^-10 is the spacing of halves in [1, 2); 2^-24 the smallest subnormal.
+  const std::vector<float> inputs = {1.0f,
+                                     -2.5f,
+                                     1.0f + 1.0f / 4096,
+                                     1.0f + 1.0f / 2048,
+                                     1.0f + 3.0f / 2048,
+                                     65504.0f,
+                                     70000.0f,
+                                     std::ldexp(1.0f, -24) * 1.01f};
+  const std::vector<float> expected = {1.0f,
+                                       -2.5f,
+                                       1.0f,
+                                       1.0f,
+                                       1.0f + 2.0f / 1024,
+                                       65504.0f,
+                                       std::numeric_limits<float>::infinity(),
+                                       std::ldexp(1.0f, -24)};
+  // Twice, so that both the groups of eight and the one-by-one tail run.
+  std::vector<double> values;
+  for (int copy = 0; copy < 2; ++copy) {
+    values.insert(values.end(), inputs.begin(), inputs.end());
+  }
+  values.push_back(1.0);  // expected[16 % 8]
+  std::vector<uint16_t> half(values.size());
+  ToHalf(values.data(), values.size(), half.data());
+  for (size_t k = 0; k < values.size(); ++k) {
+    EXPECT_EQ(HalfToFloat(half[k]), expected[k % inputs.size()])
+        << "value " << values[k];
+  }
+}
 
 TEST(SparseCholesky, ReportsAnIndefiniteMatrix) {
   const Network network = TwoSprings();

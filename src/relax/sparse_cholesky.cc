@@ -30,8 +30,7 @@ namespace {
 using Index = SuiteSparse_long;
 
 double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                       start)
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
       .count();
 }
 
@@ -52,9 +51,9 @@ SparseCholesky::SparseCholesky(const SpringHessian& matrix,
   c.method[0].ordering =
       ordering == FactorOrdering::kAmd ? CHOLMOD_AMD : CHOLMOD_METIS;
   c.print = 0;
-  cholmod_->matrix = cholmod_l_allocate_sparse(
-      size_, size_, matrix.nonzeros(), /*sorted=*/1, /*packed=*/1,
-      /*stype=*/1, CHOLMOD_REAL, &c);
+  cholmod_->matrix = cholmod_l_allocate_sparse(size_, size_, matrix.nonzeros(),
+                                               /*sorted=*/1, /*packed=*/1,
+                                               /*stype=*/1, CHOLMOD_REAL, &c);
   if (cholmod_->matrix == nullptr) {
     throw std::runtime_error("CHOLMOD could not allocate the Hessian");
   }
@@ -70,11 +69,20 @@ SparseCholesky::SparseCholesky(const SpringHessian& matrix,
                              std::to_string(c.status));
   }
   factor_nonzeros_ = static_cast<int64_t>(c.lnz);
+  const cholmod_factor* f = cholmod_->factor;
+  const auto* pi = static_cast<const Index*>(f->pi);
+  for (size_t k = 0; k < f->nsuper; ++k) {
+    max_supernode_rows_ =
+        std::max<int64_t>(max_supernode_rows_, pi[k + 1] - pi[k]);
+  }
   work_double_.assign(size_, 0.0);
   outside_double_.assign(size_, 0.0);
-  if (precision_ != FactorPrecision::kDouble) {
+  if (precision_ == FactorPrecision::kDouble) {
+    inverse_diagonal_double_.assign(size_, 0.0);
+  } else {
     work_float_.assign(size_, 0.0f);
     outside_float_.assign(size_, 0.0f);
+    inverse_diagonal_float_.assign(size_, 0.0f);
   }
   if (threads >= 2) pool_ = std::make_unique<ThreadPool>(2);
   analysis_seconds_ = Seconds(start);
@@ -93,15 +101,33 @@ bool SparseCholesky::Factorize(const SpringHessian& matrix) {
     throw std::runtime_error("CHOLMOD did not return a supernodal LL' factor");
   }
   stored_values_ = static_cast<int64_t>(f->xsize);
+  const double* x = static_cast<const double*>(f->x);
+  // The kernels may read kSupernodePadding values past the last block.
   if (precision_ == FactorPrecision::kSingle) {
-    values_float_.resize(f->xsize);
-    const double* x = static_cast<const double*>(f->x);
+    values_float_.resize(f->xsize + kSupernodePadding, 0.0f);
     for (size_t k = 0; k < f->xsize; ++k) {
       values_float_[k] = static_cast<float>(x[k]);
     }
   } else if (precision_ == FactorPrecision::kHalf) {
-    values_half_.resize(f->xsize);
-    ToHalf(static_cast<const double*>(f->x), f->xsize, values_half_.data());
+    values_half_.resize(f->xsize + kSupernodePadding, 0);
+    ToHalf(x, f->xsize, values_half_.data());
+  }
+  // 1 / L_jj of the stored (rounded) diagonal.
+  const auto* super = static_cast<const Index*>(f->super);
+  const auto* pi = static_cast<const Index*>(f->pi);
+  const auto* px = static_cast<const Index*>(f->px);
+  for (size_t k = 0; k < f->nsuper; ++k) {
+    const Index rows = pi[k + 1] - pi[k];
+    for (Index j = super[k]; j < super[k + 1]; ++j) {
+      const Index at = px[k] + (j - super[k]) * (rows + 1);
+      if (precision_ == FactorPrecision::kDouble) {
+        inverse_diagonal_double_[j] = 1.0 / x[at];
+      } else if (precision_ == FactorPrecision::kSingle) {
+        inverse_diagonal_float_[j] = 1.0f / values_float_[at];
+      } else {
+        inverse_diagonal_float_[j] = 1.0f / HalfToFloat(values_half_[at]);
+      }
+    }
   }
   if (pool_ != nullptr && split_.empty()) PlanSplit();
   return true;
@@ -163,7 +189,7 @@ void SparseCholesky::PlanSplit() {
           best_imbalance = imbalance;
         }
       }
-      if (all < total / 4) return;  // too little left to share
+      if (all < total / 4) return;      // too little left to share
       if (best_imbalance <= all / 2) {  // the smaller group >= 1/4
         split_ = {first[root], best_cut, root};
         break;
@@ -192,36 +218,40 @@ void SparseCholesky::PlanSplit() {
 
 // One supernode k holds columns j0 .. j0 + nc - 1 of L as a dense
 // column-major nr x nc block: rows s[pi[k]] .. (the first nc are j0 ..), the
-// diagonal block L11 on top of the off-diagonal rows L21. Forward:
-// y1 = L11^-1 b1, b2 -= L21 y1; backward: y1 = L11^-T (b1 - L21' y2), with
-// the dense parts in relax/supernodal_kernels.h.
+// diagonal block L11 on top of the off-diagonal rows L21. Its rows are
+// gathered into w = [w1; w2] for the dense kernels of
+// relax/supernodal_kernels.h. Forward: w1 = L11^-1 b1, w2 = -L21 w1, added
+// into b at the rows of L21; backward: w1 = L11^-T (b1 - L21' y2), y2
+// gathered from the rows of L21.
 template <typename Storage, typename Scalar>
-void SparseCholesky::Forward(const Storage* values, Scalar* work, int64_t begin,
-                             int64_t end, Scalar* outside) {
+void SparseCholesky::Forward(const Storage* values, const Scalar* inverse,
+                             Scalar* work, int64_t begin, int64_t end,
+                             Scalar* outside) {
   const cholmod_factor* f = cholmod_->factor;
   const auto* super = static_cast<const Index*>(f->super);
   const auto* pi = static_cast<const Index*>(f->pi);
   const auto* px = static_cast<const Index*>(f->px);
   const auto* s = static_cast<const Index*>(f->s);
   const Index low = super[begin], high = super[end];
-  std::vector<Scalar> update(f->maxesize > 0 ? f->maxesize : 1);
+  std::vector<Scalar> w(max_supernode_rows_ + kSupernodePadding);
   for (int64_t k = begin; k < end; ++k) {
     const Index j0 = super[k];
     const Index columns = super[k + 1] - j0;
     const Index rows = pi[k + 1] - pi[k];
-    const Index below = rows - columns;
-    if (static_cast<size_t>(below) > update.size()) update.resize(below);
-    SupernodeForward(values + px[k], rows, columns, work + j0, update.data());
-    const Index* target = s + pi[k] + columns;
+    std::copy(work + j0, work + j0 + columns, w.begin());
+    std::fill(w.begin() + columns, w.begin() + rows, Scalar(0));
+    SupernodeForward(values + px[k], inverse + j0, rows, columns, w.data());
+    std::copy(w.begin(), w.begin() + columns, work + j0);
+    const Index* target = s + pi[k];
     if (outside == nullptr) {
-      for (Index r = 0; r < below; ++r) work[target[r]] -= update[r];
+      for (Index r = columns; r < rows; ++r) work[target[r]] += w[r];
     } else {
-      for (Index r = 0; r < below; ++r) {
+      for (Index r = columns; r < rows; ++r) {
         const Index i = target[r];
         if (i >= low && i < high) {
-          work[i] -= update[r];
+          work[i] += w[r];
         } else {
-          outside[i] -= update[r];
+          outside[i] += w[r];
         }
       }
     }
@@ -229,24 +259,23 @@ void SparseCholesky::Forward(const Storage* values, Scalar* work, int64_t begin,
 }
 
 template <typename Storage, typename Scalar>
-void SparseCholesky::Backward(const Storage* values, Scalar* work,
-                              int64_t begin, int64_t end) {
+void SparseCholesky::Backward(const Storage* values, const Scalar* inverse,
+                              Scalar* work, int64_t begin, int64_t end) {
   const cholmod_factor* f = cholmod_->factor;
   const auto* super = static_cast<const Index*>(f->super);
   const auto* pi = static_cast<const Index*>(f->pi);
   const auto* px = static_cast<const Index*>(f->px);
   const auto* s = static_cast<const Index*>(f->s);
-  std::vector<Scalar> gathered(f->maxesize > 0 ? f->maxesize : 1);
+  std::vector<Scalar> w(max_supernode_rows_ + kSupernodePadding);
   for (int64_t k = end - 1; k >= begin; --k) {
     const Index j0 = super[k];
     const Index columns = super[k + 1] - j0;
     const Index rows = pi[k + 1] - pi[k];
-    const Index below = rows - columns;
-    if (static_cast<size_t>(below) > gathered.size()) gathered.resize(below);
-    const Index* source = s + pi[k] + columns;
-    for (Index r = 0; r < below; ++r) gathered[r] = work[source[r]];
-    SupernodeBackward(values + px[k], rows, columns, work + j0,
-                      gathered.data());
+    const Index* source = s + pi[k];
+    std::copy(work + j0, work + j0 + columns, w.begin());
+    for (Index r = columns; r < rows; ++r) w[r] = work[source[r]];
+    SupernodeBackward(values + px[k], inverse + j0, rows, columns, w.data());
+    std::copy(w.begin(), w.begin() + columns, work + j0);
   }
 }
 
@@ -254,9 +283,15 @@ template <typename Storage, typename Scalar>
 void SparseCholesky::ForwardAll(const Storage* values,
                                 std::vector<Scalar>* work_vector) {
   Scalar* work = work_vector->data();
+  const Scalar* inverse = nullptr;
+  if constexpr (std::is_same_v<Scalar, float>) {
+    inverse = inverse_diagonal_float_.data();
+  } else {
+    inverse = inverse_diagonal_double_.data();
+  }
   const int64_t nsuper = static_cast<int64_t>(cholmod_->factor->nsuper);
   if (split_.empty()) {
-    Forward(values, work, 0, nsuper, static_cast<Scalar*>(nullptr));
+    Forward(values, inverse, work, 0, nsuper, static_cast<Scalar*>(nullptr));
     return;
   }
   Scalar* outside = nullptr;
@@ -267,9 +302,10 @@ void SparseCholesky::ForwardAll(const Storage* values,
   }
   pool_->Run([&](int t) {
     if (t == 0) {
-      Forward(values, work, split_[0], split_[1], static_cast<Scalar*>(nullptr));
+      Forward(values, inverse, work, split_[0], split_[1],
+              static_cast<Scalar*>(nullptr));
     } else {
-      Forward(values, work, split_[1], split_[2], outside);
+      Forward(values, inverse, work, split_[1], split_[2], outside);
     }
   });
   for (const int64_t i : top_rows_) {
@@ -278,26 +314,33 @@ void SparseCholesky::ForwardAll(const Storage* values,
   }
   // Supernodes outside both groups, in order: those before the groups
   // (other trees) and the common ancestors after them.
-  Forward(values, work, 0, split_[0], static_cast<Scalar*>(nullptr));
-  Forward(values, work, split_[2], nsuper, static_cast<Scalar*>(nullptr));
+  Forward(values, inverse, work, 0, split_[0], static_cast<Scalar*>(nullptr));
+  Forward(values, inverse, work, split_[2], nsuper,
+          static_cast<Scalar*>(nullptr));
 }
 
 template <typename Storage, typename Scalar>
 void SparseCholesky::BackwardAll(const Storage* values,
                                  std::vector<Scalar>* work_vector) {
   Scalar* work = work_vector->data();
+  const Scalar* inverse = nullptr;
+  if constexpr (std::is_same_v<Scalar, float>) {
+    inverse = inverse_diagonal_float_.data();
+  } else {
+    inverse = inverse_diagonal_double_.data();
+  }
   const int64_t nsuper = static_cast<int64_t>(cholmod_->factor->nsuper);
   if (split_.empty()) {
-    Backward(values, work, 0, nsuper);
+    Backward(values, inverse, work, 0, nsuper);
     return;
   }
-  Backward(values, work, split_[2], nsuper);
-  Backward(values, work, 0, split_[0]);
+  Backward(values, inverse, work, split_[2], nsuper);
+  Backward(values, inverse, work, 0, split_[0]);
   pool_->Run([&](int t) {
     if (t == 0) {
-      Backward(values, work, split_[0], split_[1]);
+      Backward(values, inverse, work, split_[0], split_[1]);
     } else {
-      Backward(values, work, split_[1], split_[2]);
+      Backward(values, inverse, work, split_[1], split_[2]);
     }
   });
 }
@@ -335,8 +378,7 @@ void SparseCholesky::SolveLt(const double* y, double* x) {
     for (int64_t k = 0; k < size_; ++k) x[perm[k]] = work_float_[k];
   } else {
     std::memcpy(work_double_.data(), y, sizeof(double) * size_);
-    BackwardAll(static_cast<const double*>(cholmod_->factor->x),
-                &work_double_);
+    BackwardAll(static_cast<const double*>(cholmod_->factor->x), &work_double_);
     for (int64_t k = 0; k < size_; ++k) x[perm[k]] = work_double_[k];
   }
 }

@@ -1,6 +1,6 @@
 // A sparse Cholesky factorisation of a SpringHessian by CHOLMOD
 // (supernodal), with gelnet's own triangular solves on the supernodal factor
-// in double or single precision (internal to the relax layer; the only
+// in double, single or half precision (internal to the relax layer; the only
 // place besides Ceres that sees CHOLMOD).
 #ifndef GELNET_RELAX_SPARSE_CHOLESKY_H_
 #define GELNET_RELAX_SPARSE_CHOLESKY_H_
@@ -57,11 +57,11 @@ class SparseCholesky {
 
  private:
   template <typename Storage, typename Scalar>
-  void Forward(const Storage* values, Scalar* work, int64_t begin,
-               int64_t end, Scalar* outside);
+  void Forward(const Storage* values, const Scalar* inverse, Scalar* work,
+               int64_t begin, int64_t end, Scalar* outside);
   template <typename Storage, typename Scalar>
-  void Backward(const Storage* values, Scalar* work, int64_t begin,
-                int64_t end);
+  void Backward(const Storage* values, const Scalar* inverse, Scalar* work,
+                int64_t begin, int64_t end);
   template <typename Storage, typename Scalar>
   void ForwardAll(const Storage* values, std::vector<Scalar>* work);
   template <typename Storage, typename Scalar>
@@ -75,10 +75,15 @@ class SparseCholesky {
   int64_t factor_nonzeros_ = 0;
   int64_t stored_values_ = 0;
   double analysis_seconds_ = 0.0;
-  // Single-precision copy of the supernodal values.
+  // Single-precision copy of the supernodal values (+ kSupernodePadding).
   std::vector<float> values_float_;
-  // Half-precision (binary16) copy, for FactorPrecision::kHalf.
+  // Half-precision (binary16) copy, for FactorPrecision::kHalf (+ padding).
   std::vector<uint16_t> values_half_;
+  // 1 / L_jj, from the stored (rounded) values.
+  std::vector<double> inverse_diagonal_double_;
+  std::vector<float> inverse_diagonal_float_;
+  // The most rows of any supernode.
+  int64_t max_supernode_rows_ = 0;
   std::vector<double> work_double_;
   std::vector<float> work_float_;
   std::vector<double> outside_double_;

@@ -5,263 +5,321 @@
 namespace gelnet {
 namespace {
 
-// Plain loops the compiler vectorises: axpy updates in the forward solve
-// (four columns per pass, so the update vector is read and written once per
-// four columns of L), dot products with `omp simd` reductions in the
-// backward solve (-fopenmp-simd; no threads, no fast-math).
+// ---------------------------------------------------------------------------
+// Portable kernels: plain loops the compiler vectorises (`omp simd` with
+// -fopenmp-simd; no threads, no fast-math). They never read past a block.
+
 template <typename T, typename B>
-__attribute__((always_inline)) inline void Forward(const B* __restrict block, int64_t rows, int64_t columns,
-                    T* __restrict y, T* __restrict update) {
+__attribute__((always_inline)) inline void ForwardLoops(
+    const B* __restrict block, const T* __restrict inverse_diagonal,
+    int64_t rows, int64_t columns, T* __restrict w) {
   for (int64_t c = 0; c < columns; ++c) {
     const B* column = block + c * rows;
-    const T value = y[c] / static_cast<T>(column[c]);
-    y[c] = value;
-    for (int64_t r = c + 1; r < columns; ++r) {
-      y[r] -= static_cast<T>(column[r]) * value;
-    }
-  }
-  const int64_t below = rows - columns;
-  if (below == 0) return;
-  for (int64_t r = 0; r < below; ++r) update[r] = 0;
-  const B* l21 = block + columns;
-  int64_t c = 0;
-  for (; c + 4 <= columns; c += 4) {
-    const B* a0 = l21 + c * rows;
-    const B* a1 = a0 + rows;
-    const B* a2 = a1 + rows;
-    const B* a3 = a2 + rows;
-    const T y0 = y[c], y1 = y[c + 1], y2 = y[c + 2], y3 = y[c + 3];
+    const T value = w[c] * inverse_diagonal[c];
+    w[c] = value;
 #pragma omp simd
-    for (int64_t r = 0; r < below; ++r) {
-      update[r] += static_cast<T>(a0[r]) * y0 + static_cast<T>(a1[r]) * y1 +
-                   static_cast<T>(a2[r]) * y2 + static_cast<T>(a3[r]) * y3;
+    for (int64_t r = c + 1; r < rows; ++r) {
+      w[r] -= static_cast<T>(column[r]) * value;
     }
-  }
-  for (; c < columns; ++c) {
-    const B* a = l21 + c * rows;
-    const T yc = y[c];
-#pragma omp simd
-    for (int64_t r = 0; r < below; ++r) update[r] += static_cast<T>(a[r]) * yc;
   }
 }
 
 template <typename T, typename B>
-__attribute__((always_inline)) inline void Backward(const B* __restrict block, int64_t rows, int64_t columns,
-                     T* __restrict y, const T* __restrict below_values) {
-  const int64_t below = rows - columns;
-  const B* l21 = block + columns;
-  if (below > 0) {
-    for (int64_t c = 0; c < columns; ++c) {
-      const B* a = l21 + c * rows;
-      T sum = 0;
-#pragma omp simd reduction(+ : sum)
-      for (int64_t r = 0; r < below; ++r) {
-        sum += static_cast<T>(a[r]) * below_values[r];
-      }
-      y[c] -= sum;
-    }
-  }
+__attribute__((always_inline)) inline void BackwardLoops(
+    const B* __restrict block, const T* __restrict inverse_diagonal,
+    int64_t rows, int64_t columns, T* __restrict w) {
   for (int64_t c = columns - 1; c >= 0; --c) {
     const B* column = block + c * rows;
     T sum = 0;
 #pragma omp simd reduction(+ : sum)
-    for (int64_t r = c + 1; r < columns; ++r) {
-      sum += static_cast<T>(column[r]) * y[r];
+    for (int64_t r = c + 1; r < rows; ++r) {
+      sum += static_cast<T>(column[r]) * w[r];
     }
-    y[c] = (y[c] - sum) / static_cast<T>(column[c]);
+    w[c] = (w[c] - sum) * inverse_diagonal[c];
   }
 }
 
-}  // namespace
-
-namespace {
-
-// Each kernel exists for AVX2 + FMA and for the baseline instruction set;
-// the first is used when the running CPU has them. (GCC's target_clones with
-// arch=haswell tests the CPU model, not its features, and picked the
-// baseline on newer Xeons.)
+// Each portable kernel is compiled for AVX2 + FMA and for the baseline
+// instruction set. (GCC's target_clones with arch=haswell tests the CPU
+// model, not its features, and picked the baseline on newer Xeons.)
 bool HasAvx2Fma() {
   static const bool has =
       __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   return has;
 }
 
-#define GELNET_KERNELS(T)                                                    \
-  __attribute__((target("avx2,fma"))) void ForwardAvx2(                      \
-      const T* block, int64_t rows, int64_t columns, T* y, T* update) {      \
-    Forward(block, rows, columns, y, update);                                \
-  }                                                                          \
-  void ForwardBaseline(const T* block, int64_t rows, int64_t columns, T* y,  \
-                       T* update) {                                          \
-    Forward(block, rows, columns, y, update);                                \
-  }                                                                          \
-  __attribute__((target("avx2,fma"))) void BackwardAvx2(                     \
-      const T* block, int64_t rows, int64_t columns, T* y, const T* below) { \
-    Backward(block, rows, columns, y, below);                                \
-  }                                                                          \
-  void BackwardBaseline(const T* block, int64_t rows, int64_t columns, T* y, \
-                        const T* below) {                                    \
-    Backward(block, rows, columns, y, below);                                \
+bool HasF16c() {
+  static const bool has = HasAvx2Fma() && __builtin_cpu_supports("f16c");
+  return has;
+}
+
+#define GELNET_LOOP_KERNELS(PREFIX, TARGET, T, B, SUFFIX)                     \
+  TARGET void Forward##PREFIX##SUFFIX(const B* block, const T* inverse,       \
+                                      int64_t rows, int64_t columns, T* w) {  \
+    ForwardLoops(block, inverse, rows, columns, w);                           \
+  }                                                                           \
+  TARGET void Backward##PREFIX##SUFFIX(const B* block, const T* inverse,      \
+                                       int64_t rows, int64_t columns, T* w) { \
+    BackwardLoops(block, inverse, rows, columns, w);                          \
   }
 
-GELNET_KERNELS(float)
-GELNET_KERNELS(double)
-#undef GELNET_KERNELS
+// Double precision on both instruction sets; single and half precision use
+// the intrinsics below on AVX2 machines, these loops elsewhere.
+GELNET_LOOP_KERNELS(Avx2, __attribute__((target("avx2,fma"))), double, double,
+                    Double)
+GELNET_LOOP_KERNELS(Baseline, , double, double, Double)
+GELNET_LOOP_KERNELS(Baseline, , float, float, Float)
+GELNET_LOOP_KERNELS(Baseline, , float, _Float16, Half)
+#undef GELNET_LOOP_KERNELS
 
-}  // namespace
+// ---------------------------------------------------------------------------
+// AVX2 + FMA + F16C kernels for single- and half-precision storage (float
+// arithmetic), with intrinsics: GCC 12 converts _Float16 one value at a time
+// without AVX512-FP16. Eight values per step; the last partial group of a
+// column is masked on the w side and zeroed on the factor side, whose read
+// may run into the next column (or the padding after the last block).
 
-void SupernodeForward(const float* block, int64_t rows, int64_t columns,
-                      float* y, float* update) {
-  HasAvx2Fma() ? ForwardAvx2(block, rows, columns, y, update)
-               : ForwardBaseline(block, rows, columns, y, update);
-}
-void SupernodeForward(const double* block, int64_t rows, int64_t columns,
-                      double* y, double* update) {
-  HasAvx2Fma() ? ForwardAvx2(block, rows, columns, y, update)
-               : ForwardBaseline(block, rows, columns, y, update);
-}
-void SupernodeBackward(const float* block, int64_t rows, int64_t columns,
-                       float* y, const float* below) {
-  HasAvx2Fma() ? BackwardAvx2(block, rows, columns, y, below)
-               : BackwardBaseline(block, rows, columns, y, below);
-}
-void SupernodeBackward(const double* block, int64_t rows, int64_t columns,
-                       double* y, const double* below) {
-  HasAvx2Fma() ? BackwardAvx2(block, rows, columns, y, below)
-               : BackwardBaseline(block, rows, columns, y, below);
-}
-
-}  // namespace gelnet
-
-namespace gelnet {
-namespace {
-
-// Half-precision storage: F16C converts 8 halves to floats per instruction.
-// GCC 12 converts _Float16 in software without AVX512-FP16, so the fast
-// path is written with intrinsics and chosen at run time.
 #define GELNET_F16C __attribute__((target("avx2,fma,f16c")))
 
-GELNET_F16C inline float HalfToFloat(uint16_t h) { return _cvtsh_ss(h); }
-
+GELNET_F16C inline __m256 Load8(const float* p) { return _mm256_loadu_ps(p); }
 GELNET_F16C inline __m256 Load8(const uint16_t* p) {
   return _mm256_cvtph_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+}
+GELNET_F16C inline float ToFloat(float value) { return value; }
+GELNET_F16C inline float ToFloat(uint16_t value) { return _cvtsh_ss(value); }
+
+// TailMask(n), 0 < n < 8: the first n lanes set.
+alignas(32) constexpr int32_t kMaskTable[16] = {-1, -1, -1, -1, -1, -1, -1, -1,
+                                                0,  0,  0,  0,  0,  0,  0,  0};
+GELNET_F16C inline __m256i TailMask(int64_t n) {
+  return _mm256_loadu_si256(
+      reinterpret_cast<const __m256i*>(kMaskTable + 8 - n));
 }
 
 GELNET_F16C inline float HorizontalSum(__m256 v) {
   __m128 low = _mm256_castps256_ps128(v);
-  __m128 high = _mm256_extractf128_ps(v, 1);
+  const __m128 high = _mm256_extractf128_ps(v, 1);
   low = _mm_add_ps(low, high);
   low = _mm_add_ps(low, _mm_movehl_ps(low, low));
   low = _mm_add_ss(low, _mm_shuffle_ps(low, low, 1));
   return _mm_cvtss_f32(low);
 }
 
-GELNET_F16C void ForwardHalfF16c(const uint16_t* block, int64_t rows,
-                                 int64_t columns, float* y, float* update) {
-  for (int64_t c = 0; c < columns; ++c) {
-    const uint16_t* column = block + c * rows;
-    const float value = y[c] / HalfToFloat(column[c]);
-    y[c] = value;
-    for (int64_t r = c + 1; r < columns; ++r) {
-      y[r] -= HalfToFloat(column[r]) * value;
-    }
-  }
-  const int64_t below = rows - columns;
-  if (below == 0) return;
-  for (int64_t r = 0; r < below; ++r) update[r] = 0.0f;
-  const uint16_t* l21 = block + columns;
+// The kernels take columns four at a time: the small triangle of the four
+// in scalar arithmetic, then the rows below it in one pass that reads w once
+// for four columns of L. The chain of dependent operations from one column
+// to the next (w_c, then the update of w_{c+1}) is what bounds small
+// supernodes; the blocks shorten it four-fold.
+
+// Lanes of the group of 8 rows starting at r that are inside the column
+// (r + 8 > rows): the mask and the factor values zeroed outside it.
+template <typename B>
+GELNET_F16C inline __m256 LoadTail(const B* p, __m256i mask) {
+  return _mm256_and_ps(Load8(p), _mm256_castsi256_ps(mask));
+}
+
+template <typename B>
+GELNET_F16C void ForwardF16c(const B* block, const float* inverse_diagonal,
+                             int64_t rows, int64_t columns, float* w) {
   int64_t c = 0;
   for (; c + 4 <= columns; c += 4) {
-    const uint16_t* a0 = l21 + c * rows;
-    const uint16_t* a1 = a0 + rows;
-    const uint16_t* a2 = a1 + rows;
-    const uint16_t* a3 = a2 + rows;
-    const __m256 y0 = _mm256_set1_ps(y[c]), y1 = _mm256_set1_ps(y[c + 1]),
-                 y2 = _mm256_set1_ps(y[c + 2]), y3 = _mm256_set1_ps(y[c + 3]);
-    int64_t r = 0;
-    for (; r + 8 <= below; r += 8) {
-      __m256 u = _mm256_loadu_ps(update + r);
-      u = _mm256_fmadd_ps(Load8(a0 + r), y0, u);
-      u = _mm256_fmadd_ps(Load8(a1 + r), y1, u);
-      u = _mm256_fmadd_ps(Load8(a2 + r), y2, u);
-      u = _mm256_fmadd_ps(Load8(a3 + r), y3, u);
-      _mm256_storeu_ps(update + r, u);
+    const B* a0 = block + c * rows;
+    const B* a1 = a0 + rows;
+    const B* a2 = a1 + rows;
+    const B* a3 = a2 + rows;
+    const float v0 = w[c] * inverse_diagonal[c];
+    const float v1 =
+        (w[c + 1] - ToFloat(a0[c + 1]) * v0) * inverse_diagonal[c + 1];
+    const float v2 =
+        (w[c + 2] - ToFloat(a0[c + 2]) * v0 - ToFloat(a1[c + 2]) * v1) *
+        inverse_diagonal[c + 2];
+    const float v3 = (w[c + 3] - ToFloat(a0[c + 3]) * v0 -
+                      ToFloat(a1[c + 3]) * v1 - ToFloat(a2[c + 3]) * v2) *
+                     inverse_diagonal[c + 3];
+    w[c] = v0;
+    w[c + 1] = v1;
+    w[c + 2] = v2;
+    w[c + 3] = v3;
+    const __m256 y0 = _mm256_set1_ps(v0), y1 = _mm256_set1_ps(v1),
+                 y2 = _mm256_set1_ps(v2), y3 = _mm256_set1_ps(v3);
+    int64_t r = c + 4;
+    for (; r + 8 <= rows; r += 8) {
+      __m256 u = _mm256_loadu_ps(w + r);
+      u = _mm256_fnmadd_ps(Load8(a0 + r), y0, u);
+      u = _mm256_fnmadd_ps(Load8(a1 + r), y1, u);
+      u = _mm256_fnmadd_ps(Load8(a2 + r), y2, u);
+      u = _mm256_fnmadd_ps(Load8(a3 + r), y3, u);
+      _mm256_storeu_ps(w + r, u);
     }
-    for (; r < below; ++r) {
-      update[r] += HalfToFloat(a0[r]) * y[c] + HalfToFloat(a1[r]) * y[c + 1] +
-                   HalfToFloat(a2[r]) * y[c + 2] + HalfToFloat(a3[r]) * y[c + 3];
+    if (r < rows) {
+      const __m256i mask = TailMask(rows - r);
+      __m256 u = _mm256_maskload_ps(w + r, mask);
+      u = _mm256_fnmadd_ps(LoadTail(a0 + r, mask), y0, u);
+      u = _mm256_fnmadd_ps(LoadTail(a1 + r, mask), y1, u);
+      u = _mm256_fnmadd_ps(LoadTail(a2 + r, mask), y2, u);
+      u = _mm256_fnmadd_ps(LoadTail(a3 + r, mask), y3, u);
+      _mm256_maskstore_ps(w + r, mask, u);
     }
   }
   for (; c < columns; ++c) {
-    const uint16_t* a = l21 + c * rows;
-    const __m256 yc = _mm256_set1_ps(y[c]);
-    int64_t r = 0;
-    for (; r + 8 <= below; r += 8) {
-      _mm256_storeu_ps(update + r, _mm256_fmadd_ps(Load8(a + r), yc,
-                                                   _mm256_loadu_ps(update + r)));
+    const B* column = block + c * rows;
+    const float value = w[c] * inverse_diagonal[c];
+    w[c] = value;
+    const __m256 value8 = _mm256_set1_ps(value);
+    int64_t r = c + 1;
+    for (; r + 8 <= rows; r += 8) {
+      _mm256_storeu_ps(w + r, _mm256_fnmadd_ps(Load8(column + r), value8,
+                                               _mm256_loadu_ps(w + r)));
     }
-    for (; r < below; ++r) update[r] += HalfToFloat(a[r]) * y[c];
+    if (r < rows) {
+      const __m256i mask = TailMask(rows - r);
+      _mm256_maskstore_ps(w + r, mask,
+                          _mm256_fnmadd_ps(LoadTail(column + r, mask), value8,
+                                           _mm256_maskload_ps(w + r, mask)));
+    }
   }
 }
 
-GELNET_F16C void BackwardHalfF16c(const uint16_t* block, int64_t rows,
-                                  int64_t columns, float* y,
-                                  const float* below_values) {
-  const int64_t below = rows - columns;
-  const uint16_t* l21 = block + columns;
-  for (int64_t c = 0; c < columns && below > 0; ++c) {
-    const uint16_t* a = l21 + c * rows;
+// Backward: the last (columns % 4) columns one at a time, then blocks of
+// four from the end, each the four dot products with w(c+4:) in one pass
+// and then the block's small triangle.
+template <typename B>
+GELNET_F16C void BackwardF16c(const B* block, const float* inverse_diagonal,
+                              int64_t rows, int64_t columns, float* w) {
+  int64_t c = columns - 1;
+  for (; c >= 0 && (c + 1) % 4 != 0; --c) {
+    const B* column = block + c * rows;
     __m256 sum8 = _mm256_setzero_ps();
-    int64_t r = 0;
-    for (; r + 8 <= below; r += 8) {
-      sum8 = _mm256_fmadd_ps(Load8(a + r), _mm256_loadu_ps(below_values + r),
-                             sum8);
+    int64_t r = c + 1;
+    for (; r + 8 <= rows; r += 8) {
+      sum8 = _mm256_fmadd_ps(Load8(column + r), _mm256_loadu_ps(w + r), sum8);
     }
-    float sum = HorizontalSum(sum8);
-    for (; r < below; ++r) sum += HalfToFloat(a[r]) * below_values[r];
-    y[c] -= sum;
+    if (r < rows) {
+      const __m256i mask = TailMask(rows - r);
+      sum8 = _mm256_fmadd_ps(LoadTail(column + r, mask),
+                             _mm256_maskload_ps(w + r, mask), sum8);
+    }
+    w[c] = (w[c] - HorizontalSum(sum8)) * inverse_diagonal[c];
   }
-  for (int64_t c = columns - 1; c >= 0; --c) {
-    const uint16_t* column = block + c * rows;
-    float sum = 0.0f;
-    for (int64_t r = c + 1; r < columns; ++r) {
-      sum += HalfToFloat(column[r]) * y[r];
+  // Now c + 1 is a multiple of 4: blocks c-3 .. c.
+  for (; c >= 3; c -= 4) {
+    const int64_t first = c - 3;
+    const B* a0 = block + first * rows;
+    const B* a1 = a0 + rows;
+    const B* a2 = a1 + rows;
+    const B* a3 = a2 + rows;
+    __m256 s0 = _mm256_setzero_ps(), s1 = _mm256_setzero_ps(),
+           s2 = _mm256_setzero_ps(), s3 = _mm256_setzero_ps();
+    int64_t r = c + 1;
+    for (; r + 8 <= rows; r += 8) {
+      const __m256 y = _mm256_loadu_ps(w + r);
+      s0 = _mm256_fmadd_ps(Load8(a0 + r), y, s0);
+      s1 = _mm256_fmadd_ps(Load8(a1 + r), y, s1);
+      s2 = _mm256_fmadd_ps(Load8(a2 + r), y, s2);
+      s3 = _mm256_fmadd_ps(Load8(a3 + r), y, s3);
     }
-    y[c] = (y[c] - sum) / HalfToFloat(column[c]);
+    if (r < rows) {
+      const __m256i mask = TailMask(rows - r);
+      const __m256 y = _mm256_maskload_ps(w + r, mask);
+      s0 = _mm256_fmadd_ps(LoadTail(a0 + r, mask), y, s0);
+      s1 = _mm256_fmadd_ps(LoadTail(a1 + r, mask), y, s1);
+      s2 = _mm256_fmadd_ps(LoadTail(a2 + r, mask), y, s2);
+      s3 = _mm256_fmadd_ps(LoadTail(a3 + r, mask), y, s3);
+    }
+    const float y3 = (w[c] - HorizontalSum(s3)) * inverse_diagonal[c];
+    const float y2 = (w[c - 1] - HorizontalSum(s2) - ToFloat(a2[c]) * y3) *
+                     inverse_diagonal[c - 1];
+    const float y1 = (w[c - 2] - HorizontalSum(s1) - ToFloat(a1[c]) * y3 -
+                      ToFloat(a1[c - 1]) * y2) *
+                     inverse_diagonal[c - 2];
+    const float y0 = (w[first] - HorizontalSum(s0) - ToFloat(a0[c]) * y3 -
+                      ToFloat(a0[c - 1]) * y2 - ToFloat(a0[c - 2]) * y1) *
+                     inverse_diagonal[first];
+    w[c] = y3;
+    w[c - 1] = y2;
+    w[c - 2] = y1;
+    w[first] = y0;
   }
 }
 
-bool HasF16c() {
-  static const bool has = __builtin_cpu_supports("avx2") &&
-                          __builtin_cpu_supports("fma") &&
-                          __builtin_cpu_supports("f16c");
-  return has;
+GELNET_F16C void ToHalfF16c(const double* values, int64_t count,
+                            uint16_t* half) {
+  int64_t i = 0;
+  for (; i + 8 <= count; i += 8) {
+    const __m128 low = _mm256_cvtpd_ps(_mm256_loadu_pd(values + i));
+    const __m128 high = _mm256_cvtpd_ps(_mm256_loadu_pd(values + i + 4));
+    _mm_storeu_si128(
+        reinterpret_cast<__m128i*>(half + i),
+        _mm256_cvtps_ph(_mm256_set_m128(high, low), _MM_FROUND_TO_NEAREST_INT));
+  }
+  for (; i < count; ++i) {
+    half[i] =
+        _cvtss_sh(static_cast<float>(values[i]), _MM_FROUND_TO_NEAREST_INT);
+  }
 }
+
+GELNET_F16C float HalfToFloatF16c(uint16_t half) { return _cvtsh_ss(half); }
 
 }  // namespace
 
-void SupernodeForward(const uint16_t* block, int64_t rows, int64_t columns,
-                      float* y, float* update) {
+void SupernodeForward(const double* block, const double* inverse_diagonal,
+                      int64_t rows, int64_t columns, double* w) {
+  HasAvx2Fma()
+      ? ForwardAvx2Double(block, inverse_diagonal, rows, columns, w)
+      : ForwardBaselineDouble(block, inverse_diagonal, rows, columns, w);
+}
+void SupernodeBackward(const double* block, const double* inverse_diagonal,
+                       int64_t rows, int64_t columns, double* w) {
+  HasAvx2Fma()
+      ? BackwardAvx2Double(block, inverse_diagonal, rows, columns, w)
+      : BackwardBaselineDouble(block, inverse_diagonal, rows, columns, w);
+}
+
+void SupernodeForward(const float* block, const float* inverse_diagonal,
+                      int64_t rows, int64_t columns, float* w) {
+  HasF16c() ? ForwardF16c(block, inverse_diagonal, rows, columns, w)
+            : ForwardBaselineFloat(block, inverse_diagonal, rows, columns, w);
+}
+void SupernodeBackward(const float* block, const float* inverse_diagonal,
+                       int64_t rows, int64_t columns, float* w) {
+  HasF16c() ? BackwardF16c(block, inverse_diagonal, rows, columns, w)
+            : BackwardBaselineFloat(block, inverse_diagonal, rows, columns, w);
+}
+
+void SupernodeForward(const uint16_t* block, const float* inverse_diagonal,
+                      int64_t rows, int64_t columns, float* w) {
   if (HasF16c()) {
-    ForwardHalfF16c(block, rows, columns, y, update);
+    ForwardF16c(block, inverse_diagonal, rows, columns, w);
   } else {
-    Forward(reinterpret_cast<const _Float16*>(block), rows, columns, y,
-            update);
+    ForwardBaselineHalf(reinterpret_cast<const _Float16*>(block),
+                        inverse_diagonal, rows, columns, w);
   }
 }
-void SupernodeBackward(const uint16_t* block, int64_t rows, int64_t columns,
-                       float* y, const float* below) {
+void SupernodeBackward(const uint16_t* block, const float* inverse_diagonal,
+                       int64_t rows, int64_t columns, float* w) {
   if (HasF16c()) {
-    BackwardHalfF16c(block, rows, columns, y, below);
+    BackwardF16c(block, inverse_diagonal, rows, columns, w);
   } else {
-    Backward(reinterpret_cast<const _Float16*>(block), rows, columns, y,
-             below);
+    BackwardBaselineHalf(reinterpret_cast<const _Float16*>(block),
+                         inverse_diagonal, rows, columns, w);
   }
 }
 
 void ToHalf(const double* values, int64_t count, uint16_t* half) {
+  if (HasF16c()) {
+    ToHalfF16c(values, count, half);
+    return;
+  }
   auto* out = reinterpret_cast<_Float16*>(half);
   for (int64_t i = 0; i < count; ++i) out[i] = static_cast<_Float16>(values[i]);
+}
+
+float HalfToFloat(uint16_t half) {
+  if (HasF16c()) return HalfToFloatF16c(half);
+  _Float16 value;
+  static_assert(sizeof(value) == sizeof(half));
+  __builtin_memcpy(&value, &half, sizeof(half));
+  return static_cast<float>(value);
 }
 
 }  // namespace gelnet
