@@ -486,6 +486,10 @@ TEST(Config, RejectsValuesOutOfRange) {
               "must be in (0, 1), got 1");
   ExpectError(ErrorOf("relax:\n  progress_interval_seconds: -0.5\n"), 2,
               "relax.progress_interval_seconds", "must be >= 0, got -0.5");
+  ExpectError(ErrorOf("relax:\n  preconditioned_warmup_iterations: -1\n"), 2,
+              "relax.preconditioned_warmup_iterations", "must be >= 0, got -1");
+  ExpectError(ErrorOf("relax:\n  preconditioned_warmup_force: -0.1\n"), 2,
+              "relax.preconditioned_warmup_force", "must be >= 0, got -0.1");
 }
 
 TEST(Config, RejectsConcentrationOutOfRange) {

@@ -507,6 +507,48 @@ TEST(PreconditionedLbfgs, RefreshesAtEachForceThresholdOnce) {
   EXPECT_LT(summary.refreshes[1].max_force, 1e-4);
 }
 
+TEST(PreconditionedLbfgs, WarmupRunsPlainLbfgsForItsIterationsFirst) {
+  const Network network = MakeNetwork(24, 16, 0.2, 5);
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kPreconditionedLbfgs;
+  options.quiet = true;
+  options.preconditioned_warmup_iterations = 40;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_TRUE(summary.converged) << summary.BriefReport();
+  EXPECT_EQ(summary.warmup_iterations, 40);
+  EXPECT_GT(summary.iterations, 40);
+  EXPECT_GE(summary.factorizations, 1);
+  // One numbering and one clock across both phases.
+  for (size_t i = 1; i < summary.trace.size(); ++i) {
+    EXPECT_GT(summary.trace[i].iteration, summary.trace[i - 1].iteration);
+    EXPECT_GE(summary.trace[i].seconds, summary.trace[i - 1].seconds);
+  }
+}
+
+TEST(PreconditionedLbfgs, AWarmupToConvergenceIsPlainFusedLbfgs) {
+  const Network network = MakeNetwork(24, 16, 0.0, 6);
+  RelaxOptions options;
+  options.quiet = true;
+  options.threads = 1;
+  options.minimizer = MinimizerType::kFusedLbfgs;
+  std::vector<double> plain;
+  const RelaxSummary fused = Relax(network, options, &plain);
+  ASSERT_TRUE(fused.converged);
+  // A warm-up without a force of its own runs to the tolerance: nothing is
+  // left to precondition, and nothing is factorised.
+  options.minimizer = MinimizerType::kPreconditionedLbfgs;
+  options.preconditioned_warmup_iterations = 1000000;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_TRUE(summary.converged);
+  EXPECT_EQ(summary.factorizations, 0);
+  EXPECT_EQ(summary.warmup_iterations, fused.iterations);
+  EXPECT_EQ(summary.iterations, fused.iterations);
+  EXPECT_EQ(summary.energy, fused.energy);
+  EXPECT_EQ(u, plain);
+}
+
 TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyShift) {
   RelaxOptions options;
   options.preconditioner_shift = 1e-6;

@@ -653,6 +653,8 @@ const std::vector<KeySpec>& KeyTable() {
     Key("relax.preconditioner_vacancy_shift", [](auto& c) -> auto& { return c.relax.preconditioner_vacancy_shift; }, GreaterThan(0)),
     Key("relax.refresh_forces", [](auto& c) -> auto& { return c.relax.refresh_forces; }, AtLeast(0)),
     Key("relax.refresh_stall_iterations", [](auto& c) -> auto& { return c.relax.refresh_stall_iterations; }, AtLeast(0)),
+    Key("relax.preconditioned_warmup_force", [](auto& c) -> auto& { return c.relax.preconditioned_warmup_force; }, AtLeast(0)),
+    Key("relax.preconditioned_warmup_iterations", [](auto& c) -> auto& { return c.relax.preconditioned_warmup_iterations; }, AtLeast(0)),
     Key("relax.newton_max_step", [](auto& c) -> auto& { return c.relax.newton_max_step; }, GreaterThan(0)),
     Key("relax.function_tolerance", [](auto& c) -> auto& { return c.relax.function_tolerance; }, AtLeast(0)),
     Key("relax.parameter_tolerance", [](auto& c) -> auto& { return c.relax.parameter_tolerance; }, AtLeast(0)),

@@ -29,6 +29,10 @@ class ConvergenceMonitor {
 
   double ElapsedSeconds() const;
 
+  // The force below which Observe() returns true (a warm-up phase may use a
+  // looser one than RelaxOptions::force_tolerance).
+  void set_force_tolerance(double force) { force_tolerance_ = force; }
+
   // The sampled history (see RelaxSummary::trace); Finish() adds the last
   // state.
   const std::vector<TracePoint>& trace() const { return trace_; }

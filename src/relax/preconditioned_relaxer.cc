@@ -11,6 +11,7 @@
 #include "ceres/gradient_problem.h"
 #include "ceres/gradient_problem_solver.h"
 #include "relax/ceres_common.h"
+#include "relax/gradient_relaxer.h"
 #include "relax/sparse_cholesky.h"
 
 namespace gelnet {
@@ -258,6 +259,37 @@ void RelaxWithPreconditionedLbfgs(const Network& network,
                                   ConvergenceMonitor* monitor,
                                   std::vector<double>* u,
                                   RelaxSummary* summary) {
+  if (options.preconditioned_warmup_force > options.force_tolerance ||
+      options.preconditioned_warmup_iterations > 0) {
+    // Plain L-BFGS first, with the same monitor (clock, trace, progress).
+    RelaxOptions warmup = options;
+    warmup.minimizer = MinimizerType::kFusedLbfgs;
+    warmup.force_tolerance =
+        std::max(options.preconditioned_warmup_force, options.force_tolerance);
+    if (options.preconditioned_warmup_iterations > 0) {
+      warmup.max_iterations = std::min(
+          options.max_iterations, options.preconditioned_warmup_iterations);
+    }
+    RelaxSummary warm;
+    monitor->set_force_tolerance(warmup.force_tolerance);
+    RelaxWithGradientProblem(network, warmup, monitor, u, &warm);
+    monitor->set_force_tolerance(options.force_tolerance);
+    summary->warmup_iterations = warm.iterations;
+    summary->iterations += warm.iterations;
+    summary->restarts += warm.restarts;
+    summary->evaluations += warm.evaluations;
+    summary->gradient_evaluations += warm.gradient_evaluations;
+    summary->evaluation_seconds += warm.evaluation_seconds;
+    summary->line_search_seconds += warm.line_search_seconds;
+    summary->minimizer_other_seconds += warm.minimizer_other_seconds;
+    if (warm.termination == "force_tolerance" &&
+        warmup.force_tolerance <= options.force_tolerance) {
+      summary->termination = warm.termination;
+      summary->termination_message =
+          warm.termination_message + " [converged in the plain warm-up]";
+      return;
+    }
+  }
   const FusedEnergy energy(network, options.threads);
   const int64_t n = energy.num_parameters();
   std::vector<double> x(n), z(n, 0.0);
@@ -348,8 +380,10 @@ void RelaxWithPreconditionedLbfgs(const Network& network,
   summary->solve_seconds = function.solve_seconds();
   char note[256];
   std::snprintf(note, sizeof(note),
-                " [%s preconditioner: %d factorisations, nnz(L) %lld, "
-                "factorisation %.2f s, triangular solves %.2f s]",
+                " [%lld warm-up iterations, %s preconditioner: %d "
+                "factorisations, nnz(L) %lld, factorisation %.2f s, "
+                "triangular solves %.2f s]",
+                static_cast<long long>(summary->warmup_iterations),
                 PreconditionerTypeToString(options.preconditioner),
                 summary->factorizations,
                 static_cast<long long>(summary->factor_nonzeros),

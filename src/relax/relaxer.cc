@@ -1,8 +1,8 @@
 #include "relax/relaxer.h"
 
+#include <malloc.h>
 #include <cmath>
 #include <cstdio>
-#include <malloc.h>
 
 #include <limits>
 #include <mutex>
@@ -279,6 +279,14 @@ bool RelaxOptions::IsValid(std::string* error) const {
   if (refresh_stall_iterations < 0) {
     return fail(Format("refresh_stall_iterations must be >= 0, got %g",
                        refresh_stall_iterations));
+  }
+  if (!(preconditioned_warmup_force >= 0.0)) {
+    return fail(Format("preconditioned_warmup_force must be >= 0, got %g",
+                       preconditioned_warmup_force));
+  }
+  if (preconditioned_warmup_iterations < 0) {
+    return fail(Format("preconditioned_warmup_iterations must be >= 0, got %g",
+                       preconditioned_warmup_iterations));
   }
   if (!(newton_max_step > 0.0)) {
     return fail(Format("newton_max_step must be > 0, got %g", newton_max_step));

@@ -243,6 +243,13 @@ struct RelaxOptions {
   // halved for this many iterations since the last refresh or halving.
   // Requires >= 0; 0 disables the stall rule.
   int refresh_stall_iterations = 300;
+  // preconditioned_lbfgs: relax first by plain L-BFGS on the fused path
+  // (fused_lbfgs, rank lbfgs_rank) until the max force falls below this
+  // force, and precondition from there. 0 (or anything below
+  // force_tolerance) starts preconditioned. Requires >= 0.
+  double preconditioned_warmup_force = 0.0;
+  // ... and for at most this many iterations (0: no limit but the force).
+  int preconditioned_warmup_iterations = 0;
   // newton: largest change of any coordinate in one Newton step (the step is
   // scaled down to it). Requires > 0.
   double newton_max_step = 0.25;
@@ -327,6 +334,9 @@ struct RelaxSummary {
   // failed attempts of newton's shift search), non-zeros of the factor L.
   int factorizations = 0;
   int64_t factor_nonzeros = 0;
+  // preconditioned_lbfgs: iterations of the plain L-BFGS warm-up
+  // (RelaxOptions::preconditioned_warmup_force), included in iterations.
+  int64_t warmup_iterations = 0;
   // preconditioned_lbfgs: time in the triangular solves.
   double solve_seconds = 0.0;
   // preconditioned_lbfgs: one entry per refresh of the preconditioner
