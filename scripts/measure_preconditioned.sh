@@ -11,7 +11,8 @@
 # VARIANT is one of the names below, SIZES a comma list of LXxLY, e.g.
 #   bash scripts/measure_preconditioned.sh data/preconditioned.csv build/gelnet \
 #     pcl:64x48,128x96,256x192,512x384,1024x768 jacobi:64x48,128x96
-# Default: every variant at the sizes where it finishes in minutes. Each run
+# SEED=N sets the experiment seed (default: the config's, 12345); it is the
+# last column. Default: every variant at the sizes where it finishes in minutes. Each run
 # is capped by relax.max_wall_seconds (MAX_WALL, default 900 s). The
 # 1024 x 768 run takes about 5-10 minutes and 3-4 GB; run one at a time.
 set -euo pipefail
@@ -31,7 +32,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 config=$root/config/default.yaml
 work=${WORK:-/tmp/gelnet_measure_preconditioned}
 mkdir -p "$work" "$(dirname "$csv")"
-[ -f "$csv" ] || echo "variant,lx,ly,springs,minimizer,converged,iterations,evaluations,wall_seconds,ms_per_iteration,factorizations,factor_nonzeros,factorization_seconds,solve_seconds,max_force,energy_per_spring,peak_rss_mb" > "$csv"
+[ -f "$csv" ] || echo "variant,lx,ly,springs,minimizer,converged,iterations,evaluations,wall_seconds,ms_per_iteration,factorizations,factor_nonzeros,factorization_seconds,solve_seconds,max_force,energy_per_spring,peak_rss_mb,seed" > "$csv"
 
 variant_sets() {
   case $1 in
@@ -39,6 +40,8 @@ variant_sets() {
     pcl_double) echo "relax.minimizer=preconditioned_lbfgs relax.factor_precision=double" ;;
     pcl_amd) echo "relax.minimizer=preconditioned_lbfgs relax.factor_ordering=amd" ;;
     pcl_half) echo "relax.minimizer=preconditioned_lbfgs relax.factor_precision=half" ;;
+    pcl_single) echo "relax.minimizer=preconditioned_lbfgs relax.factor_precision=single" ;;
+    pcl_warmup300) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioned_warmup_iterations=300" ;;
     pcl_rank20) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioned_lbfgs_rank=20" ;;
     pcl_openblas) echo "relax.minimizer=preconditioned_lbfgs" ;;
     pcl_1thread) echo "relax.minimizer=preconditioned_lbfgs relax.threads=1" ;;
@@ -58,7 +61,8 @@ for spec in "${specs[@]}"; do
   for size in "${sizes[@]}"; do
     lx=${size%x*}; ly=${size#*x}
     dir="$work/${variant}_$size"
-    echo "== $variant $size"
+    [ -n "${SEED:-}" ] && dir="${dir}_seed$SEED"
+    echo "== $variant $size ${SEED:+seed $SEED}"
     # pcl_openblas: CHOLMOD's BLAS from OpenBLAS (libopenblas0-pthread)
     # whatever Debian's alternatives point libblas.so.3 to. Preloaded: a
     # library path alone is not enough, because ATLAS's libf77blas (which
@@ -70,7 +74,8 @@ for spec in "${specs[@]}"; do
       --set name=measure_preconditioned --set network.lx="$lx" --set network.ly="$ly" \
       --set "network.vacancy_concentrations=[0.0]" --set network.realizations=1 \
       --set relax.max_iterations=10000000 --set relax.max_wall_seconds="$max_wall" \
-      --set analysis.enabled=false --set output.network=false "${sets[@]}" \
+      --set analysis.enabled=false --set output.network=false \
+      ${SEED:+--set seed=$SEED} "${sets[@]}" \
       > "$dir.log" 2> "$dir.time" || true
     rss_kb=$(awk '/Maximum resident/ {print $NF}' "$dir.time")
     /usr/bin/python3 - "$variant" "$dir/c0.000/r000/summary.yaml" "$rss_kb" >> "$csv" <<'PY'
@@ -93,7 +98,7 @@ row = [sys.argv[1], summary["lx"], summary["ly"], summary["springs"],
        find(r"(\d+) factorisations"), find(r"nnz\(L\) (\d+)"),
        find(r"factorisation ([\d.]+) s"), find(r"triangular solves ([\d.]+) s"),
        summary["max_force"], summary["energy_per_spring"],
-       "%.0f" % (int(sys.argv[3]) / 1024)]
+       "%.0f" % (int(sys.argv[3]) / 1024), summary["experiment_seed"]]
 print(",".join(str(x) for x in row))
 PY
     tail -1 "$csv"
