@@ -295,6 +295,19 @@ $py "$(dirname "$0")/../scripts/time_to_energy.py" "$work/cmp" --gaps 1e-2 -o "$
 grep -Eq "^fused_lbfgs +0.000 +1e-02 +2/2 .* 1.0$" "$work/tte.log" && [ -s "$work/tte.csv" ] \
   && pass "time_to_energy.py: the reference reaches its own energy at ratio 1" \
   || { fail "time_to_energy.py: the reference reaches its own energy at ratio 1"; cat "$work/tte.log"; }
+# paired_energies.py: a run against itself differs by exactly 0 in every
+# network; fused_lbfgs against lbfgs by less than 0.1% (same minima).
+$py "$(dirname "$0")/../scripts/paired_energies.py" "$work/cmp/lbfgs" "$work/cmp/lbfgs" "$work/cmp/fused_lbfgs" \
+  --csv "$work/paired.csv" > "$work/paired.log" 2>&1
+if grep -Eq "lbfgs +c=0.200: \+0.00% \+- 0.00%, higher in 0/2, converged 2/2" "$work/paired.log" && $py - "$work/paired.csv" <<'PY'
+import sys, numpy as np
+t = np.genfromtxt(sys.argv[1], delimiter=",", names=True, dtype=None, encoding=None)
+assert t.shape == (4,), t.shape
+assert all(t["networks"] == 2)
+assert np.all(t["energy_difference_percent"][:2] == 0.0)
+assert np.all(np.abs(t["energy_difference_percent"][2:]) < 0.1), t["energy_difference_percent"]
+PY
+then pass "paired_energies.py: zero against itself, < 0.1% fused vs reference"; else fail "paired_energies.py: zero against itself, < 0.1% fused vs reference"; cat "$work/paired.log"; fi
 "$gelnet" run "$work/compare.yaml" --out "$work/cmp_list" --set "relax.minimizer=[fused_lbfgs, lbfgs]" > "$work/cmp_list.log" 2>&1
 [ $? -eq 0 ] && [ -f "$work/cmp_list/comparison.csv" ] && [ -d "$work/cmp_list/fused_lbfgs" ] && [ -d "$work/cmp_list/lbfgs" ] \
   && [ ! -d "$work/cmp_list/fire" ] && pass "run with relax.minimizer as a list compares those minimisers" \
