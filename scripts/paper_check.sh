@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reproduces the comparison with the paper's Table I and bulk R(L) written in
 # the README ("Checked against the paper") and stored in data/paper_check/.
-# About 15 minutes on a 2-core machine.
+# About 30 minutes on a 2-core machine, half of it for three networks at the
+# paper's size, 1024 x 768 (PAPER_SIZE=0 skips those).
 #
 #   bash scripts/paper_check.sh [OUT] [GELNET]
 set -euo pipefail
@@ -12,6 +13,9 @@ zero="network.vacancy_concentrations=[0.0]"
 "$g" run "$config" -q --out "$out/64x48_c0_8real" --set name=p1 --set network.realizations=8 --set "$zero" --set output.network=false
 "$g" run "$config" -q --out "$out/64x48_c0_8real_500iter" --set name=p2 --set network.realizations=8 --set "$zero" --set relax.max_iterations=500 --set output.network=false
 "$g" run "$config" -q --out "$out/128x96_c0_4real" --set name=p3 --set network.lx=128 --set network.ly=96 --set network.realizations=4 --set "$zero"
+if [ "${PAPER_SIZE:-1}" = 1 ]; then
+  "$g" run "$config" -q --out "$out/1024x768_c0_3real" --set name=p5 --set network.lx=1024 --set network.ly=768 --set network.realizations=3 --set "$zero" --set relax.minimizer=preconditioned_lbfgs --set relax.max_iterations=1000000 --set output.network=false
+fi
 "$g" run "$config" -q --out "$out/64x48_c040_2real" --set name=p4 --set "network.vacancy_concentrations=[0.0,0.4]"
 for threshold in 0.05 0.25; do
   "$g" analyze "$out/64x48_c040_2real" --out "$out/64x48_c040_2real_nojumps_$threshold" \
