@@ -279,16 +279,20 @@ void SparseCholesky::Backward(const Storage* values, const Scalar* inverse,
   }
 }
 
+template <typename Scalar>
+const Scalar* SparseCholesky::InverseDiagonal() const {
+  if constexpr (std::is_same_v<Scalar, float>) {
+    return inverse_diagonal_float_.data();
+  } else {
+    return inverse_diagonal_double_.data();
+  }
+}
+
 template <typename Storage, typename Scalar>
 void SparseCholesky::ForwardAll(const Storage* values,
                                 std::vector<Scalar>* work_vector) {
   Scalar* work = work_vector->data();
-  const Scalar* inverse = nullptr;
-  if constexpr (std::is_same_v<Scalar, float>) {
-    inverse = inverse_diagonal_float_.data();
-  } else {
-    inverse = inverse_diagonal_double_.data();
-  }
+  const Scalar* inverse = InverseDiagonal<Scalar>();
   const int64_t nsuper = static_cast<int64_t>(cholmod_->factor->nsuper);
   if (split_.empty()) {
     Forward(values, inverse, work, 0, nsuper, static_cast<Scalar*>(nullptr));
@@ -323,12 +327,7 @@ template <typename Storage, typename Scalar>
 void SparseCholesky::BackwardAll(const Storage* values,
                                  std::vector<Scalar>* work_vector) {
   Scalar* work = work_vector->data();
-  const Scalar* inverse = nullptr;
-  if constexpr (std::is_same_v<Scalar, float>) {
-    inverse = inverse_diagonal_float_.data();
-  } else {
-    inverse = inverse_diagonal_double_.data();
-  }
+  const Scalar* inverse = InverseDiagonal<Scalar>();
   const int64_t nsuper = static_cast<int64_t>(cholmod_->factor->nsuper);
   if (split_.empty()) {
     Backward(values, inverse, work, 0, nsuper);

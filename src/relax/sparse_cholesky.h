@@ -66,6 +66,9 @@ class SparseCholesky {
   void ForwardAll(const Storage* values, std::vector<Scalar>* work);
   template <typename Storage, typename Scalar>
   void BackwardAll(const Storage* values, std::vector<Scalar>* work);
+  // inverse_diagonal_float_ or inverse_diagonal_double_.
+  template <typename Scalar>
+  const Scalar* InverseDiagonal() const;
   void PlanSplit();
 
   struct Cholmod;
