@@ -270,23 +270,15 @@ void RelaxWithPreconditionedLbfgs(const Network& network,
       warmup.max_iterations = std::min(
           options.max_iterations, options.preconditioned_warmup_iterations);
     }
-    RelaxSummary warm;
+    // RunSegments adds its counts and times to *summary; the preconditioned
+    // segments below add theirs and overwrite the termination.
     monitor->set_force_tolerance(warmup.force_tolerance);
-    RelaxWithGradientProblem(network, warmup, monitor, u, &warm);
+    RelaxWithGradientProblem(network, warmup, monitor, u, summary);
     monitor->set_force_tolerance(options.force_tolerance);
-    summary->warmup_iterations = warm.iterations;
-    summary->iterations += warm.iterations;
-    summary->restarts += warm.restarts;
-    summary->evaluations += warm.evaluations;
-    summary->gradient_evaluations += warm.gradient_evaluations;
-    summary->evaluation_seconds += warm.evaluation_seconds;
-    summary->line_search_seconds += warm.line_search_seconds;
-    summary->minimizer_other_seconds += warm.minimizer_other_seconds;
-    if (warm.termination == "force_tolerance" &&
+    summary->warmup_iterations = summary->iterations;
+    if (summary->termination == "force_tolerance" &&
         warmup.force_tolerance <= options.force_tolerance) {
-      summary->termination = warm.termination;
-      summary->termination_message =
-          warm.termination_message + " [converged in the plain warm-up]";
+      summary->termination_message += " [converged in the plain warm-up]";
       return;
     }
   }
