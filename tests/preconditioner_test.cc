@@ -155,6 +155,19 @@ TEST_P(SparseCholeskySolves, OwnTriangularSolvesMatchCholmodSolve) {
   factor.Solve(b.data(), mine.data());
   factor.CholmodSolve(SparseCholesky::kSystemA, b.data(), cholmod.data());
   EXPECT_LT(RelativeDifference(mine, cholmod), 100 * tolerance);
+  // The fused passes: max |b| from the gather, base added in the scatter.
+  double largest = 0.0;
+  for (const double value : b) largest = std::max(largest, std::fabs(value));
+  double max_abs_b = -1.0;
+  factor.SolveL(b.data(), mine.data(), &max_abs_b);
+  EXPECT_EQ(max_abs_b, largest);
+  const std::vector<double> base = RandomVector(hessian.size(), 10.0, 4);
+  std::vector<double> shifted(b.size());
+  factor.SolveLt(b.data(), mine.data());
+  factor.SolveLt(b.data(), shifted.data(), base.data());
+  for (size_t k = 0; k < b.size(); ++k) {
+    ASSERT_EQ(shifted[k], base[k] + mine[k]) << "entry " << k;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -151,12 +151,14 @@ bool CholeskyPreconditioner::Refresh(const double* x) {
   return ok;
 }
 
-void CholeskyPreconditioner::MapStep(const double* z, double* dx) {
-  factor_->SolveLt(z, dx);
+void CholeskyPreconditioner::MapStep(const double* z, const double* base,
+                                     double* x) {
+  factor_->SolveLt(z, x, base);
 }
 
-void CholeskyPreconditioner::MapGradient(const double* g, double* gz) {
-  factor_->SolveL(g, gz);
+void CholeskyPreconditioner::MapGradient(const double* g, double* gz,
+                                         double* max_abs_g) {
+  factor_->SolveL(g, gz, max_abs_g);
 }
 
 int64_t CholeskyPreconditioner::factor_nonzeros() const {
@@ -184,12 +186,21 @@ bool JacobiPreconditioner::Refresh(const double* x) {
   return ok;
 }
 
-void JacobiPreconditioner::MapStep(const double* z, double* dx) {
-  for (size_t j = 0; j < scale_.size(); ++j) dx[j] = scale_[j] * z[j];
+void JacobiPreconditioner::MapStep(const double* z, const double* base,
+                                   double* x) {
+  for (size_t j = 0; j < scale_.size(); ++j) {
+    x[j] = (base != nullptr ? base[j] : 0.0) + scale_[j] * z[j];
+  }
 }
 
-void JacobiPreconditioner::MapGradient(const double* g, double* gz) {
-  for (size_t j = 0; j < scale_.size(); ++j) gz[j] = scale_[j] * g[j];
+void JacobiPreconditioner::MapGradient(const double* g, double* gz,
+                                       double* max_abs_g) {
+  double largest = 0.0;
+  for (size_t j = 0; j < scale_.size(); ++j) {
+    gz[j] = scale_[j] * g[j];
+    largest = std::max(largest, std::fabs(g[j]));
+  }
+  if (max_abs_g != nullptr) *max_abs_g = largest;
 }
 
 std::unique_ptr<Preconditioner> MakePreconditioner(
@@ -213,10 +224,8 @@ PreconditionedEnergy::PreconditionedEnergy(const FusedEnergy* energy,
 
 void PreconditionedEnergy::ToDisplacements(const double* z, double* x) const {
   const auto start = Clock::now();
-  preconditioner_->MapStep(z, x);
+  preconditioner_->MapStep(z, base_.data(), x);
   solve_seconds_ += SecondsSince(start);
-  const int64_t n = num_parameters();
-  for (int64_t i = 0; i < n; ++i) x[i] += base_[i];
 }
 
 void PreconditionedEnergy::Evaluate(const double* z, double* cost,
@@ -227,11 +236,8 @@ void PreconditionedEnergy::Evaluate(const double* z, double* cost,
   *cost = energy.Minus(reference_);
   if (gradient == nullptr) return;
   const auto start = Clock::now();
-  preconditioner_->MapGradient(gradient_x_.data(), gradient);
+  preconditioner_->MapGradient(gradient_x_.data(), gradient, &last_max_force_);
   solve_seconds_ += SecondsSince(start);
-  double force = 0.0;
-  for (const double g : gradient_x_) force = std::max(force, std::fabs(g));
-  last_max_force_ = force;
   std::memcpy(last_z_.data(), z, sizeof(double) * num_parameters());
 }
 

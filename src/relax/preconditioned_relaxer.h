@@ -33,10 +33,11 @@ class Preconditioner {
   // Rebuilds P at the free displacements x. Returns false if P could not be
   // made positive definite.
   virtual bool Refresh(const double* x) = 0;
-  // dx = M z.
-  virtual void MapStep(const double* z, double* dx) = 0;
-  // gz = M' g.
-  virtual void MapGradient(const double* g, double* gz) = 0;
+  // x = base + M z (x = M z if base is null).
+  virtual void MapStep(const double* z, const double* base, double* x) = 0;
+  // gz = M' g, and *max_abs_g = max_i |g_i| if max_abs_g is not null.
+  virtual void MapGradient(const double* g, double* gz,
+                           double* max_abs_g = nullptr) = 0;
   virtual int64_t factor_nonzeros() const = 0;
   int factorizations() const { return factorizations_; }
   double factorization_seconds() const { return factorization_seconds_; }
@@ -58,8 +59,9 @@ class CholeskyPreconditioner final : public Preconditioner {
   CholeskyPreconditioner(const Network& network, const RelaxOptions& options);
   ~CholeskyPreconditioner() override;
   bool Refresh(const double* x) override;
-  void MapStep(const double* z, double* dx) override;
-  void MapGradient(const double* g, double* gz) override;
+  void MapStep(const double* z, const double* base, double* x) override;
+  void MapGradient(const double* g, double* gz,
+                   double* max_abs_g = nullptr) override;
   int64_t factor_nonzeros() const override;
   SparseCholesky* factor() { return factor_.get(); }
   const SpringHessian& hessian() const { return hessian_; }
@@ -76,8 +78,9 @@ class JacobiPreconditioner final : public Preconditioner {
  public:
   JacobiPreconditioner(const Network& network, const RelaxOptions& options);
   bool Refresh(const double* x) override;
-  void MapStep(const double* z, double* dx) override;
-  void MapGradient(const double* g, double* gz) override;
+  void MapStep(const double* z, const double* base, double* x) override;
+  void MapGradient(const double* g, double* gz,
+                   double* max_abs_g = nullptr) override;
   int64_t factor_nonzeros() const override { return 0; }
 
  private:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -344,41 +345,88 @@ void SparseCholesky::BackwardAll(const Storage* values,
   });
 }
 
-void SparseCholesky::SolveL(const double* b, double* y) {
+double SparseCholesky::SplitPass(
+    const std::function<double(int64_t, int64_t)>& pass) {
+  if (pool_ == nullptr) return pass(0, size_);
+  double result[2];
+  pool_->Run([&](int t) {
+    result[t] = t == 0 ? pass(0, size_ / 2) : pass(size_ / 2, size_);
+  });
+  return std::max(result[0], result[1]);
+}
+
+void SparseCholesky::SolveL(const double* b, double* y, double* max_abs_b) {
   const auto* perm = static_cast<const Index*>(cholmod_->factor->Perm);
+  // The gather w = P b (and the max of |b|, over the same entries since P
+  // is a permutation), then the forward solve in place, then y = w.
+  auto gather = [&](auto* work) {
+    const double largest = SplitPass([&](int64_t begin, int64_t end) {
+      double m = 0.0;
+      for (int64_t k = begin; k < end; ++k) {
+        const double value = b[perm[k]];
+        m = std::max(m, std::fabs(value));
+        (*work)[k] = static_cast<std::decay_t<decltype((*work)[k])>>(value);
+      }
+      return m;
+    });
+    if (max_abs_b != nullptr) *max_abs_b = largest;
+  };
+  auto store = [&](const auto& work) {
+    SplitPass([&](int64_t begin, int64_t end) {
+      for (int64_t k = begin; k < end; ++k) y[k] = work[k];
+      return 0.0;
+    });
+  };
   if (precision_ != FactorPrecision::kDouble) {
-    for (int64_t k = 0; k < size_; ++k) {
-      work_float_[k] = static_cast<float>(b[perm[k]]);
-    }
+    gather(&work_float_);
     if (precision_ == FactorPrecision::kHalf) {
       ForwardAll(values_half_.data(), &work_float_);
     } else {
       ForwardAll(values_float_.data(), &work_float_);
     }
-    for (int64_t k = 0; k < size_; ++k) y[k] = work_float_[k];
+    store(work_float_);
   } else {
-    for (int64_t k = 0; k < size_; ++k) work_double_[k] = b[perm[k]];
+    gather(&work_double_);
     ForwardAll(static_cast<const double*>(cholmod_->factor->x), &work_double_);
-    std::memcpy(y, work_double_.data(), sizeof(double) * size_);
+    store(work_double_);
   }
 }
 
-void SparseCholesky::SolveLt(const double* y, double* x) {
+void SparseCholesky::SolveLt(const double* y, double* x, const double* base) {
   const auto* perm = static_cast<const Index*>(cholmod_->factor->Perm);
+  // w = y, the backward solve in place, then the scatter x = base + P' w.
+  auto load = [&](auto* work) {
+    SplitPass([&](int64_t begin, int64_t end) {
+      for (int64_t k = begin; k < end; ++k) {
+        (*work)[k] = static_cast<std::decay_t<decltype((*work)[k])>>(y[k]);
+      }
+      return 0.0;
+    });
+  };
+  auto scatter = [&](const auto& work) {
+    SplitPass([&](int64_t begin, int64_t end) {
+      if (base == nullptr) {
+        for (int64_t k = begin; k < end; ++k) x[perm[k]] = work[k];
+      } else {
+        for (int64_t k = begin; k < end; ++k) {
+          x[perm[k]] = base[perm[k]] + work[k];
+        }
+      }
+      return 0.0;
+    });
+  };
   if (precision_ != FactorPrecision::kDouble) {
-    for (int64_t k = 0; k < size_; ++k) {
-      work_float_[k] = static_cast<float>(y[k]);
-    }
+    load(&work_float_);
     if (precision_ == FactorPrecision::kHalf) {
       BackwardAll(values_half_.data(), &work_float_);
     } else {
       BackwardAll(values_float_.data(), &work_float_);
     }
-    for (int64_t k = 0; k < size_; ++k) x[perm[k]] = work_float_[k];
+    scatter(work_float_);
   } else {
-    std::memcpy(work_double_.data(), y, sizeof(double) * size_);
+    load(&work_double_);
     BackwardAll(static_cast<const double*>(cholmod_->factor->x), &work_double_);
-    for (int64_t k = 0; k < size_; ++k) x[perm[k]] = work_double_[k];
+    scatter(work_double_);
   }
 }
 

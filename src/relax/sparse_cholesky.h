@@ -6,6 +6,7 @@
 #define GELNET_RELAX_SPARSE_CHOLESKY_H_
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -44,10 +45,12 @@ class SparseCholesky {
   // Fractions of the factor's values in the two groups and in the rest.
   const std::vector<double>& split_work() const { return split_work_; }
 
-  // y = L^-1 P b.
-  void SolveL(const double* b, double* y);
-  // x = P' L^-T y.
-  void SolveLt(const double* y, double* x);
+  // y = L^-1 P b. If max_abs_b is not null, *max_abs_b = max_i |b_i|, taken
+  // in the same pass over b (the max force of a gradient).
+  void SolveL(const double* b, double* y, double* max_abs_b = nullptr);
+  // x = base + P' L^-T y, or x = P' L^-T y if base is null; base is added in
+  // the same pass as the permutation.
+  void SolveLt(const double* y, double* x, const double* base = nullptr);
   // x = A^-1 b = P' L^-T L^-1 P b.
   void Solve(const double* b, double* x);
   // The same three through CHOLMOD's own cholmod_solve (double precision),
@@ -70,6 +73,10 @@ class SparseCholesky {
   template <typename Scalar>
   const Scalar* InverseDiagonal() const;
   void PlanSplit();
+  // Calls pass(begin, end) on [0, size_) split in two halves over the
+  // pool's threads (one call on one thread without a pool); returns the
+  // larger of the results.
+  double SplitPass(const std::function<double(int64_t, int64_t)>& pass);
 
   struct Cholmod;
   std::unique_ptr<Cholmod> cholmod_;
