@@ -45,6 +45,8 @@ variant_sets() {
     pcl_rank20) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioned_lbfgs_rank=20" ;;
     pcl_openblas) echo "relax.minimizer=preconditioned_lbfgs" ;;
     pcl_1thread) echo "relax.minimizer=preconditioned_lbfgs relax.threads=1" ;;
+    pcl_nostall) echo "relax.minimizer=preconditioned_lbfgs relax.refresh_stall_iterations=0" ;;
+    pcl_stall300) echo "relax.minimizer=preconditioned_lbfgs relax.refresh_stall_iterations=300" ;;
     pcl_norefresh) echo "relax.minimizer=preconditioned_lbfgs relax.refresh_forces=[0] relax.refresh_stall_iterations=0" ;;
     jacobi) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner=jacobi" ;;
     newton) echo "relax.minimizer=newton" ;;

@@ -308,6 +308,26 @@ assert np.all(t["energy_difference_percent"][:2] == 0.0)
 assert np.all(np.abs(t["energy_difference_percent"][2:]) < 0.1), t["energy_difference_percent"]
 PY
 then pass "paired_energies.py: zero against itself, < 0.1% fused vs reference"; else fail "paired_energies.py: zero against itself, < 0.1% fused vs reference"; cat "$work/paired.log"; fi
+# iteration_growth.py: iterations 100 * 1.5^k at lx = 64 * 2^k (two networks
+# each, the second 1.2x the first) fit to 1.5 per doubling; the 1.2x scatter
+# (residuals +-log2(1.2)/2 over 6 degrees of freedom, sum of squares of
+# log2(lx) about its mean 10) gives a standard error of 1.5 ln2 0.048 = 0.050;
+# the unconverged row and the other variant are left out; with --variant
+# pcl,pcl_nostall the pcl_nostall row replaces the pcl run of its network.
+{ echo "variant,lx,ly,converged,iterations,seed"
+  for k in 0 1 2 3; do
+    lx=$((64 << k)); n=$($py -c "print(round(100 * 1.5 ** $k))")
+    echo "pcl,$lx,48,true,$n,1"; echo "pcl,$lx,48,true,$($py -c "print(round(120 * 1.5 ** $k))"),2"
+  done
+  echo "pcl,1024,768,false,10,1"; echo "jacobi,128,96,true,100000,1"
+  echo "pcl_nostall,64,48,true,120,1"; } > "$work/growth.csv"
+$py "$(dirname "$0")/../scripts/iteration_growth.py" "$work/growth.csv" > "$work/growth.log" 2>&1
+grep -Eq "^growth per doubling: 1\.500 \+- 0\.05[01] \(8 runs, 4 sizes\)" "$work/growth.log" \
+  && grep -Eq "^ +64 +2 +110 " "$work/growth.log" \
+  && $py "$(dirname "$0")/../scripts/iteration_growth.py" "$work/growth.csv" --variant pcl,pcl_nostall \
+     | grep -Eq "^ +64 +2 +120 " \
+  && pass "iteration_growth.py: 100 * 1.5^k fits to 1.5 per doubling; a later variant replaces a run" \
+  || { fail "iteration_growth.py: 100 * 1.5^k fits to 1.5 per doubling; a later variant replaces a run"; cat "$work/growth.log"; }
 "$gelnet" run "$work/compare.yaml" --out "$work/cmp_list" --set "relax.minimizer=[fused_lbfgs, lbfgs]" > "$work/cmp_list.log" 2>&1
 [ $? -eq 0 ] && [ -f "$work/cmp_list/comparison.csv" ] && [ -d "$work/cmp_list/fused_lbfgs" ] && [ -d "$work/cmp_list/lbfgs" ] \
   && [ ! -d "$work/cmp_list/fire" ] && pass "run with relax.minimizer as a list compares those minimisers" \

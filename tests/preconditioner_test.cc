@@ -485,6 +485,7 @@ TEST(PreconditionedLbfgs, ARefreshNeverIncreasesTheEnergy) {
     options.quiet = true;
     options.refresh_forces = {1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5};
     options.refresh_stall_iterations = 20;
+    options.refresh_vacancy_stall_iterations = 20;
     std::vector<double> u;
     const RelaxSummary summary = Relax(network, options, &u);
     EXPECT_TRUE(summary.converged) << summary.BriefReport();
@@ -518,6 +519,61 @@ TEST(PreconditionedLbfgs, RefreshesAtEachForceThresholdOnce) {
   EXPECT_LT(summary.refreshes[0].max_force, 1e-2);
   EXPECT_GE(summary.refreshes[0].max_force, 1e-4);
   EXPECT_LT(summary.refreshes[1].max_force, 1e-4);
+}
+
+// M M' = P^-1 applied to g, i.e. P^-1 g for the last factorised P.
+std::vector<double> ApplyInverse(Preconditioner* p, std::vector<double> g) {
+  std::vector<double> gz(g.size()), d(g.size());
+  p->MapGradient(g.data(), gz.data());
+  p->MapStep(gz.data(), nullptr, d.data());
+  return d;
+}
+
+TEST(CholeskyPreconditioner, AFullHessianRefreshFallsBackWhereItIsIndefinite) {
+  RelaxOptions options;
+  options.refresh_full_hessian = true;
+  options.factor_precision = FactorPrecision::kDouble;
+  // Two springs at x = 0: the full Hessian is indefinite (see
+  // SparseCholesky.ReportsAnIndefiniteMatrix), the clipped one is not.
+  const Network two = TwoSprings();
+  CholeskyPreconditioner indefinite(two, options);
+  const std::vector<double> x(4, 0.0);
+  ASSERT_TRUE(indefinite.Refresh(x.data()));  // the first: always clipped
+  EXPECT_EQ(indefinite.factorizations(), 1);
+  ASSERT_TRUE(indefinite.Refresh(x.data()));  // full fails, then clipped
+  EXPECT_EQ(indefinite.factorizations(), 3);
+  EXPECT_EQ(indefinite.full_factorizations(), 0);
+
+  // At a relaxed minimum, where compressed springs make the full and the
+  // clipped Hessians differ, the full one (plus the shift) is positive
+  // definite and a refresh factorises it: P^-1 g solves (H + shift) d = g.
+  const Network network = MakeNetwork(12, 10, 0.0, 3);
+  RelaxOptions relax = options;
+  relax.minimizer = MinimizerType::kPreconditionedLbfgs;
+  relax.quiet = true;
+  std::vector<double> u;
+  ASSERT_TRUE(Relax(network, relax, &u).converged);
+  const FusedEnergy energy(network, 1);
+  std::vector<double> minimum(energy.num_parameters());
+  energy.ToParameters(u, minimum.data());
+  CholeskyPreconditioner full(network, options);
+  ASSERT_TRUE(full.Refresh(minimum.data()));
+  const std::vector<double> g = RandomVector(energy.num_parameters(), 1.0, 8);
+  const std::vector<double> clipped_solution = ApplyInverse(&full, g);
+  ASSERT_TRUE(full.Refresh(minimum.data()));
+  EXPECT_EQ(full.factorizations(), 2);
+  EXPECT_EQ(full.full_factorizations(), 1);
+  const std::vector<double> d = ApplyInverse(&full, g);
+  SpringHessian h(network);
+  h.Assemble(minimum.data(), HessianKind::kFull, options.preconditioner_shift);
+  const auto a = Dense(h);
+  std::vector<double> hd(d.size(), 0.0);
+  for (size_t i = 0; i < d.size(); ++i) {
+    for (size_t j = 0; j < d.size(); ++j) hd[i] += a[i][j] * d[j];
+  }
+  EXPECT_LT(RelativeDifference(hd, g), 1e-8);
+  // ... and differs from the clipped preconditioner's solution.
+  EXPECT_GT(RelativeDifference(d, clipped_solution), 1e-3);
 }
 
 TEST(PreconditionedLbfgs, WarmupRunsPlainLbfgsForItsIterationsFirst) {
@@ -560,6 +616,31 @@ TEST(PreconditionedLbfgs, AWarmupToConvergenceIsPlainFusedLbfgs) {
   EXPECT_EQ(summary.iterations, fused.iterations);
   EXPECT_EQ(summary.energy, fused.energy);
   EXPECT_EQ(u, plain);
+}
+
+TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyStallRule) {
+  const Network holes = MakeNetwork(24, 16, 0.3, 17);
+  ASSERT_GT(holes.vacancies, 0);
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kPreconditionedLbfgs;
+  options.quiet = true;
+  options.refresh_forces = {0.0};  // only the stall rule refreshes
+  options.refresh_stall_iterations = 0;
+  options.refresh_vacancy_stall_iterations = 20;
+  EXPECT_EQ(RefreshStallIterations(holes, options), 20);
+  EXPECT_EQ(RefreshStallIterations(MakeNetwork(24, 16, 0.0, 17), options), 0);
+  std::vector<double> u;
+  const RelaxSummary stalls = Relax(holes, options, &u);
+  EXPECT_TRUE(stalls.converged) << stalls.BriefReport();
+  EXPECT_GE(stalls.refreshes.size(), 1u);
+  // The other key is the one for networks without vacancies: no refresh.
+  options.refresh_stall_iterations = 20;
+  options.refresh_vacancy_stall_iterations = 0;
+  u.clear();
+  const RelaxSummary none = Relax(holes, options, &u);
+  EXPECT_TRUE(none.converged) << none.BriefReport();
+  EXPECT_EQ(none.refreshes.size(), 0u);
+  EXPECT_EQ(none.factorizations, 1);
 }
 
 TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyShift) {

@@ -193,6 +193,30 @@ TEST(Relax, ProgressLinesReportIterationEnergyAndForce) {
   EXPECT_TRUE(lines.empty());
 }
 
+TEST(Relax, TraceEveryIterationRecordsEachIterationOnce) {
+  const Network network = MakeNetwork(12, 10, 0.0, 3);
+  for (const MinimizerType minimizer :
+       {MinimizerType::kFusedLbfgs, MinimizerType::kPreconditionedLbfgs}) {
+    RelaxOptions options;
+    options.minimizer = minimizer;
+    options.quiet = true;
+    std::vector<double> u;  // empty: both runs start from the reference
+    const RelaxSummary sampled = Relax(network, options, &u);
+    options.trace_every_iteration = true;
+    u.clear();
+    const RelaxSummary every = Relax(network, options, &u);
+    ASSERT_TRUE(every.converged);
+    EXPECT_EQ(every.iterations, sampled.iterations);
+    // Iterations 0, 1, ..., N (the preconditioned segments' restarts keep
+    // one numbering), against fewer points when sampled by 2% steps.
+    ASSERT_EQ(every.trace.size(), static_cast<size_t>(every.iterations) + 1);
+    for (size_t i = 0; i < every.trace.size(); ++i) {
+      EXPECT_EQ(every.trace[i].iteration, static_cast<int64_t>(i));
+    }
+    EXPECT_LT(sampled.trace.size(), every.trace.size());
+  }
+}
+
 TEST(MinimizerType, StringConvertersRoundTrip) {
   for (const std::string& name : MinimizerTypeNames()) {
     MinimizerType type;

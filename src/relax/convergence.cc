@@ -10,6 +10,7 @@ ConvergenceMonitor::ConvergenceMonitor(const RelaxOptions& options,
                                        ProgressSink progress)
     : force_tolerance_(options.force_tolerance),
       progress_interval_seconds_(options.progress_interval_seconds),
+      trace_every_iteration_(options.trace_every_iteration),
       quiet_(options.quiet || !progress),
       num_springs_(num_springs > 0 ? num_springs : 1),
       progress_(std::move(progress)),
@@ -27,7 +28,9 @@ bool ConvergenceMonitor::Observe(int64_t iteration, double energy,
   energy_ = energy;
   max_force_ = max_force;
   const double seconds = ElapsedSeconds();
+  // (A restarted segment observes its first iteration again: kept once.)
   if (trace_.empty() ||
+      (trace_every_iteration_ && iteration > trace_.back().iteration) ||
       iteration >= trace_.back().iteration * 1.02 + 1 ||
       seconds >= trace_.back().seconds * 1.02 + 0.01) {
     trace_.push_back({iteration, seconds, energy, max_force});

@@ -42,6 +42,7 @@ class ConvergenceMonitor {
 
   double force_tolerance_;
   double progress_interval_seconds_;
+  bool trace_every_iteration_;
   bool quiet_;
   int64_t num_springs_;
   ProgressSink progress_;

@@ -45,19 +45,19 @@ class CeresPreconditionedEnergy final : public ceres::FirstOrderFunction {
 // force-criterion callback, and ends a segment when the refresh rule asks
 // for a new preconditioner:
 //  - the max force falls below the next of RelaxOptions::refresh_forces;
-//  - the max force has not halved for refresh_stall_iterations iterations.
+//  - the max force has not halved for RefreshStallIterations() iterations.
 // Requires Ceres' update_state_every_iteration, so that *z is the current
 // point when the callback runs.
 class RefreshCallback final : public ceres::IterationCallback {
  public:
   RefreshCallback(ForceToleranceCallback* force_callback,
                   const PreconditionedEnergy* function, const double* z,
-                  const RelaxOptions& options)
+                  const RelaxOptions& options, int stall_iterations)
       : force_callback_(force_callback),
         function_(function),
         z_(z),
         thresholds_(options.refresh_forces),
-        stall_iterations_(options.refresh_stall_iterations) {
+        stall_iterations_(stall_iterations) {
     std::sort(thresholds_.begin(), thresholds_.end(), std::greater<double>());
   }
 
@@ -124,6 +124,12 @@ double PreconditionerShift(const Network& network,
                                : options.preconditioner_shift;
 }
 
+int RefreshStallIterations(const Network& network,
+                           const RelaxOptions& options) {
+  return network.vacancies > 0 ? options.refresh_vacancy_stall_iterations
+                               : options.refresh_stall_iterations;
+}
+
 CholeskyPreconditioner::CholeskyPreconditioner(const Network& network,
                                                const RelaxOptions& options)
     : hessian_(network),
@@ -141,6 +147,12 @@ CholeskyPreconditioner::~CholeskyPreconditioner() = default;
 bool CholeskyPreconditioner::Refresh(const double* x) {
   const auto start = Clock::now();
   bool ok = false;
+  if (options_.refresh_full_hessian && factorizations_ > 0) {
+    hessian_.Assemble(x, HessianKind::kFull, shift_);
+    ++factorizations_;
+    ok = factor_->Factorize(hessian_);
+    if (ok) ++full_factorizations_;
+  }
   for (int attempt = 0; attempt < 6 && !ok; ++attempt) {
     hessian_.Assemble(x, HessianKind::kClipped, shift_);
     ++factorizations_;
@@ -303,7 +315,8 @@ void RelaxWithPreconditionedLbfgs(const Network& network,
   solver_options.max_lbfgs_rank = options.preconditioned_lbfgs_rank;
   solver_options.update_state_every_iteration = true;
   ForceToleranceCallback force_callback(monitor);
-  RefreshCallback callback(&force_callback, &function, z.data(), options);
+  RefreshCallback callback(&force_callback, &function, z.data(), options,
+                           RefreshStallIterations(network, options));
   solver_options.callbacks.push_back(&callback);
 
   bool factorize = true;
@@ -379,11 +392,11 @@ void RelaxWithPreconditionedLbfgs(const Network& network,
   char note[256];
   std::snprintf(note, sizeof(note),
                 " [%lld warm-up iterations, %s preconditioner: %d "
-                "factorisations, nnz(L) %lld, factorisation %.2f s, "
-                "triangular solves %.2f s]",
+                "factorisations (%d of the full Hessian), nnz(L) %lld, "
+                "factorisation %.2f s, triangular solves %.2f s]",
                 static_cast<long long>(summary->warmup_iterations),
                 PreconditionerTypeToString(options.preconditioner),
-                summary->factorizations,
+                summary->factorizations, preconditioner->full_factorizations(),
                 static_cast<long long>(summary->factor_nonzeros),
                 summary->linear_solver_seconds, summary->solve_seconds);
   summary->termination_message += note;

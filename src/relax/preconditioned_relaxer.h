@@ -40,16 +40,23 @@ class Preconditioner {
                            double* max_abs_g = nullptr) = 0;
   virtual int64_t factor_nonzeros() const = 0;
   int factorizations() const { return factorizations_; }
+  // Factorisations of the full (not clipped) Hessian that succeeded.
+  int full_factorizations() const { return full_factorizations_; }
   double factorization_seconds() const { return factorization_seconds_; }
 
  protected:
   int factorizations_ = 0;
+  int full_factorizations_ = 0;
   double factorization_seconds_ = 0.0;
 };
 
 // The relative diagonal shift of P: RelaxOptions::preconditioner_shift, or
 // preconditioner_vacancy_shift if the network has vacancies.
 double PreconditionerShift(const Network& network, const RelaxOptions& options);
+
+// The stall rule's iterations: RelaxOptions::refresh_stall_iterations, or
+// refresh_vacancy_stall_iterations if the network has vacancies.
+int RefreshStallIterations(const Network& network, const RelaxOptions& options);
 
 // P = clipped Hessian + shift, M = P_perm' L^-T by CHOLMOD (relax/
 // sparse_cholesky.h). If the factorisation fails (P numerically singular),

@@ -280,6 +280,10 @@ bool RelaxOptions::IsValid(std::string* error) const {
     return fail(Format("refresh_stall_iterations must be >= 0, got %g",
                        refresh_stall_iterations));
   }
+  if (refresh_vacancy_stall_iterations < 0) {
+    return fail(Format("refresh_vacancy_stall_iterations must be >= 0, got %g",
+                       refresh_vacancy_stall_iterations));
+  }
   if (!(preconditioned_warmup_force >= 0.0)) {
     return fail(Format("preconditioned_warmup_force must be >= 0, got %g",
                        preconditioned_warmup_force));

@@ -240,9 +240,20 @@ struct RelaxOptions {
   // these forces. Each must be >= 0; 0 never triggers.
   std::vector<double> refresh_forces = {1e-2, 1e-4};
   // preconditioned_lbfgs: also re-factorise when the max force has not
-  // halved for this many iterations since the last refresh or halving.
-  // Requires >= 0; 0 disables the stall rule.
-  int refresh_stall_iterations = 300;
+  // halved for this many iterations since the last refresh or halving:
+  // refresh_stall_iterations for networks without vacancies,
+  // refresh_vacancy_stall_iterations for networks with vacancies. Each
+  // requires >= 0; 0 disables the stall rule. Measured (README, "Refresh
+  // rule"): with vacancies it saves 20-45% of the iterations (64 x 48 and
+  // 128 x 96, c = 0.3); without, it never fired up to 512 x 384 and at
+  // 1024 x 768 it cost a factorisation and up to 270 iterations.
+  int refresh_stall_iterations = 0;
+  int refresh_vacancy_stall_iterations = 300;
+  // preconditioned_lbfgs: at every refresh (not the first factorisation)
+  // factorise the full Hessian plus the shift, the model the minimum itself
+  // has, and fall back to the clipped one if CHOLMOD finds it not positive
+  // definite.
+  bool refresh_full_hessian = false;
   // preconditioned_lbfgs: relax first by plain L-BFGS on the fused path
   // (fused_lbfgs, rank lbfgs_rank) until the max force falls below this
   // force, and precondition from there. 0 (or anything below
@@ -276,6 +287,9 @@ struct RelaxOptions {
   // Seconds between progress lines (iteration, energy per spring, max force,
   // elapsed, rate). 0 prints every iteration. Requires >= 0.
   double progress_interval_seconds = 10.0;
+  // Record every iteration in RelaxSummary::trace (trace.csv), not the
+  // sampled history (a point when the iteration or the time has grown by 2%).
+  bool trace_every_iteration = false;
 
   // No progress lines at all.
   bool quiet = false;
