@@ -325,7 +325,8 @@ $py "$(dirname "$0")/../scripts/iteration_growth.py" "$work/growth.csv" > "$work
 grep -Eq "^growth per doubling: 1\.500 \+- 0\.05[01] \(8 runs, 4 sizes\)" "$work/growth.log" \
   && grep -Eq "^ +64 +2 +110 " "$work/growth.log" \
   && $py "$(dirname "$0")/../scripts/iteration_growth.py" "$work/growth.csv" --variant pcl,pcl_nostall \
-     | grep -Eq "^ +64 +2 +120 " \
+     > "$work/growth_override.log" 2>&1 \
+  && grep -Eq "^ +64 +2 +120 " "$work/growth_override.log" \
   && pass "iteration_growth.py: 100 * 1.5^k fits to 1.5 per doubling; a later variant replaces a run" \
   || { fail "iteration_growth.py: 100 * 1.5^k fits to 1.5 per doubling; a later variant replaces a run"; cat "$work/growth.log"; }
 "$gelnet" run "$work/compare.yaml" --out "$work/cmp_list" --set "relax.minimizer=[fused_lbfgs, lbfgs]" > "$work/cmp_list.log" 2>&1
