@@ -28,11 +28,15 @@ bool ConvergenceMonitor::Observe(int64_t iteration, double energy,
   energy_ = energy;
   max_force_ = max_force;
   const double seconds = ElapsedSeconds();
-  // (A restarted segment observes its first iteration again: kept once.)
-  if (trace_.empty() ||
-      (trace_every_iteration_ && iteration > trace_.back().iteration) ||
-      iteration >= trace_.back().iteration * 1.02 + 1 ||
-      seconds >= trace_.back().seconds * 1.02 + 0.01) {
+  // Every iteration, or a point when the iteration or the time has grown by
+  // 2%. (A restarted segment observes its first iteration again: kept once.)
+  const bool record =
+      trace_.empty() ||
+      (trace_every_iteration_
+           ? iteration > trace_.back().iteration
+           : iteration >= trace_.back().iteration * 1.02 + 1 ||
+                 seconds >= trace_.back().seconds * 1.02 + 0.01);
+  if (record) {
     trace_.push_back({iteration, seconds, energy, max_force});
   }
   if (!quiet_) {
