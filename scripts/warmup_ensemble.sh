@@ -4,7 +4,8 @@
 # relaxes the same REALIZATIONS networks of config/default.yaml (c = 0 and
 # 0.3) at one size with fused_lbfgs (the reference; plain L-BFGS, the same
 # minima as lbfgs to 0.03%) and with preconditioned_lbfgs for each
-# relax.preconditioned_warmup_iterations given, then compares them network
+# warm-up given (relax.preconditioned_warmup_iterations and
+# preconditioned_vacancy_warmup_iterations both), then compares them network
 # by network (scripts/paired_energies.py) into OUT/paired_energies.csv.
 #
 #   bash scripts/warmup_ensemble.sh OUT LXxLY [WARMUP ...]
@@ -40,7 +41,8 @@ run fused_lbfgs relax.minimizer=fused_lbfgs
 names=()
 for w in "${warmups[@]}"; do
   run "warmup_$w" relax.minimizer=preconditioned_lbfgs \
-    relax.preconditioned_warmup_iterations="$w"
+    relax.preconditioned_warmup_iterations="$w" \
+    relax.preconditioned_vacancy_warmup_iterations="$w"
   names+=("$out/warmup_$w")
 done
 /usr/bin/python3 "$root/scripts/paired_energies.py" "$out/fused_lbfgs" \

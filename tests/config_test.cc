@@ -488,6 +488,11 @@ TEST(Config, RejectsValuesOutOfRange) {
               "relax.progress_interval_seconds", "must be >= 0, got -0.5");
   ExpectError(ErrorOf("relax:\n  preconditioned_warmup_iterations: -1\n"), 2,
               "relax.preconditioned_warmup_iterations", "must be >= 0, got -1");
+  ExpectError(
+      ErrorOf("relax:\n  preconditioned_vacancy_warmup_iterations: -2\n"), 2,
+      "relax.preconditioned_vacancy_warmup_iterations", "must be >= 0, got -2");
+  ExpectError(ErrorOf("relax:\n  refresh_vacancy_stall_iterations: -1\n"), 2,
+              "relax.refresh_vacancy_stall_iterations", "must be >= 0, got -1");
   ExpectError(ErrorOf("relax:\n  preconditioned_warmup_force: -0.1\n"), 2,
               "relax.preconditioned_warmup_force", "must be >= 0, got -0.1");
 }

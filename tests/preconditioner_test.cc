@@ -578,10 +578,14 @@ TEST(CholeskyPreconditioner, AFullHessianRefreshFallsBackWhereItIsIndefinite) {
 
 TEST(PreconditionedLbfgs, WarmupRunsPlainLbfgsForItsIterationsFirst) {
   const Network network = MakeNetwork(24, 16, 0.2, 5);
+  ASSERT_GT(network.vacancies, 0);
   RelaxOptions options;
   options.minimizer = MinimizerType::kPreconditionedLbfgs;
   options.quiet = true;
-  options.preconditioned_warmup_iterations = 40;
+  // A network with vacancies takes the vacancy key, one without the other.
+  options.preconditioned_vacancy_warmup_iterations = 40;
+  options.preconditioned_warmup_iterations = 7;
+  EXPECT_EQ(WarmupIterations(MakeNetwork(24, 16, 0.0, 5), options), 7);
   std::vector<double> u;
   const RelaxSummary summary = Relax(network, options, &u);
   EXPECT_TRUE(summary.converged) << summary.BriefReport();
@@ -625,6 +629,7 @@ TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyStallRule) {
   options.minimizer = MinimizerType::kPreconditionedLbfgs;
   options.quiet = true;
   options.refresh_forces = {0.0};  // only the stall rule refreshes
+  options.preconditioned_vacancy_warmup_iterations = 0;
   options.refresh_stall_iterations = 0;
   options.refresh_vacancy_stall_iterations = 20;
   EXPECT_EQ(RefreshStallIterations(holes, options), 20);

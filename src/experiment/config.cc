@@ -657,6 +657,7 @@ const std::vector<KeySpec>& KeyTable() {
     Key("relax.refresh_full_hessian", [](auto& c) -> auto& { return c.relax.refresh_full_hessian; }),
     Key("relax.preconditioned_warmup_force", [](auto& c) -> auto& { return c.relax.preconditioned_warmup_force; }, AtLeast(0)),
     Key("relax.preconditioned_warmup_iterations", [](auto& c) -> auto& { return c.relax.preconditioned_warmup_iterations; }, AtLeast(0)),
+    Key("relax.preconditioned_vacancy_warmup_iterations", [](auto& c) -> auto& { return c.relax.preconditioned_vacancy_warmup_iterations; }, AtLeast(0)),
     Key("relax.newton_max_step", [](auto& c) -> auto& { return c.relax.newton_max_step; }, GreaterThan(0)),
     Key("relax.function_tolerance", [](auto& c) -> auto& { return c.relax.function_tolerance; }, AtLeast(0)),
     Key("relax.parameter_tolerance", [](auto& c) -> auto& { return c.relax.parameter_tolerance; }, AtLeast(0)),

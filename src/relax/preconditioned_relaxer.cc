@@ -130,6 +130,12 @@ int RefreshStallIterations(const Network& network,
                                : options.refresh_stall_iterations;
 }
 
+int WarmupIterations(const Network& network, const RelaxOptions& options) {
+  return network.vacancies > 0
+             ? options.preconditioned_vacancy_warmup_iterations
+             : options.preconditioned_warmup_iterations;
+}
+
 CholeskyPreconditioner::CholeskyPreconditioner(const Network& network,
                                                const RelaxOptions& options)
     : hessian_(network),
@@ -277,16 +283,17 @@ void RelaxWithPreconditionedLbfgs(const Network& network,
                                   ConvergenceMonitor* monitor,
                                   std::vector<double>* u,
                                   RelaxSummary* summary) {
+  const int warmup_iterations = WarmupIterations(network, options);
   if (options.preconditioned_warmup_force > options.force_tolerance ||
-      options.preconditioned_warmup_iterations > 0) {
+      warmup_iterations > 0) {
     // Plain L-BFGS first, with the same monitor (clock, trace, progress).
     RelaxOptions warmup = options;
     warmup.minimizer = MinimizerType::kFusedLbfgs;
     warmup.force_tolerance =
         std::max(options.preconditioned_warmup_force, options.force_tolerance);
-    if (options.preconditioned_warmup_iterations > 0) {
-      warmup.max_iterations = std::min(
-          options.max_iterations, options.preconditioned_warmup_iterations);
+    if (warmup_iterations > 0) {
+      warmup.max_iterations =
+          std::min(options.max_iterations, warmup_iterations);
     }
     // RunSegments adds its counts and times to *summary; the preconditioned
     // segments below add theirs and overwrite the termination.

@@ -58,6 +58,11 @@ double PreconditionerShift(const Network& network, const RelaxOptions& options);
 // refresh_vacancy_stall_iterations if the network has vacancies.
 int RefreshStallIterations(const Network& network, const RelaxOptions& options);
 
+// The plain warm-up's iteration limit:
+// RelaxOptions::preconditioned_warmup_iterations, or
+// preconditioned_vacancy_warmup_iterations if the network has vacancies.
+int WarmupIterations(const Network& network, const RelaxOptions& options);
+
 // P = clipped Hessian + shift, M = P_perm' L^-T by CHOLMOD (relax/
 // sparse_cholesky.h). If the factorisation fails (P numerically singular),
 // the shift is multiplied by 100 and the factorisation retried.

@@ -292,6 +292,11 @@ bool RelaxOptions::IsValid(std::string* error) const {
     return fail(Format("preconditioned_warmup_iterations must be >= 0, got %g",
                        preconditioned_warmup_iterations));
   }
+  if (preconditioned_vacancy_warmup_iterations < 0) {
+    return fail(
+        Format("preconditioned_vacancy_warmup_iterations must be >= 0, got %g",
+               preconditioned_vacancy_warmup_iterations));
+  }
   if (!(newton_max_step > 0.0)) {
     return fail(Format("newton_max_step must be > 0, got %g", newton_max_step));
   }

@@ -259,8 +259,16 @@ struct RelaxOptions {
   // force, and precondition from there. 0 (or anything below
   // force_tolerance) starts preconditioned. Requires >= 0.
   double preconditioned_warmup_force = 0.0;
-  // ... and for at most this many iterations (0: no limit but the force).
+  // ... and for at most this many iterations (0: no limit but the force):
+  // preconditioned_warmup_iterations for networks without vacancies,
+  // preconditioned_vacancy_warmup_iterations for networks with vacancies.
+  // Each requires >= 0. Measured (README, "Structure"): at c = 0.3 a
+  // 300-iteration warm-up removes the 1-1.4% excess of the preconditioned
+  // minima's energy over plain L-BFGS's at the cost of a few per cent of the
+  // iterations; without vacancies the warm-up needed grows with the size
+  // (4,000 iterations at 128 x 96) and costs 2.7x the time at 1024 x 768.
   int preconditioned_warmup_iterations = 0;
+  int preconditioned_vacancy_warmup_iterations = 300;
   // newton: largest change of any coordinate in one Newton step (the step is
   // scaled down to it). Requires > 0.
   double newton_max_step = 0.25;
