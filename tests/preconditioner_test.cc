@@ -585,7 +585,9 @@ TEST(PreconditionedLbfgs, WarmupRunsPlainLbfgsForItsIterationsFirst) {
   // A network with vacancies takes the vacancy key, one without the other.
   options.preconditioned_vacancy_warmup_iterations = 40;
   options.preconditioned_warmup_iterations = 7;
-  EXPECT_EQ(WarmupIterations(MakeNetwork(24, 16, 0.0, 5), options), 7);
+  EXPECT_EQ(ForNetwork(MakeNetwork(24, 16, 0.0, 5), options)
+                .preconditioned_warmup_iterations,
+            7);
   std::vector<double> u;
   const RelaxSummary summary = Relax(network, options, &u);
   EXPECT_TRUE(summary.converged) << summary.BriefReport();
@@ -632,8 +634,10 @@ TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyStallRule) {
   options.preconditioned_vacancy_warmup_iterations = 0;
   options.refresh_stall_iterations = 0;
   options.refresh_vacancy_stall_iterations = 20;
-  EXPECT_EQ(RefreshStallIterations(holes, options), 20);
-  EXPECT_EQ(RefreshStallIterations(MakeNetwork(24, 16, 0.0, 17), options), 0);
+  EXPECT_EQ(ForNetwork(holes, options).refresh_stall_iterations, 20);
+  EXPECT_EQ(ForNetwork(MakeNetwork(24, 16, 0.0, 17), options)
+                .refresh_stall_iterations,
+            0);
   std::vector<double> u;
   const RelaxSummary stalls = Relax(holes, options, &u);
   EXPECT_TRUE(stalls.converged) << stalls.BriefReport();
@@ -648,14 +652,27 @@ TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyStallRule) {
   EXPECT_EQ(none.factorizations, 1);
 }
 
-TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyShift) {
+TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyKeys) {
   RelaxOptions options;
   options.preconditioner_shift = 1e-6;
   options.preconditioner_vacancy_shift = 1e-2;
-  EXPECT_EQ(PreconditionerShift(MakeNetwork(10, 8, 0.0, 1), options), 1e-6);
+  options.refresh_stall_iterations = 0;
+  options.refresh_vacancy_stall_iterations = 300;
+  options.preconditioned_warmup_iterations = 0;
+  options.preconditioned_vacancy_warmup_iterations = 300;
+  const RelaxOptions intact = ForNetwork(MakeNetwork(10, 8, 0.0, 1), options);
+  EXPECT_EQ(intact.preconditioner_shift, 1e-6);
+  EXPECT_EQ(intact.refresh_stall_iterations, 0);
+  EXPECT_EQ(intact.preconditioned_warmup_iterations, 0);
   const Network holes = MakeNetwork(10, 8, 0.3, 1);
   ASSERT_GT(holes.vacancies, 0);
-  EXPECT_EQ(PreconditionerShift(holes, options), 1e-2);
+  const RelaxOptions with_holes = ForNetwork(holes, options);
+  EXPECT_EQ(with_holes.preconditioner_shift, 1e-2);
+  EXPECT_EQ(with_holes.refresh_stall_iterations, 300);
+  EXPECT_EQ(with_holes.preconditioned_warmup_iterations, 300);
+  // Idempotent: resolving twice gives the same options.
+  EXPECT_EQ(ForNetwork(holes, with_holes).preconditioner_shift, 1e-2);
+  EXPECT_EQ(ForNetwork(holes, with_holes).refresh_stall_iterations, 300);
 }
 
 }  // namespace

@@ -45,7 +45,8 @@ class CeresPreconditionedEnergy final : public ceres::FirstOrderFunction {
 // force-criterion callback, and ends a segment when the refresh rule asks
 // for a new preconditioner:
 //  - the max force falls below the next of RelaxOptions::refresh_forces;
-//  - the max force has not halved for RefreshStallIterations() iterations.
+//  - the max force has not halved for refresh_stall_iterations iterations
+//    (of ForNetwork(): the vacancy key on networks with vacancies).
 // Requires Ceres' update_state_every_iteration, so that *z is the current
 // point when the callback runs.
 class RefreshCallback final : public ceres::IterationCallback {
@@ -118,28 +119,20 @@ class RefreshCallback final : public ceres::IterationCallback {
 
 // ---------------------------------------------------------------------------
 
-double PreconditionerShift(const Network& network,
-                           const RelaxOptions& options) {
-  return network.vacancies > 0 ? options.preconditioner_vacancy_shift
-                               : options.preconditioner_shift;
-}
-
-int RefreshStallIterations(const Network& network,
-                           const RelaxOptions& options) {
-  return network.vacancies > 0 ? options.refresh_vacancy_stall_iterations
-                               : options.refresh_stall_iterations;
-}
-
-int WarmupIterations(const Network& network, const RelaxOptions& options) {
-  return network.vacancies > 0
-             ? options.preconditioned_vacancy_warmup_iterations
-             : options.preconditioned_warmup_iterations;
+RelaxOptions ForNetwork(const Network& network, RelaxOptions options) {
+  if (network.vacancies > 0) {
+    options.preconditioner_shift = options.preconditioner_vacancy_shift;
+    options.refresh_stall_iterations = options.refresh_vacancy_stall_iterations;
+    options.preconditioned_warmup_iterations =
+        options.preconditioned_vacancy_warmup_iterations;
+  }
+  return options;
 }
 
 CholeskyPreconditioner::CholeskyPreconditioner(const Network& network,
                                                const RelaxOptions& options)
     : hessian_(network),
-      shift_(PreconditionerShift(network, options)),
+      shift_(ForNetwork(network, options).preconditioner_shift),
       options_(options) {
   const auto start = Clock::now();
   factor_ = std::make_unique<SparseCholesky>(hessian_, options.factor_ordering,
@@ -185,7 +178,8 @@ int64_t CholeskyPreconditioner::factor_nonzeros() const {
 
 JacobiPreconditioner::JacobiPreconditioner(const Network& network,
                                            const RelaxOptions& options)
-    : hessian_(network), shift_(PreconditionerShift(network, options)) {}
+    : hessian_(network),
+      shift_(ForNetwork(network, options).preconditioner_shift) {}
 
 bool JacobiPreconditioner::Refresh(const double* x) {
   const auto start = Clock::now();
@@ -279,21 +273,21 @@ double PreconditionedEnergy::MaxForceAt(const double* z) const {
 // ---------------------------------------------------------------------------
 
 void RelaxWithPreconditionedLbfgs(const Network& network,
-                                  const RelaxOptions& options,
+                                  const RelaxOptions& given_options,
                                   ConvergenceMonitor* monitor,
                                   std::vector<double>* u,
                                   RelaxSummary* summary) {
-  const int warmup_iterations = WarmupIterations(network, options);
+  const RelaxOptions options = ForNetwork(network, given_options);
   if (options.preconditioned_warmup_force > options.force_tolerance ||
-      warmup_iterations > 0) {
+      options.preconditioned_warmup_iterations > 0) {
     // Plain L-BFGS first, with the same monitor (clock, trace, progress).
     RelaxOptions warmup = options;
     warmup.minimizer = MinimizerType::kFusedLbfgs;
     warmup.force_tolerance =
         std::max(options.preconditioned_warmup_force, options.force_tolerance);
-    if (warmup_iterations > 0) {
-      warmup.max_iterations =
-          std::min(options.max_iterations, warmup_iterations);
+    if (options.preconditioned_warmup_iterations > 0) {
+      warmup.max_iterations = std::min(
+          options.max_iterations, options.preconditioned_warmup_iterations);
     }
     // RunSegments adds its counts and times to *summary; the preconditioned
     // segments below add theirs and overwrite the termination.
@@ -323,7 +317,7 @@ void RelaxWithPreconditionedLbfgs(const Network& network,
   solver_options.update_state_every_iteration = true;
   ForceToleranceCallback force_callback(monitor);
   RefreshCallback callback(&force_callback, &function, z.data(), options,
-                           RefreshStallIterations(network, options));
+                           options.refresh_stall_iterations);
   solver_options.callbacks.push_back(&callback);
 
   bool factorize = true;

@@ -50,18 +50,12 @@ class Preconditioner {
   double factorization_seconds_ = 0.0;
 };
 
-// The relative diagonal shift of P: RelaxOptions::preconditioner_shift, or
-// preconditioner_vacancy_shift if the network has vacancies.
-double PreconditionerShift(const Network& network, const RelaxOptions& options);
-
-// The stall rule's iterations: RelaxOptions::refresh_stall_iterations, or
-// refresh_vacancy_stall_iterations if the network has vacancies.
-int RefreshStallIterations(const Network& network, const RelaxOptions& options);
-
-// The plain warm-up's iteration limit:
-// RelaxOptions::preconditioned_warmup_iterations, or
-// preconditioned_vacancy_warmup_iterations if the network has vacancies.
-int WarmupIterations(const Network& network, const RelaxOptions& options);
+// The options as they apply to `network`. On a network with vacancies the
+// vacancy keys replace their counterparts: preconditioner_vacancy_shift,
+// refresh_vacancy_stall_iterations and preconditioned_vacancy_warmup_iterations
+// become preconditioner_shift, refresh_stall_iterations and
+// preconditioned_warmup_iterations. Applying it twice changes nothing.
+RelaxOptions ForNetwork(const Network& network, RelaxOptions options);
 
 // P = clipped Hessian + shift, M = P_perm' L^-T by CHOLMOD (relax/
 // sparse_cholesky.h). If the factorisation fails (P numerically singular),
