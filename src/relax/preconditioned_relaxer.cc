@@ -46,19 +46,20 @@ class CeresPreconditionedEnergy final : public ceres::FirstOrderFunction {
 // for a new preconditioner:
 //  - the max force falls below the next of RelaxOptions::refresh_forces;
 //  - the max force has not halved for refresh_stall_iterations iterations
-//    (of ForNetwork(): the vacancy key on networks with vacancies).
+//    (options resolved by ForNetwork(): the vacancy key on networks with
+//    vacancies).
 // Requires Ceres' update_state_every_iteration, so that *z is the current
 // point when the callback runs.
 class RefreshCallback final : public ceres::IterationCallback {
  public:
   RefreshCallback(ForceToleranceCallback* force_callback,
                   const PreconditionedEnergy* function, const double* z,
-                  const RelaxOptions& options, int stall_iterations)
+                  const RelaxOptions& options)
       : force_callback_(force_callback),
         function_(function),
         z_(z),
         thresholds_(options.refresh_forces),
-        stall_iterations_(stall_iterations) {
+        stall_iterations_(options.refresh_stall_iterations) {
     std::sort(thresholds_.begin(), thresholds_.end(), std::greater<double>());
   }
 
@@ -316,8 +317,7 @@ void RelaxWithPreconditionedLbfgs(const Network& network,
   solver_options.max_lbfgs_rank = options.preconditioned_lbfgs_rank;
   solver_options.update_state_every_iteration = true;
   ForceToleranceCallback force_callback(monitor);
-  RefreshCallback callback(&force_callback, &function, z.data(), options,
-                           options.refresh_stall_iterations);
+  RefreshCallback callback(&force_callback, &function, z.data(), options);
   solver_options.callbacks.push_back(&callback);
 
   bool factorize = true;
