@@ -119,6 +119,47 @@ TEST(SpringHessian, TwoSpringBlocksMatchTheHandComputedClippedAndFullForms) {
   EXPECT_NEAR(Dense(hessian)[3][3], 1.0 + 0.1 * mean, 1e-15);
 }
 
+TEST(SpringHessian, TransverseFloorRaisesOnlyTheClippedGeometricFactor) {
+  const Network network = TwoSprings();
+  SpringHessian hessian(network);
+  const std::vector<double> x(4, 0.0);
+  const double s = std::sqrt(3.0) / 4.0;
+  // Floor f = 1/4. Spring A (compressed, factor clipped at 0) becomes
+  // k [f I + (1 - f) u u'] = 0.5 [1/4 + 3/16, 3s/4; 3s/4, 1/4 + 9/16];
+  // spring B's factor 1/2 is above the floor and stays [2 0; 0 1].
+  hessian.Assemble(x.data(), HessianKind::kClipped, 0.0, 0.25);
+  auto a = Dense(hessian);
+  EXPECT_NEAR(a[0][0], 2.0 + 0.5 * (0.25 + 0.1875), 1e-15);
+  EXPECT_NEAR(a[0][1], 0.5 * 0.75 * s, 1e-15);
+  EXPECT_NEAR(a[1][1], 1.0 + 0.5 * (0.25 + 0.5625), 1e-15);
+  EXPECT_NEAR(a[2][2], 2.0, 1e-15);
+  EXPECT_NEAR(a[3][3], 1.0, 1e-15);
+  EXPECT_NEAR(a[1][3], -1.0, 1e-15);
+  // The full Hessian ignores the floor.
+  hessian.Assemble(x.data(), HessianKind::kFull, 0.0, 0.25);
+  a = Dense(hessian);
+  EXPECT_NEAR(a[0][0], 2.0 - 0.25, 1e-15);
+}
+
+TEST(SpringHessian, TransverseFloorMakesADanglingEndDefiniteWithoutAShift) {
+  const Network network = TwoSprings();
+  SpringHessian hessian(network);
+  // Node 2 moved left by 1/2: spring B (rest length 1/2) is at its rest
+  // length, so its clipped block k u u' holds node 2 only along x. The
+  // clipped Hessian is singular (node 2's y is a zero mode: a dangling
+  // end), and any floor f > 0 makes it positive definite.
+  std::vector<double> x(4, 0.0);
+  x[2] = -0.5;
+  hessian.Assemble(x.data(), HessianKind::kClipped, 0.0);
+  SparseCholesky factor(hessian, FactorOrdering::kAmd, FactorPrecision::kDouble,
+                        1);
+  EXPECT_FALSE(factor.Factorize(hessian));
+  EXPECT_EQ(Dense(hessian)[3][3], 0.0);
+  hessian.Assemble(x.data(), HessianKind::kClipped, 0.0, 1e-3);
+  EXPECT_TRUE(factor.Factorize(hessian));
+  EXPECT_NEAR(Dense(hessian)[3][3], 2.0 * 1e-3, 1e-15);
+}
+
 double RelativeDifference(const std::vector<double>& a,
                           const std::vector<double>& b) {
   double difference = 0.0, norm = 0.0;
@@ -1109,7 +1150,8 @@ TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyStallRule) {
 
 TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyKeys) {
   RelaxOptions options;
-  // The defaults: intact {1e-6, 0, 0}, with vacancies {1e-2, 300, 300}.
+  // The defaults: intact {1e-6, 0, 0, 0}, with vacancies {1e-6, 300, 300,
+  // 0.1}.
   const Network intact_network = MakeNetwork(10, 8, 0.0, 1);
   const PreconditionerOptions::PerNetwork& intact =
       options.preconditioned.ForNetwork(intact_network);
@@ -1122,7 +1164,9 @@ TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyKeys) {
   const PreconditionerOptions::PerNetwork& with_holes =
       options.preconditioned.ForNetwork(holes);
   EXPECT_EQ(&with_holes, &options.preconditioned.with_vacancies);
-  EXPECT_EQ(with_holes.shift, 1e-2);
+  EXPECT_EQ(with_holes.shift, 1e-6);
+  EXPECT_EQ(with_holes.transverse_stiffness, 0.1);
+  EXPECT_EQ(intact.transverse_stiffness, 0.0);
   EXPECT_EQ(with_holes.refresh_stall_iterations, 300);
   EXPECT_EQ(with_holes.warmup_iterations, 300);
   // Selecting does not change the options: the intact settings stay as they

@@ -341,14 +341,15 @@ struct PreconditionerOptions {
   // and networks with vacancies (with_vacancies); ForNetwork() picks one.
   struct PerNetwork {
     // Every diagonal entry of the clipped Hessian is raised by shift times
-    // its mean diagonal entry before factorising. On networks with
-    // vacancies dangling and floppy parts leave the clipped Hessian
-    // singular. The intact shift must stay below the softest elastic mode
-    // of an intact plate (about (pi / 2 ly)^2 of the mean diagonal; 4e-6 at
-    // ly = 768), but floppy parts want much more: measured at 64 x 48,
-    // c = 0.3, shifts 1e-6 / 1e-3 / 1e-2 / 3e-2 / 1e-1 took 15-25k /
-    // 3.0-4.2k / 3.3k / 2.0-2.9k / 2.2-5.9k iterations; at c = 0,
-    // 256 x 192, 1e-6 / 1e-4 / 1e-3 took 404 / 462 / 660. Requires > 0.
+    // its mean diagonal entry before factorising. It must stay below the
+    // softest elastic mode of the plate (about (pi / 2 ly)^2 of the mean
+    // diagonal; 4e-6 at ly = 768): a uniform shift is not scale-free, so a
+    // larger one ruins P for the long wavelengths. On networks with
+    // vacancies the floppy parts, which leave the clipped Hessian singular,
+    // are handled by transverse_stiffness instead; before it, a shift of
+    // 1e-2 did that job and cost 5-10x the iterations (docs/performance.md,
+    // "Networks with vacancies"). Measured at c = 0, 256 x 192, 1e-6 / 1e-4
+    // / 1e-3 took 404 / 462 / 660 iterations. Requires > 0.
     double shift;
     // Also re-factorise when the max force has not halved for this many
     // iterations since the last refresh or halving. Requires >= 0; 0
@@ -366,9 +367,22 @@ struct PreconditionerOptions {
     // with the size (4,000 iterations at 128 x 96) and costs 2.7x the time at
     // 1024 x 768.
     int warmup_iterations;
+    // Floor of the clipped geometric factor of every spring (spring_law.h):
+    // every spring of P gets a transverse stiffness of at least this times
+    // its k, so P >= this times the k-weighted graph Laplacian (times I),
+    // which is positive definite on every network attached to the substrate
+    // (detached clusters are discarded): no shift is needed for floppy
+    // parts. Unlike a uniform shift the floor scales like the elastic
+    // energy with the wavelength, so P stays a good model of the rigid
+    // parts' long waves. Measured at 256 x 192, c = 0.3 (one network):
+    // floors 0.03 / 0.1 / 0.3 took 4,184 / 3,007 / 3,134 iterations,
+    // against 25,787 with the shift of 1e-2 and no floor; without vacancies
+    // 0.1 changed nothing measurable (514 / 497 against 547 / 557). Requires
+    // >= 0 and < 1.
+    double transverse_stiffness;
   };
-  PerNetwork intact{1e-6, 0, 0};
-  PerNetwork with_vacancies{1e-2, 300, 300};
+  PerNetwork intact{1e-6, 0, 0, 0.0};
+  PerNetwork with_vacancies{1e-6, 300, 300, 0.1};
 
   // with_vacancies on a network with vacancies, intact otherwise.
   const PerNetwork& ForNetwork(const Network& network) const {

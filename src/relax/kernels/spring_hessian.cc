@@ -71,7 +71,7 @@ SpringHessian::SpringHessian(const Network& network) {
 }
 
 void SpringHessian::Assemble(const double* x, HessianKind kind,
-                             double relative_shift) {
+                             double relative_shift, double transverse_floor) {
   std::fill(values_.begin(), values_.end(), 0.0);
   double* v = values_.data();
   for (const Spring& spring : springs_) {
@@ -86,7 +86,7 @@ void SpringHessian::Assemble(const double* x, HessianKind kind,
     }
     const double length = SpringLength(dx, dy);
     const SpringHessianBlock block = SpringHessianOf(
-        dx, dy, length, spring.rest_length, spring.stiffness, kind);
+        dx, dy, length, spring.rest_length, spring.stiffness, kind, transverse_floor);
     const double kxx = block.xx, kxy = block.xy, kyy = block.yy;
     for (const int32_t node : {spring.a, spring.b}) {
       if (node < 0) continue;

@@ -37,8 +37,10 @@ class SpringHessian {
 
   // Fills the values at the free displacements x (FusedEnergy's
   // parameters), then adds relative_shift times the mean diagonal entry to
-  // every diagonal entry.
-  void Assemble(const double* x, HessianKind kind, double relative_shift);
+  // every diagonal entry. transverse_floor: the floor f of kClipped's
+  // geometric factor (spring_law.h).
+  void Assemble(const double* x, HessianKind kind, double relative_shift,
+                double transverse_floor = 0.0);
 
   // The mean diagonal entry of the last Assemble() before its shift.
   double mean_diagonal() const { return mean_diagonal_; }

@@ -116,8 +116,13 @@ inline double SpringResidual(double sqrt_stiffness, double stretch) {
 }
 
 // kFull:    K as above (indefinite for a compressed spring: Newton).
-// kClipped: the geometric factor 1 - l0/l replaced by max(0, 1 - l0/l), so
-//           K is positive semi-definite (the preconditioner).
+// kClipped: the geometric factor 1 - l0/l replaced by max(f, 1 - l0/l) with
+//           a floor f >= 0 (transverse_floor, 0 by default), so K is
+//           positive semi-definite (the preconditioner); f > 0 gives every
+//           spring a transverse stiffness of at least f k, which makes the
+//           assembled matrix at least f times the network's graph Laplacian
+//           (times I) and so positive definite on every network attached to
+//           the substrate.
 enum class HessianKind { kFull, kClipped };
 
 // The symmetric 2 x 2 block K = d2E/dd2.
@@ -132,13 +137,16 @@ struct SpringHessianBlock {
 // K = k I at l = 0.
 inline SpringHessianBlock SpringHessianOf(double dx, double dy, double length,
                                           double rest_length, double stiffness,
-                                          HessianKind kind) {
+                                          HessianKind kind,
+                                          double transverse_floor = 0.0) {
   const double k = stiffness;
   SpringHessianBlock block{k, 0.0, k};
   if (length > 0.0) {
     const double nx = dx / length, ny = dy / length;
     double geometric = 1.0 - rest_length / length;
-    if (kind == HessianKind::kClipped) geometric = std::max(0.0, geometric);
+    if (kind == HessianKind::kClipped) {
+      geometric = std::max(transverse_floor, geometric);
+    }
     block.xx = k * (geometric + (1.0 - geometric) * nx * nx);
     block.xy = k * (1.0 - geometric) * nx * ny;
     block.yy = k * (geometric + (1.0 - geometric) * ny * ny);

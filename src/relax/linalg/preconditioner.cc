@@ -20,6 +20,8 @@ CholeskyPreconditioner::CholeskyPreconditioner(const Network& network,
                                                const RelaxOptions& options)
     : hessian_(network),
       shift_(options.preconditioned.ForNetwork(network).shift),
+      transverse_floor_(
+          options.preconditioned.ForNetwork(network).transverse_stiffness),
       options_(options) {
   const auto start = Clock::now();
   factor_ = std::make_unique<SparseCholesky>(
@@ -40,7 +42,7 @@ bool CholeskyPreconditioner::Refresh(const double* x) {
     if (ok) ++full_factorizations_;
   }
   for (int attempt = 0; attempt < 6 && !ok; ++attempt) {
-    hessian_.Assemble(x, HessianKind::kClipped, shift_);
+    hessian_.Assemble(x, HessianKind::kClipped, shift_, transverse_floor_);
     ++factorizations_;
     ok = factor_->Factorize(hessian_);
     if (!ok) shift_ *= 100.0;
@@ -66,11 +68,13 @@ int64_t CholeskyPreconditioner::factor_nonzeros() const {
 JacobiPreconditioner::JacobiPreconditioner(const Network& network,
                                            const RelaxOptions& options)
     : hessian_(network),
-      shift_(options.preconditioned.ForNetwork(network).shift) {}
+      shift_(options.preconditioned.ForNetwork(network).shift),
+      transverse_floor_(
+          options.preconditioned.ForNetwork(network).transverse_stiffness) {}
 
 bool JacobiPreconditioner::Refresh(const double* x) {
   const auto start = Clock::now();
-  hessian_.Assemble(x, HessianKind::kClipped, shift_);
+  hessian_.Assemble(x, HessianKind::kClipped, shift_, transverse_floor_);
   ++factorizations_;
   scale_.resize(hessian_.size());
   bool ok = true;

@@ -58,6 +58,7 @@ class CholeskyPreconditioner final : public Preconditioner {
  private:
   SpringHessian hessian_;
   double shift_;
+  double transverse_floor_;
   RelaxOptions options_;
   std::unique_ptr<SparseCholesky> factor_;
 };
@@ -75,6 +76,7 @@ class JacobiPreconditioner final : public Preconditioner {
  private:
   SpringHessian hessian_;
   double shift_;
+  double transverse_floor_;
   std::vector<double> scale_;  // P^-1/2
 };
 

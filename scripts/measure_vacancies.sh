@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Relaxation cost against vacancy concentration and size (docs/performance.md,
+# "Networks with vacancies"): relaxes one network per (size, concentration,
+# seed) with `gelnet run config/default.yaml --set ...` under /usr/bin/time -v
+# to max force 1e-6 and appends one row per run to CSV: the network (vacancies,
+# discarded nodes, free nodes, springs), iterations, warm-up iterations, wall
+# time, factorisations, nnz(L), the time in factorisations and triangular
+# solves, final max force and energy, peak resident memory, threads, commit.
+#
+#   bash scripts/measure_vacancies.sh CSV VARIANT SIZES CONCENTRATIONS SEEDS
+#   e.g. bash scripts/measure_vacancies.sh data/relax_vacancies/after.csv \
+#          default 128x96,256x192 0,0.1,0.2,0.3,0.4,0.45,0.47,0.49,0.495 1,2,3
+#
+# VARIANT names the settings (below); EXTRA_SETS="key=value ..." adds more.
+# A row whose (variant, size, concentration, seed) is already in CSV is not
+# run again, so an interrupted sweep resumes. Env: GELNET (build/gelnet),
+# THREADS (relax.threads, 2), MAX_WALL (relax.max_wall_seconds, 1800 s; a
+# run stopped by it is recorded with converged false), WORK (scratch
+# directory, /tmp/gelnet_measure_vacancies).
+set -euo pipefail
+csv=$1
+variant=$2
+IFS=, read -ra sizes <<< "$3"
+IFS=, read -ra concentrations <<< "$4"
+IFS=, read -ra seeds <<< "$5"
+root=$(cd "$(dirname "$0")/.." && pwd)
+gelnet=${GELNET:-$root/build/gelnet}
+threads=${THREADS:-2}
+max_wall=${MAX_WALL:-1800}
+work=${WORK:-/tmp/gelnet_measure_vacancies}
+mkdir -p "$work" "$(dirname "$csv")"
+header="variant,lx,ly,vacancy_concentration,seed,vacancies,discarded_nodes,free_nodes,springs,minimizer,converged,termination,iterations,warmup_iterations,evaluations,wall_seconds,ms_per_iteration,factorizations,factor_nonzeros,factorization_seconds,solve_seconds,max_force,energy_per_spring,peak_rss_mb,threads,gelnet_commit"
+[ -f "$csv" ] || echo "$header" > "$csv"
+
+variant_sets() {
+  case $1 in
+    # The code's defaults.
+    default) echo "relax.minimizer=preconditioned_lbfgs" ;;
+    # The defaults before the transverse floor (commit c12c304): a diagonal
+    # shift of 1e-2 of the mean diagonal on networks with vacancies.
+    before) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner_vacancy_shift=1e-2 relax.preconditioner_vacancy_transverse_stiffness=0" ;;
+    fused_lbfgs) echo "relax.minimizer=fused_lbfgs" ;;
+    lbfgs) echo "relax.minimizer=lbfgs" ;;
+    custom) echo "" ;;
+    *) echo "unknown variant $1" >&2; exit 2 ;;
+  esac
+}
+sets=()
+for s in $(variant_sets "$variant") ${EXTRA_SETS:-}; do sets+=(--set "$s"); done
+
+for size in "${sizes[@]}"; do
+  lx=${size%x*}; ly=${size#*x}
+  for c in "${concentrations[@]}"; do
+    for seed in "${seeds[@]}"; do
+      key=$(/usr/bin/python3 -c "import sys; print('%s,%s,%s,%g,%s' % (sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]), sys.argv[5]))" "$variant" "$lx" "$ly" "$c" "$seed")
+      if awk -F, -v k="$key" 'NR > 1 && ($1","$2","$3","($4+0)","$5) == k {found=1} END {exit !found}' "$csv"; then
+        echo "== $key: already in $csv"
+        continue
+      fi
+      dir="$work/${variant}_${size}_c${c}_seed$seed"
+      echo "== $key ($(date -u +%H:%M:%S))"
+      /usr/bin/time -v "$gelnet" run "$root/config/default.yaml" --out "$dir" --overwrite -q \
+        --set name=measure_vacancies --set network.lx="$lx" --set network.ly="$ly" \
+        --set "network.vacancy_concentrations=[$c]" --set network.realizations=1 \
+        --set seed="$seed" --set relax.threads="$threads" \
+        --set relax.max_iterations=100000000 --set relax.max_wall_seconds="$max_wall" \
+        --set analysis.enabled=false --set output.network=false "${sets[@]}" \
+        > "$dir.log" 2> "$dir.time" || true
+      rss_kb=$(awk '/Maximum resident/ {print $NF}' "$dir.time")
+      summary=$(ls "$dir"/c*/r000/summary.yaml)
+      /usr/bin/python3 - "$variant" "$summary" "$rss_kb" >> "$csv" <<'PY'
+import sys
+summary, nested = {}, {}
+for line in open(sys.argv[2]):
+    if not line.strip() or ":" not in line:
+        continue
+    key, _, value = line.strip().partition(":")
+    (nested if line.startswith("  ") else summary)[key] = value.strip().strip('"')
+def work(key):
+    return nested.get(key, "")
+it = int(summary["iterations"])
+wall = float(summary["wall_seconds"])
+row = [sys.argv[1], summary["lx"], summary["ly"],
+       "%g" % float(summary["vacancy_concentration"]),
+       summary["experiment_seed"], summary["vacancies"],
+       summary["discarded_nodes"], summary["free_nodes"], summary["springs"],
+       summary["minimizer"], summary["converged"], summary["termination"], it,
+       work("warmup_iterations") or 0, summary["evaluations"],
+       "%.2f" % wall, "%.2f" % (1e3 * wall / max(it, 1)),
+       work("factorizations") or 0, work("factor_nonzeros") or 0,
+       "%.2f" % float(work("factorization_seconds") or 0),
+       "%.2f" % float(work("solve_seconds") or 0),
+       summary["max_force"], summary["energy_per_spring"],
+       "%.0f" % (int(sys.argv[3]) / 1024), summary["threads"],
+       summary["gelnet_commit"][:12]]
+print(",".join(str(x) for x in row))
+PY
+      tail -1 "$csv"
+    done
+  done
+done

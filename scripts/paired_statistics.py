@@ -1,0 +1,169 @@
+#!/usr/bin/python3
+"""Network-by-network differences of the surface statistics between runs.
+
+    /usr/bin/python3 scripts/paired_statistics.py REFERENCE RUN [RUN ...]
+        [--csv OUT] [--networks-csv OUT] [--gelnet build/gelnet] [--L 0.0884]
+
+Each argument is a `gelnet run` output directory of the same config and seed
+(so realisation r at concentration c is the same network in every run), with
+analysis on, so that every c*/r*/ holds surface.csv and hurst.csv. For every
+network present in REFERENCE and RUN this reads
+
+  - the energy per spring (summary.yaml),
+  - H_q at the lag nearest to --L (hurst.csv; 2^-3.5 = 0.0884, the paper's
+    Table I),
+  - w_sat and C_sat^(1/q), by `gelnet analyze surface.csv` of that network
+    alone (the project's own definitions, applied to one profile),
+
+and prints, per RUN and concentration, the mean paired difference RUN -
+REFERENCE with its standard error over the networks (the energy in per cent
+of the reference's), the reference's mean, and whether |mean| <= 2 standard
+errors ("consistent with zero" at about 95%). --csv writes one row per (run,
+concentration, statistic); --networks-csv one row per network and run with
+every statistic.
+"""
+import argparse
+import csv
+import glob
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+
+def read_summary(path):
+    summary = {}
+    for line in open(path):
+        match = re.match(r"^(\w+): (.*)$", line)
+        if match:
+            summary[match.group(1)] = match.group(2).strip().strip('"')
+    return summary
+
+
+def read_rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def network_statistics(directory, lag, gelnet, cache):
+    """{statistic: value} of one realisation directory."""
+    summary = read_summary(os.path.join(directory, "summary.yaml"))
+    stats = {"energy_per_spring": float(summary["energy_per_spring"]),
+             "iterations": float(summary["iterations"]),
+             "wall_seconds": float(summary["wall_seconds"]),
+             "converged": 1.0 if summary["converged"] == "true" else 0.0}
+    hurst = read_rows(os.path.join(directory, "hurst.csv"))
+    row = min(hurst, key=lambda r: abs(math.log(float(r["L"]) / lag)))
+    for key, value in row.items():
+        if key.startswith("H_"):
+            stats[key] = float(value)
+    out = os.path.join(cache, directory.strip(os.sep).replace(os.sep, "_"))
+    saturation_csv = os.path.join(out, "saturation.csv")
+    if not os.path.exists(saturation_csv):
+        subprocess.run([gelnet, "analyze", os.path.join(directory, "surface.csv"),
+                        "--out", out], check=True, stdout=subprocess.DEVNULL)
+    saturation = read_rows(saturation_csv)[0]
+    stats["w_sat"] = float(saturation["w_sat"])
+    for key, value in saturation.items():
+        if key.startswith("Csat_"):
+            stats[key] = float(value)
+    return stats
+
+
+def load(spec, lag, gelnet, cache):
+    """{(concentration dir, realisation dir): statistics} of a run."""
+    runs = {}
+    for directory in spec.split(","):
+        found = glob.glob(os.path.join(directory, "c*", "r*", "summary.yaml"))
+        if not found:
+            sys.exit(f"paired_statistics.py: no c*/r*/summary.yaml under {directory}")
+        for path in found:
+            realisation = os.path.dirname(path)
+            if not os.path.exists(os.path.join(realisation, "surface.csv")):
+                sys.exit(f"paired_statistics.py: {realisation} has no surface.csv "
+                         "(run with analysis.enabled: true)")
+            parts = realisation.split(os.sep)
+            runs[(parts[-2], parts[-1])] = network_statistics(
+                realisation, lag, gelnet, cache)
+    return runs
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("reference")
+    parser.add_argument("runs", nargs="+")
+    parser.add_argument("--csv", help="summary rows (run, concentration, statistic)")
+    parser.add_argument("--networks-csv", help="one row per network and run")
+    parser.add_argument("--gelnet", default=os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "build", "gelnet"))
+    parser.add_argument("--L", type=float, default=2 ** -3.5,
+                        help="lag of H_q (default 2^-3.5)")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as cache:
+        reference = load(args.reference, args.L, args.gelnet, cache)
+        runs = [(spec, load(spec, args.L, args.gelnet, cache)) for spec in args.runs]
+    rows, network_rows = [], []
+    for key in sorted(reference):
+        network_rows.append({"run": args.reference, "concentration": key[0][1:],
+                             "realization": key[1][1:], **reference[key]})
+    for spec, run in runs:
+        for key in sorted(run):
+            network_rows.append({"run": spec, "concentration": key[0][1:],
+                                 "realization": key[1][1:], **run[key]})
+        for concentration in sorted({key[0] for key in reference}):
+            keys = sorted(k for k in reference if k[0] == concentration and k in run)
+            n = len(keys)
+            if n < 2:
+                continue
+            statistics = [s for s in reference[keys[0]]
+                          if s not in ("iterations", "wall_seconds", "converged")]
+            print(f"{spec}  c = {concentration[1:]}  ({n} networks, "
+                  f"{int(sum(run[k]['converged'] for k in keys))} converged, "
+                  f"reference {int(sum(reference[k]['converged'] for k in keys))}; "
+                  f"mean iterations {sum(run[k]['iterations'] for k in keys) / n:.0f} "
+                  f"against {sum(reference[k]['iterations'] for k in keys) / n:.0f})")
+            for statistic in statistics:
+                if statistic == "energy_per_spring":
+                    diffs = [100.0 * (run[k][statistic] / reference[k][statistic] - 1.0)
+                             for k in keys]
+                    name = "energy_per_spring_percent"
+                else:
+                    diffs = [run[k][statistic] - reference[k][statistic] for k in keys]
+                    name = statistic
+                mean = sum(diffs) / n
+                error = math.sqrt(sum((d - mean) ** 2 for d in diffs) / (n - 1) / n)
+                reference_mean = sum(reference[k][statistic] for k in keys) / n
+                consistent = abs(mean) <= 2.0 * error
+                print(f"  {name:28s} {mean:+.5f} +- {error:.5f}  "
+                      f"(reference {reference_mean:.5f})"
+                      f"{'' if consistent else '  <- differs'}")
+                rows.append({"run": spec, "vacancy_concentration": concentration[1:],
+                             "networks": n, "statistic": name,
+                             "paired_difference": f"{mean:.6g}",
+                             "standard_error": f"{error:.6g}",
+                             "reference_mean": f"{reference_mean:.6g}",
+                             "consistent_with_zero": str(consistent).lower(),
+                             "converged": int(sum(run[k]["converged"] for k in keys)),
+                             "reference_converged": int(sum(reference[k]["converged"]
+                                                            for k in keys)),
+                             "mean_iterations": round(sum(run[k]["iterations"]
+                                                          for k in keys) / n),
+                             "reference_mean_iterations": round(
+                                 sum(reference[k]["iterations"] for k in keys) / n)})
+    if args.csv and rows:
+        with open(args.csv, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+            writer.writeheader()
+            writer.writerows(rows)
+    if args.networks_csv and network_rows:
+        fields = list(network_rows[0])
+        with open(args.networks_csv, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=fields)
+            writer.writeheader()
+            writer.writerows(network_rows)
+
+
+if __name__ == "__main__":
+    main()
