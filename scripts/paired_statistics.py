@@ -18,7 +18,9 @@ network present in REFERENCE and RUN this reads
 and prints, per RUN and concentration, the mean paired difference RUN -
 REFERENCE with its standard error over the networks (the energy in per cent
 of the reference's), the reference's mean, and whether |mean| <= 2 standard
-errors ("consistent with zero" at about 95%). --csv writes one row per (run,
+errors ("consistent with zero" at about 95%; differences below 1e-5 per cent
+of the energy or 1e-6 in the others, the same minimum to round-off, count as
+zero). --csv writes one row per (run,
 concentration, statistic); --networks-csv one row per network and run with
 every statistic.
 """
@@ -135,7 +137,11 @@ def main():
                 mean = sum(diffs) / n
                 error = math.sqrt(sum((d - mean) ** 2 for d in diffs) / (n - 1) / n)
                 reference_mean = sum(reference[k][statistic] for k in keys) / n
-                consistent = abs(mean) <= 2.0 * error
+                # Networks that end in the same minimum differ by round-off
+                # and the convergence criterion only: 1e-5 per cent of the
+                # energy, 1e-6 in the other statistics count as equal.
+                floor = 1e-5 if statistic == "energy_per_spring" else 1e-6
+                consistent = abs(mean) <= 2.0 * error + floor
                 print(f"  {name:28s} {mean:+.5f} +- {error:.5f}  "
                       f"(reference {reference_mean:.5f})"
                       f"{'' if consistent else '  <- differs'}")

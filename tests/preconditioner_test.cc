@@ -11,6 +11,7 @@
 
 #include "gtest/gtest.h"
 #include "network/network.h"
+#include "network/rigidity.h"
 #include "relax/kernels/energy.h"
 #include "relax/kernels/fused_energy.h"
 #include "relax/kernels/spring_hessian.h"
@@ -158,6 +159,22 @@ TEST(SpringHessian, TransverseFloorMakesADanglingEndDefiniteWithoutAShift) {
   hessian.Assemble(x.data(), HessianKind::kClipped, 0.0, 1e-3);
   EXPECT_TRUE(factor.Factorize(hessian));
   EXPECT_NEAR(Dense(hessian)[3][3], 2.0 * 1e-3, 1e-15);
+}
+
+TEST(SpringHessian, AShiftMaskShiftsOnlyTheFlaggedNodes) {
+  const Network network = TwoSprings();
+  SpringHessian hessian(network);
+  const std::vector<double> x(4, 0.0);
+  // Mean diagonal (2.125 + 1.375 + 2 + 1) / 4 = 1.625 (see above). Node 0
+  // (the first free node) flagged: + 0.1 x 1.625; node 1: + 0.01 x 1.625.
+  const std::vector<uint8_t> flagged = {1, 0};
+  hessian.Assemble(x.data(), HessianKind::kClipped, 0.1, 0.0, &flagged, 0.01);
+  const auto a = Dense(hessian);
+  EXPECT_NEAR(a[0][0], 2.125 + 0.1625, 1e-15);
+  EXPECT_NEAR(a[1][1], 1.375 + 0.1625, 1e-15);
+  EXPECT_NEAR(a[2][2], 2.0 + 0.01625, 1e-15);
+  EXPECT_NEAR(a[3][3], 1.0 + 0.01625, 1e-15);
+  EXPECT_NEAR(a[0][2], -2.0, 1e-15);
 }
 
 double RelativeDifference(const std::vector<double>& a,
@@ -1148,10 +1165,29 @@ TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyStallRule) {
   EXPECT_EQ(none.factorizations, 1);
 }
 
+TEST(PreconditionedLbfgs, AFloppyShiftScopeShiftsThePebbleGamesFloppyNodes) {
+  const Network network = MakeNetwork(24, 16, 0.35, 7);
+  const RigidityAnalysis rigidity = AnalyzeRigidity(network);
+  const int64_t floppy =
+      network.num_free_nodes() - rigidity.rigid_free_nodes;
+  ASSERT_GT(floppy, 0);
+  ASSERT_GT(rigidity.rigid_free_nodes, 0);
+  RelaxOptions options;
+  options.display.quiet = true;
+  options.preconditioned.with_vacancies.shift_scope = ShiftScope::kFloppy;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_TRUE(summary.converged) << summary.termination_message;
+  EXPECT_EQ(summary.floppy_nodes, floppy);
+  // The default scope (all) runs no pebble game.
+  options.preconditioned.with_vacancies.shift_scope = ShiftScope::kAll;
+  EXPECT_EQ(Relax(network, options, &u).floppy_nodes, -1);
+}
+
 TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyKeys) {
   RelaxOptions options;
-  // The defaults: intact {1e-6, 0, 0, 0}, with vacancies {1e-6, 300, 300,
-  // 0.1}.
+  // The defaults: intact {1e-6, 0, 0, 0, all}, with vacancies {1e-2, 300,
+  // 300, 0, all}.
   const Network intact_network = MakeNetwork(10, 8, 0.0, 1);
   const PreconditionerOptions::PerNetwork& intact =
       options.preconditioned.ForNetwork(intact_network);
@@ -1164,8 +1200,9 @@ TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyKeys) {
   const PreconditionerOptions::PerNetwork& with_holes =
       options.preconditioned.ForNetwork(holes);
   EXPECT_EQ(&with_holes, &options.preconditioned.with_vacancies);
-  EXPECT_EQ(with_holes.shift, 1e-6);
-  EXPECT_EQ(with_holes.transverse_stiffness, 0.1);
+  EXPECT_EQ(with_holes.shift, 1e-2);
+  EXPECT_EQ(with_holes.transverse_stiffness, 0.0);
+  EXPECT_EQ(with_holes.shift_scope, ShiftScope::kAll);
   EXPECT_EQ(intact.transverse_stiffness, 0.0);
   EXPECT_EQ(with_holes.refresh_stall_iterations, 300);
   EXPECT_EQ(with_holes.warmup_iterations, 300);

@@ -108,6 +108,9 @@ std::string SummaryYaml(const RealizationResult& result) {
       << Exact(relax.linear_solver_seconds);
   out << YAML::Key << "solve_seconds" << YAML::Value
       << Exact(relax.solve_seconds);
+  out << YAML::Key << "floppy_nodes" << YAML::Value << relax.floppy_nodes;
+  out << YAML::Key << "rigidity_seconds" << YAML::Value
+      << Exact(relax.rigidity_seconds);
   out << YAML::Key << "refreshes" << YAML::Value << YAML::BeginSeq;
   for (const RelaxSummary::Refresh& refresh : relax.refreshes) {
     out << YAML::Flow << YAML::BeginMap;
@@ -202,6 +205,11 @@ RealizationResult ParseSummaryYaml(const std::string& text,
     relax.linear_solver_seconds =
         Field<double>(work, "factorization_seconds", source);
     relax.solve_seconds = Field<double>(work, "solve_seconds", source);
+    // Written since the pebble game (shift_scope); older summaries: -1, 0.
+    if (work["floppy_nodes"]) {
+      relax.floppy_nodes = Field<int64_t>(work, "floppy_nodes", source);
+      relax.rigidity_seconds = Field<double>(work, "rigidity_seconds", source);
+    }
     const YAML::Node refreshes = work["refreshes"];
     if (!refreshes || !refreshes.IsSequence()) {
       throw std::runtime_error(source +

@@ -34,6 +34,10 @@ constexpr EnumName<PreconditionerType> kPreconditionerNames[] = {
     {PreconditionerType::kCholeskyClipped, "cholesky_clipped"},
     {PreconditionerType::kJacobi, "jacobi"},
 };
+constexpr EnumName<ShiftScope> kShiftScopeNames[] = {
+    {ShiftScope::kAll, "all"},
+    {ShiftScope::kFloppy, "floppy"},
+};
 constexpr EnumName<FactorOrdering> kOrderingNames[] = {
     {FactorOrdering::kMetis, "metis"},
     {FactorOrdering::kAmd, "amd"},
@@ -130,6 +134,13 @@ bool StringToPreconditionerType(const std::string& name,
 std::vector<std::string> PreconditionerTypeNames() {
   return Names(kPreconditionerNames);
 }
+const char* ShiftScopeToString(ShiftScope scope) {
+  return ToName(kShiftScopeNames, scope);
+}
+bool StringToShiftScope(const std::string& name, ShiftScope* scope) {
+  return FromName(kShiftScopeNames, name, scope);
+}
+std::vector<std::string> ShiftScopeNames() { return Names(kShiftScopeNames); }
 const char* FactorOrderingToString(FactorOrdering type) {
   return ToName(kOrderingNames, type);
 }

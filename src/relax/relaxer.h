@@ -56,6 +56,16 @@ enum class PreconditionerType {
   kJacobi,
 };
 
+// Which free nodes the diagonal shift of the Cholesky preconditioner acts on
+// (PreconditionerOptions::PerNetwork::shift_scope).
+enum class ShiftScope {
+  // Every free node.
+  kAll,
+  // Only the nodes of floppy parts (not rigid with the substrate by the
+  // pebble game, network/rigidity.h); the rigid ones get the intact shift.
+  kFloppy,
+};
+
 // Fill-reducing ordering of the sparse Cholesky factorisations.
 enum class FactorOrdering { kMetis, kAmd };
 
@@ -113,6 +123,9 @@ bool StringToTrustRegionStrategy(const std::string& name,
 const char* PreconditionerTypeToString(PreconditionerType type);
 bool StringToPreconditionerType(const std::string& name,
                                 PreconditionerType* type);
+const char* ShiftScopeToString(ShiftScope scope);
+bool StringToShiftScope(const std::string& name, ShiftScope* scope);
+std::vector<std::string> ShiftScopeNames();
 const char* FactorOrderingToString(FactorOrdering type);
 bool StringToFactorOrdering(const std::string& name, FactorOrdering* type);
 const char* FactorPrecisionToString(FactorPrecision type);
@@ -189,6 +202,14 @@ struct OptionEnum<PreconditionerType> {
     return StringToPreconditionerType(s, v);
   }
   static std::vector<std::string> Names() { return PreconditionerTypeNames(); }
+};
+template <>
+struct OptionEnum<ShiftScope> {
+  static const char* ToString(ShiftScope v) { return ShiftScopeToString(v); }
+  static bool FromString(const std::string& s, ShiftScope* v) {
+    return StringToShiftScope(s, v);
+  }
+  static std::vector<std::string> Names() { return ShiftScopeNames(); }
 };
 template <>
 struct OptionEnum<FactorOrdering> {
@@ -380,9 +401,12 @@ struct PreconditionerOptions {
     // 0.1 changed nothing measurable (514 / 497 against 547 / 557). Requires
     // >= 0 and < 1.
     double transverse_stiffness;
+    // The free nodes the shift acts on: all, or only those of floppy parts
+    // (ShiftScope::kFloppy; the rigid ones then get intact.shift).
+    ShiftScope shift_scope;
   };
-  PerNetwork intact{1e-6, 0, 0, 0.0};
-  PerNetwork with_vacancies{1e-6, 300, 300, 0.1};
+  PerNetwork intact{1e-6, 0, 0, 0.0, ShiftScope::kAll};
+  PerNetwork with_vacancies{1e-2, 300, 300, 0.0, ShiftScope::kAll};
 
   // with_vacancies on a network with vacancies, intact otherwise.
   const PerNetwork& ForNetwork(const Network& network) const {
@@ -527,6 +551,10 @@ struct RelaxSummary {
   int64_t warmup_iterations = 0;
   // preconditioned_lbfgs: time in the triangular solves.
   double solve_seconds = 0.0;
+  // preconditioned_lbfgs with shift_scope floppy: free nodes the pebble game
+  // found in floppy parts (-1: not analysed), and the time it took.
+  int64_t floppy_nodes = -1;
+  double rigidity_seconds = 0.0;
   // preconditioned_lbfgs: one entry per refresh of the preconditioner
   // after the first factorisation: iteration, total energy at the end of
   // the segment before it and at the start of the segment after it, and

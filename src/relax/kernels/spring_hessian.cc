@@ -71,7 +71,9 @@ SpringHessian::SpringHessian(const Network& network) {
 }
 
 void SpringHessian::Assemble(const double* x, HessianKind kind,
-                             double relative_shift, double transverse_floor) {
+                             double relative_shift, double transverse_floor,
+                             const std::vector<uint8_t>* shifted,
+                             double unshifted_relative_shift) {
   std::fill(values_.begin(), values_.end(), 0.0);
   double* v = values_.data();
   for (const Spring& spring : springs_) {
@@ -110,10 +112,13 @@ void SpringHessian::Assemble(const double* x, HessianKind kind,
   }
   mean_diagonal_ = num_free_ > 0 ? trace / (2.0 * num_free_) : 0.0;
   const double shift = relative_shift * mean_diagonal_;
-  if (shift != 0.0) {
+  const double unshifted = unshifted_relative_shift * mean_diagonal_;
+  if (shift != 0.0 || (shifted != nullptr && unshifted != 0.0)) {
     for (int64_t n = 0; n < num_free_; ++n) {
-      v[diagonal00_[n]] += shift;
-      v[diagonal01_[n] + 1] += shift;
+      const double s =
+          shifted == nullptr || (*shifted)[n] != 0 ? shift : unshifted;
+      v[diagonal00_[n]] += s;
+      v[diagonal01_[n] + 1] += s;
     }
   }
 }

@@ -39,8 +39,12 @@ class SpringHessian {
   // parameters), then adds relative_shift times the mean diagonal entry to
   // every diagonal entry. transverse_floor: the floor f of kClipped's
   // geometric factor (spring_law.h).
+  // If shifted is not null (one flag per free node), only the flagged nodes
+  // get relative_shift and the others unshifted_relative_shift.
   void Assemble(const double* x, HessianKind kind, double relative_shift,
-                double transverse_floor = 0.0);
+                double transverse_floor = 0.0,
+                const std::vector<uint8_t>* shifted = nullptr,
+                double unshifted_relative_shift = 0.0);
 
   // The mean diagonal entry of the last Assemble() before its shift.
   double mean_diagonal() const { return mean_diagonal_; }

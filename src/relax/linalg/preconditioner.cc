@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "network/rigidity.h"
 #include "relax/linalg/sparse_cholesky.h"
 
 namespace gelnet {
@@ -23,6 +24,19 @@ CholeskyPreconditioner::CholeskyPreconditioner(const Network& network,
       transverse_floor_(
           options.preconditioned.ForNetwork(network).transverse_stiffness),
       options_(options) {
+  if (options.preconditioned.ForNetwork(network).shift_scope ==
+      ShiftScope::kFloppy) {
+    const auto start = Clock::now();
+    const RigidityAnalysis rigidity = AnalyzeRigidity(network);
+    floppy_.reserve(network.num_free_nodes());
+    for (int64_t v = 0; v < network.num_nodes(); ++v) {
+      if (network.node_fixed[v]) continue;
+      floppy_.push_back(rigidity.rigid_with_substrate[v] ? 0 : 1);
+    }
+    floppy_nodes_ = network.num_free_nodes() - rigidity.rigid_free_nodes;
+    rigid_shift_ = options.preconditioned.intact.shift;
+    rigidity_seconds_ = SecondsSince(start);
+  }
   const auto start = Clock::now();
   factor_ = std::make_unique<SparseCholesky>(
       hessian_, options.preconditioned.ordering,
@@ -42,10 +56,14 @@ bool CholeskyPreconditioner::Refresh(const double* x) {
     if (ok) ++full_factorizations_;
   }
   for (int attempt = 0; attempt < 6 && !ok; ++attempt) {
-    hessian_.Assemble(x, HessianKind::kClipped, shift_, transverse_floor_);
+    hessian_.Assemble(x, HessianKind::kClipped, shift_, transverse_floor_,
+                      floppy_.empty() ? nullptr : &floppy_, rigid_shift_);
     ++factorizations_;
     ok = factor_->Factorize(hessian_);
-    if (!ok) shift_ *= 100.0;
+    if (!ok) {
+      shift_ *= 100.0;
+      rigid_shift_ *= 100.0;
+    }
   }
   factorization_seconds_ += SecondsSince(start);
   return ok;

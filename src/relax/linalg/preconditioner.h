@@ -52,6 +52,10 @@ class CholeskyPreconditioner final : public Preconditioner {
   void MapGradient(const double* g, double* gz,
                    double* max_abs_g = nullptr) override;
   int64_t factor_nonzeros() const override;
+  // Free nodes the shift acts on with shift_scope floppy (-1 otherwise),
+  // and the time of the pebble game that found them.
+  int64_t floppy_nodes() const { return floppy_nodes_; }
+  double rigidity_seconds() const { return rigidity_seconds_; }
   SparseCholesky* factor() { return factor_.get(); }
   const SpringHessian& hessian() const { return hessian_; }
 
@@ -59,6 +63,12 @@ class CholeskyPreconditioner final : public Preconditioner {
   SpringHessian hessian_;
   double shift_;
   double transverse_floor_;
+  // shift_scope floppy: per free node 1 if it is in a floppy part (gets
+  // shift_), 0 if rigid with the substrate (gets rigid_shift_).
+  std::vector<uint8_t> floppy_;
+  double rigid_shift_ = 0.0;
+  int64_t floppy_nodes_ = -1;
+  double rigidity_seconds_ = 0.0;
   RelaxOptions options_;
   std::unique_ptr<SparseCholesky> factor_;
 };
