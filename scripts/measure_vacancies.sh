@@ -36,11 +36,15 @@ variant_sets() {
   case $1 in
     # The code's defaults.
     default) echo "relax.minimizer=preconditioned_lbfgs" ;;
-    # The defaults before the transverse floor (commit c12c304): a diagonal
-    # shift of 1e-2 of the mean diagonal on networks with vacancies.
+    # A uniform diagonal shift of 1e-2 of the mean diagonal on networks with
+    # vacancies, no floor: the defaults of commit c12c304, and again the
+    # defaults since 548e192 (commit c8429f9 had the floor as default).
     before) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner_vacancy_shift=1e-2 relax.preconditioner_vacancy_transverse_stiffness=0" ;;
     fused_lbfgs) echo "relax.minimizer=fused_lbfgs" ;;
     lbfgs) echo "relax.minimizer=lbfgs" ;;
+    # The transverse-stiffness floor with a negligible shift: fast, but its
+    # minima differ from plain L-BFGS's (docs/performance.md).
+    floor) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner_vacancy_shift=1e-6 relax.preconditioner_vacancy_transverse_stiffness=0.1" ;;
     custom) echo "" ;;
     *) echo "unknown variant $1" >&2; exit 2 ;;
   esac
@@ -92,7 +96,7 @@ row = [sys.argv[1], summary["lx"], summary["ly"],
        "%.2f" % float(work("solve_seconds") or 0),
        summary["max_force"], summary["energy_per_spring"],
        "%.0f" % (int(sys.argv[3]) / 1024), summary["threads"],
-       summary["gelnet_commit"][:12]]
+       summary["gelnet_commit"]]
 print(",".join(str(x) for x in row))
 PY
       tail -1 "$csv"

@@ -14,7 +14,10 @@
 #
 # SETS is a comma list of key=value overrides. Default variant: the code's
 # default minimiser with its defaults. Every run is a `gelnet run` that skips
-# finished tasks, so an interrupted comparison resumes. Env: REALIZATIONS
+# finished tasks, so an interrupted comparison resumes (with the same binary:
+# one with other keys writes another config.yaml and `gelnet run` refuses
+# the directory, so then use a new OUT or scripts/paired_statistics.py
+# directly). Env: REALIZATIONS
 # (16), CONCENTRATIONS (the nine of Table I), GELNET (build/gelnet), MAX_WALL
 # per network (600 s). The reference runs beside the variants (which run one
 # after another), one thread each.
