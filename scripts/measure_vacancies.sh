@@ -45,6 +45,9 @@ variant_sets() {
     # The transverse-stiffness floor with a negligible shift: fast, but its
     # minima differ from plain L-BFGS's (docs/performance.md).
     floor) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner_vacancy_shift=1e-6 relax.preconditioner_vacancy_transverse_stiffness=0.1" ;;
+    # The shift 1e-2 on the nodes the pebble game finds floppy only, the
+    # floor everywhere.
+    floppy) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner_vacancy_shift=1e-2 relax.preconditioner_vacancy_transverse_stiffness=0.1 relax.preconditioner_vacancy_shift_scope=floppy" ;;
     custom) echo "" ;;
     *) echo "unknown variant $1" >&2; exit 2 ;;
   esac

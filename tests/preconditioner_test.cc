@@ -1179,7 +1179,7 @@ TEST(PreconditionedLbfgs, AFloppyShiftScopeShiftsThePebbleGamesFloppyNodes) {
   const RelaxSummary summary = Relax(network, options, &u);
   EXPECT_TRUE(summary.converged) << summary.termination_message;
   EXPECT_EQ(summary.floppy_nodes, floppy);
-  // The default scope (all) runs no pebble game.
+  // Scope all runs no pebble game.
   options.preconditioned.with_vacancies.shift_scope = ShiftScope::kAll;
   EXPECT_EQ(Relax(network, options, &u).floppy_nodes, -1);
 }
@@ -1187,7 +1187,7 @@ TEST(PreconditionedLbfgs, AFloppyShiftScopeShiftsThePebbleGamesFloppyNodes) {
 TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyKeys) {
   RelaxOptions options;
   // The defaults: intact {1e-6, 0, 0, 0, all}, with vacancies {1e-2, 300,
-  // 300, 0, all}.
+  // 300, 0.1, floppy}.
   const Network intact_network = MakeNetwork(10, 8, 0.0, 1);
   const PreconditionerOptions::PerNetwork& intact =
       options.preconditioned.ForNetwork(intact_network);
@@ -1201,8 +1201,9 @@ TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyKeys) {
       options.preconditioned.ForNetwork(holes);
   EXPECT_EQ(&with_holes, &options.preconditioned.with_vacancies);
   EXPECT_EQ(with_holes.shift, 1e-2);
-  EXPECT_EQ(with_holes.transverse_stiffness, 0.0);
-  EXPECT_EQ(with_holes.shift_scope, ShiftScope::kAll);
+  EXPECT_EQ(with_holes.transverse_stiffness, 0.1);
+  EXPECT_EQ(with_holes.shift_scope, ShiftScope::kFloppy);
+  EXPECT_EQ(intact.shift_scope, ShiftScope::kAll);
   EXPECT_EQ(intact.transverse_stiffness, 0.0);
   EXPECT_EQ(with_holes.refresh_stall_iterations, 300);
   EXPECT_EQ(with_holes.warmup_iterations, 300);

@@ -361,16 +361,17 @@ struct PreconditionerOptions {
   // The settings that differ between networks without vacancies (intact)
   // and networks with vacancies (with_vacancies); ForNetwork() picks one.
   struct PerNetwork {
-    // Every diagonal entry of the clipped Hessian is raised by shift times
-    // its mean diagonal entry before factorising. It must stay below the
-    // softest elastic mode of the plate (about (pi / 2 ly)^2 of the mean
-    // diagonal; 4e-6 at ly = 768): a uniform shift is not scale-free, so a
-    // larger one ruins P for the long wavelengths. On networks with
-    // vacancies the floppy parts, which leave the clipped Hessian singular,
-    // are handled by transverse_stiffness instead; before it, a shift of
-    // 1e-2 did that job and cost 5-10x the iterations (docs/performance.md,
-    // "Networks with vacancies"). Measured at c = 0, 256 x 192, 1e-6 / 1e-4
-    // / 1e-3 took 404 / 462 / 660 iterations. Requires > 0.
+    // Every diagonal entry of the clipped Hessian (of the nodes shift_scope
+    // selects) is raised by shift times its mean diagonal entry before
+    // factorising. A uniform shift must stay below the softest elastic mode
+    // of the plate (about (pi / 2 ly)^2 of the mean diagonal; 4e-6 at
+    // ly = 768), or it ruins P for the long wavelengths. In the floppy parts
+    // of a network with vacancies it does another job: it keeps P locally
+    // diagonal there, so that they move node by node as under plain L-BFGS
+    // and end in its minima (the floor alone moves them as a whole and
+    // ends elsewhere: docs/performance.md, "Networks with vacancies").
+    // Measured at c = 0, 256 x 192, 1e-6 / 1e-4 / 1e-3 took 404 / 462 / 660
+    // iterations. Requires > 0.
     double shift;
     // Also re-factorise when the max force has not halved for this many
     // iterations since the last refresh or halving. Requires >= 0; 0
@@ -392,21 +393,26 @@ struct PreconditionerOptions {
     // every spring of P gets a transverse stiffness of at least this times
     // its k, so P >= this times the k-weighted graph Laplacian (times I),
     // which is positive definite on every network attached to the substrate
-    // (detached clusters are discarded): no shift is needed for floppy
-    // parts. Unlike a uniform shift the floor scales like the elastic
-    // energy with the wavelength, so P stays a good model of the rigid
-    // parts' long waves. Measured at 256 x 192, c = 0.3 (one network):
-    // floors 0.03 / 0.1 / 0.3 took 4,184 / 3,007 / 3,134 iterations,
-    // against 25,787 with the shift of 1e-2 and no floor; without vacancies
-    // 0.1 changed nothing measurable (514 / 497 against 547 / 557). Requires
-    // >= 0 and < 1.
+    // (detached clusters are discarded). Unlike a uniform shift it scales
+    // like the elastic energy with the wavelength, so P stays a good model
+    // of the long waves, and it keeps marginally rigid clusters (near
+    // rigidity percolation) from near-singular steps. Alone (shift 1e-6) it
+    // is the fastest setting but its minima differ from plain L-BFGS's above
+    // c = 0.2. Measured at 256 x 192, c = 0.3 (one network, shift 1e-6):
+    // floors 0.03 / 0.1 / 0.3 took 4,184 / 3,007 / 3,134 iterations; without
+    // vacancies 0.1 changed nothing measurable on two networks (514 / 497
+    // against 547 / 557). Requires >= 0 and < 1.
     double transverse_stiffness;
     // The free nodes the shift acts on: all, or only those of floppy parts
     // (ShiftScope::kFloppy; the rigid ones then get intact.shift).
     ShiftScope shift_scope;
   };
   PerNetwork intact{1e-6, 0, 0, 0.0, ShiftScope::kAll};
-  PerNetwork with_vacancies{1e-2, 300, 300, 0.0, ShiftScope::kAll};
+  // With vacancies: the shift on the floppy nodes only, the floor on every
+  // spring. Its minima agree with plain L-BFGS's about as well as those of
+  // a uniform shift of 1e-2 (the earlier default), in 1.5-10 times fewer
+  // iterations (docs/performance.md, "Networks with vacancies").
+  PerNetwork with_vacancies{1e-2, 300, 300, 0.1, ShiftScope::kFloppy};
 
   // with_vacancies on a network with vacancies, intact otherwise.
   const PerNetwork& ForNetwork(const Network& network) const {
