@@ -4,16 +4,16 @@ config_file: config/regression.yaml
 command: "gelnet run config/regression.yaml --set relax.minimizer=preconditioned_lbfgs --out OUT -q"
 minimizer: preconditioned_lbfgs
 seed: 2002
-git_commit: 25a8feffc3547b70722b5f6c7cda992f2959cf2d
-git_dirty: false
-git_src_tree: 889385767ccb72167e4b4fb98e7051b71f141de8
-date: 2026-12-17T08:30:33Z
+git_commit: 09810d823c19d1649a3e112b53ff8d0e3ed5d609
+git_dirty: true
+git_src_tree: 9a6b85a01f0ac2d9b0159c669a0be28c6e96d674
+date: 2026-12-17T12:13:26Z
 host: "Linux 6.18.44-fc-v2771 x86_64"
 build_type: Release
 cxx_flags: "-O3 -DNDEBUG"
 compiler: "c++ (Debian 12.2.0-14+deb12u1) 12.2.0"
 gelnet_version_line: "gelnet: frustrated spring-network model of surfactant-templated hydrogels (Buendia, Mitchell and Rikvold, PRE 66, 046119 (2002))"
-wall_seconds: 0.21
+wall_seconds: 0.92
 # The config.yaml the run wrote (every key resolved):
 resolved_config:
   name: regression
@@ -60,6 +60,10 @@ resolved_config:
     preconditioner_shift: 1e-06
     preconditioner_vacancy_shift: 0.01
     refresh_forces: [0.01, 0.0001]
+    preconditioner_transverse_stiffness: 0
+    preconditioner_vacancy_transverse_stiffness: 0.1
+    preconditioner_shift_scope: all
+    preconditioner_vacancy_shift_scope: floppy
     refresh_stall_iterations: 0
     refresh_vacancy_stall_iterations: 300
     refresh_full_hessian: false
