@@ -23,11 +23,12 @@ def cell(rs):
     if not conv:
         s = "> " + s + " (%d of %d not converged)" % (sum(r["converged"] != "true" for r in rs), len(rs))
     return s
-print("| c | 128 x 96, uniform shift | 128 x 96, floor | 256 x 192, uniform shift | 256 x 192, floor |")
-print("|---|---|---|---|---|")
+print("| c | 128 x 96: uniform shift | floppy shift (default) | floor | 256 x 192: uniform shift | floppy shift (default) | floor |")
+print("|---|---|---|---|---|---|---|")
 for c in cs:
-    get = lambda v, lx: [r for r in rows if r["variant"] == v and r["lx"] == lx and r["vacancy_concentration"] == c]
-    print("| %s | %s | %s | %s | %s |" % (c, cell(get("before", "128")), cell(get("default", "128")), cell(get("before", "256")), cell(get("default", "256"))))
+    # At c = 0 no vacancy key applies: every variant is the same run.
+    get = lambda v, lx: [r for r in rows if r["variant"] == ("default" if c == "0" else v) and r["lx"] == lx and r["vacancy_concentration"] == c]
+    print("| %s | %s |" % (c, " | ".join(cell(get(v, lx)) for lx in ("128", "256") for v in ("before", "floppy", "default"))))
 print()
 p = list(csv.DictReader(open(D + "paired_64x48.csv")))
 t = {(r["run"], r["vacancy_concentration"], r["statistic"]): r for r in p}
@@ -44,6 +45,21 @@ for stat in sys.argv[1:]:
             d, e = float(r["paired_difference"]), float(r["standard_error"])
             cells.append("%+.3f ± %.3f%s" % (d, e, "" if r["consistent_with_zero"] == "true" else " *"))
         print("| `%s` | " % run + " | ".join(cells) + " |")
+print("\nagreement over c = 0.1-0.495 (8 concentrations x 12 statistics)\n")
+print("| run | statistics more than 2 standard errors from fused_lbfgs | sum of (difference / error)^2 |")
+print("|---|---|---|")
+for run in runs:
+    flagged = total = 0
+    chi = 0.0
+    for (r_run, c, stat), r in t.items():
+        if r_run != run or c.startswith("0.000"):
+            continue
+        total += 1
+        flagged += r["consistent_with_zero"] != "true"
+        e = float(r["standard_error"])
+        if e > 0:
+            chi += (float(r["paired_difference"]) / e) ** 2
+    print("| `%s` | %d of %d | %.0f |" % (run, flagged, total, chi))
 print("\nmean iterations\n")
 print("| run | " + " | ".join(["0", "0.1", "0.2", "0.3", "0.4", "0.45", "0.47", "0.49", "0.495"]) + " |")
 print("|---|" + "---|" * 9)
