@@ -82,3 +82,27 @@ for c in ["0", "0.3", "0.45"]:
         print("| %s | %s | %.1e | %.4f | %.4f | %.2g |" % (
             c, format(int(r["iterations"]), ","), float(r["max_force"]),
             float(r["H_2"]), float(r["w_sat"]), float(r["surface_max_difference"])))
+path = D + "paired_128x96.csv"
+if os.path.exists(path):
+    p128 = {(r["run"], r["vacancy_concentration"], r["statistic"]): r for r in csv.DictReader(open(path))}
+    cs128 = sorted({k[1] for k in p128})
+    print("\n128 x 96 (8 networks per concentration): paired differences from fused_lbfgs, H_2 / w_sat (* = more than 2 standard errors)\n")
+    print("| run | " + " | ".join("c = %s" % c[:5] for c in cs128) + " |")
+    print("|---|" + "---|" * len(cs128))
+    for run in ["floor_0.1_floppy_shift_1e-2", "uniform_shift_1e-2", "floor_0.1"]:
+        cells = []
+        for c in cs128:
+            parts = []
+            for stat in ("H_2", "w_sat"):
+                r = p128[(run, c, stat)]
+                parts.append("%+.3f ± %.3f%s" % (float(r["paired_difference"]), float(r["standard_error"]),
+                                                 "" if r["consistent_with_zero"] == "true" else " *"))
+            cells.append(" / ".join(parts))
+        print("| `%s` | " % run + " | ".join(cells) + " |")
+    print("\nmean iterations at 128 x 96\n")
+    print("| run | " + " | ".join("c = %s" % c[:5] for c in cs128) + " |")
+    print("|---|" + "---|" * len(cs128))
+    for run in ["fused_lbfgs", "floor_0.1_floppy_shift_1e-2", "uniform_shift_1e-2", "floor_0.1"]:
+        key = lambda c: ("floor_0.1" if run == "fused_lbfgs" else run, c, "H_2")
+        field = "reference_mean_iterations" if run == "fused_lbfgs" else "mean_iterations"
+        print("| `%s` | " % run + " | ".join(format(int(p128[key(c)][field]), ",") for c in cs128) + " |")
