@@ -77,6 +77,23 @@ TEST(Rigidity, ATriangleOnOneHingeTurnsAsAWhole) {
   EXPECT_EQ(r.rigid_with_substrate, (std::vector<uint8_t>{1, 0, 0, 0}));
 }
 
+TEST(Rigidity, ATriangleOnThreeBarsIsRigidThoughNoNodeHasTwoRigidNeighbours) {
+  // Free triangle 3-4-5, each corner on its own bar to its own fixed node:
+  // three bars fix a rigid body's three motions, so all is rigid, but no
+  // free node has two springs to the substrate (the Henneberg pre-pass
+  // finds nothing; the pebble game must).
+  const RigidityAnalysis r = AnalyzeRigidity(Framework(
+      3, 3, {{3, 4}, {4, 5}, {3, 5}, {0, 3}, {1, 4}, {2, 5}}));
+  EXPECT_EQ(r.floppy_modes, 0);
+  EXPECT_EQ(r.redundant_springs, 0);
+  EXPECT_EQ(r.rigid_free_nodes, 3);
+  // With one bar fewer it turns about the remaining two.
+  const RigidityAnalysis loose = AnalyzeRigidity(
+      Framework(3, 3, {{3, 4}, {4, 5}, {3, 5}, {0, 3}, {1, 4}}));
+  EXPECT_EQ(loose.floppy_modes, 1);
+  EXPECT_EQ(loose.rigid_free_nodes, 0);
+}
+
 TEST(Rigidity, AnIntactLatticeIsRigidThroughout) {
   const Network network = MakeNetwork(12, 9);
   const RigidityAnalysis r = AnalyzeRigidity(network);

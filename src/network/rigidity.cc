@@ -111,45 +111,94 @@ RigidityAnalysis AnalyzeRigidity(const Network& network) {
   if (n + 2 > INT32_MAX) {
     throw std::invalid_argument("AnalyzeRigidity: too many nodes");
   }
+  RigidityAnalysis result;
+  int64_t free_nodes = 0;
+  for (int64_t v = 0; v < n; ++v) free_nodes += network.node_fixed[v] ? 0 : 1;
+
+  // Henneberg pre-pass: a free node joined by springs to two distinct nodes
+  // that are rigid with the substrate is rigid with it too (generically),
+  // by exactly two independent springs. Grown from the fixed nodes, this
+  // finds most of a weakly diluted network in O(springs) and merges it into
+  // the substrate, so that the pebble game below never searches the big
+  // overconstrained cluster: there every redundant spring's failed search
+  // would visit the whole cluster (quadratic time; 15 minutes were not
+  // enough at 1024 x 768, c = 0.1). Springs between two such nodes beyond
+  // the two per node are redundant.
+  std::vector<int64_t> begin(n + 1, 0);
+  for (int64_t s = 0; s < network.num_springs(); ++s) {
+    ++begin[network.spring_a[s] + 1];
+    ++begin[network.spring_b[s] + 1];
+  }
+  for (int64_t v = 0; v < n; ++v) begin[v + 1] += begin[v];
+  std::vector<int32_t> neighbour(begin[n]);
+  {
+    std::vector<int64_t> next(begin.begin(), begin.end() - 1);
+    for (int64_t s = 0; s < network.num_springs(); ++s) {
+      const int32_t a = network.spring_a[s], b = network.spring_b[s];
+      neighbour[next[a]++] = b;
+      neighbour[next[b]++] = a;
+    }
+  }
+  std::vector<uint8_t> ground(network.node_fixed.begin(),
+                              network.node_fixed.end());
+  std::vector<int8_t> rigid_neighbours(n, 0);
+  std::vector<int32_t> last_counted(n, -1);  // distinct neighbours only
+  std::vector<int32_t> queue;
+  for (int64_t v = 0; v < n; ++v) {
+    if (ground[v]) queue.push_back(static_cast<int32_t>(v));
+  }
+  int64_t henneberg_nodes = 0;
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const int32_t p = queue[head];
+    for (int64_t e = begin[p]; e < begin[p + 1]; ++e) {
+      const int32_t w = neighbour[e];
+      if (ground[w] || last_counted[w] == p) continue;
+      last_counted[w] = p;
+      if (++rigid_neighbours[w] == 2) {
+        ground[w] = 1;
+        ++henneberg_nodes;
+        queue.push_back(w);
+      }
+    }
+  }
+
   // Nodes 0..n-1 of the network and two virtual points of the substrate.
   const int32_t ground_a = static_cast<int32_t>(n);
   const int32_t ground_b = static_cast<int32_t>(n + 1);
   PebbleGame game(n + 2);
-  // The substrate: the two virtual points and every fixed node, each joined
-  // to both points (a Henneberg construction: minimally rigid).
+  // The substrate: the two virtual points and every node known to be rigid
+  // with it, each joined to both points (a Henneberg construction:
+  // minimally rigid).
   game.Insert(ground_a, ground_b);
   for (int64_t v = 0; v < n; ++v) {
-    if (!network.node_fixed[v]) continue;
+    if (!ground[v]) continue;
     game.Insert(static_cast<int32_t>(v), ground_a);
     game.Insert(static_cast<int32_t>(v), ground_b);
   }
-  RigidityAnalysis result;
-  int64_t free_nodes = 0;
-  for (int64_t v = 0; v < n; ++v) free_nodes += network.node_fixed[v] ? 0 : 1;
+  result.independent_springs = 2 * henneberg_nodes;
+  int64_t constraining = 0;
   for (int64_t s = 0; s < network.num_springs(); ++s) {
     const int32_t a = network.spring_a[s], b = network.spring_b[s];
-    if (network.node_fixed[a] && network.node_fixed[b]) continue;
-    if (a == b) continue;  // no constraint
-    if (game.Insert(a, b)) {
-      ++result.independent_springs;
-    } else {
-      ++result.redundant_springs;
-    }
+    if (a == b || (network.node_fixed[a] && network.node_fixed[b])) continue;
+    ++constraining;
+    if (ground[a] && ground[b]) continue;
+    if (game.Insert(a, b)) ++result.independent_springs;
   }
+  result.redundant_springs = constraining - result.independent_springs;
   result.floppy_modes = 2 * free_nodes - result.independent_springs;
 
   // Three pebbles held on the substrate (the most a rigid body keeps free);
   // then a node is rigid with it iff no free pebble can be drawn to it, and
   // every node a failed search reached is rigid too.
-  const int32_t ground[2] = {ground_a, ground_b};
-  while (game.free(ground_a) < 2 && game.Gather(ground_a, ground, 2)) {
+  const int32_t substrate[2] = {ground_a, ground_b};
+  while (game.free(ground_a) < 2 && game.Gather(ground_a, substrate, 2)) {
   }
-  while (game.free(ground_b) < 2 && game.Gather(ground_b, ground, 2)) {
+  while (game.free(ground_b) < 2 && game.Gather(ground_b, substrate, 2)) {
   }
   result.rigid_with_substrate.assign(n, 0);
   std::vector<uint8_t> decided(n, 0);
   for (int64_t v = 0; v < n; ++v) {
-    if (network.node_fixed[v]) {
+    if (ground[v]) {
       result.rigid_with_substrate[v] = 1;
       decided[v] = 1;
     }

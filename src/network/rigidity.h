@@ -42,9 +42,12 @@ struct RigidityAnalysis {
   int64_t rigid_free_nodes = 0;
 };
 
-// The pebble game over every spring with at least one free end, in network
-// order. Near-linear on diluted triangular lattices; O(nodes x springs) in
-// the worst case.
+// A Henneberg pre-pass (nodes with springs to two nodes already rigid with
+// the substrate are rigid) merges most of a weakly diluted network into the
+// substrate in O(springs); the pebble game then places the remaining
+// springs in network order. O(nodes x springs) in the worst case, for large
+// overconstrained clusters that the pre-pass cannot reach from the
+// substrate.
 RigidityAnalysis AnalyzeRigidity(const Network& network);
 
 }  // namespace gelnet
