@@ -71,16 +71,16 @@ for run in ["fused_lbfgs"] + runs:
         if r is None: cells.append(""); continue
         cells.append(format(int(r["reference_mean_iterations" if run == "fused_lbfgs" else "mean_iterations"]), ","))
     print("| `%s` | " % run + " | ".join(cells) + " |")
-print("\nsurface convergence (floor, 256 x 192, seed 1)\n")
+print("\nsurface convergence (256 x 192, seed 1; floor, and the default where marked)\n")
 print("| c | iterations | max force | H_2 | w_sat | largest surface change to the end |")
 print("|---|---|---|---|---|---|")
-for c in ["0", "0.3", "0.45"]:
+for c in ["0", "0.3", "0.45", "0.3_default", "0.45_default"]:
     path = D + "surface_convergence_256x192_c%s.csv" % c
     if not os.path.exists(path):
         continue
     for r in csv.DictReader(open(path)):
         print("| %s | %s | %.1e | %.4f | %.4f | %.2g |" % (
-            c, format(int(r["iterations"]), ","), float(r["max_force"]),
+            c.replace("_default", " (default)"), format(int(r["iterations"]), ","), float(r["max_force"]),
             float(r["H_2"]), float(r["w_sat"]), float(r["surface_max_difference"])))
 path = D + "paired_128x96.csv"
 if os.path.exists(path):
