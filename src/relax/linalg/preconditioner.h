@@ -29,6 +29,10 @@ class Preconditioner {
   virtual void MapGradient(const double* g, double* gz,
                            double* max_abs_g = nullptr) = 0;
   virtual int64_t factor_nonzeros() const = 0;
+  // Free nodes the shift acts on with shift_scope floppy (-1 if no pebble
+  // game ran), and the time of the pebble game.
+  int64_t floppy_nodes() const { return floppy_nodes_; }
+  double rigidity_seconds() const { return rigidity_seconds_; }
   int factorizations() const { return factorizations_; }
   // Factorisations of the full (not clipped) Hessian that succeeded.
   int full_factorizations() const { return full_factorizations_; }
@@ -38,6 +42,8 @@ class Preconditioner {
   int factorizations_ = 0;
   int full_factorizations_ = 0;
   double factorization_seconds_ = 0.0;
+  int64_t floppy_nodes_ = -1;
+  double rigidity_seconds_ = 0.0;
 };
 
 // P = clipped Hessian + shift, M = P_perm' L^-T by CHOLMOD (relax/
@@ -52,10 +58,6 @@ class CholeskyPreconditioner final : public Preconditioner {
   void MapGradient(const double* g, double* gz,
                    double* max_abs_g = nullptr) override;
   int64_t factor_nonzeros() const override;
-  // Free nodes the shift acts on with shift_scope floppy (-1 otherwise),
-  // and the time of the pebble game that found them.
-  int64_t floppy_nodes() const { return floppy_nodes_; }
-  double rigidity_seconds() const { return rigidity_seconds_; }
   SparseCholesky* factor() { return factor_.get(); }
   const SpringHessian& hessian() const { return hessian_; }
 
@@ -67,8 +69,6 @@ class CholeskyPreconditioner final : public Preconditioner {
   // shift_), 0 if rigid with the substrate (gets rigid_shift_).
   std::vector<uint8_t> floppy_;
   double rigid_shift_ = 0.0;
-  int64_t floppy_nodes_ = -1;
-  double rigidity_seconds_ = 0.0;
   RelaxOptions options_;
   std::unique_ptr<SparseCholesky> factor_;
 };

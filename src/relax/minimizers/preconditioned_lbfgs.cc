@@ -301,11 +301,8 @@ void RelaxWithPreconditionedLbfgs(
   summary->factor_nonzeros = preconditioner->factor_nonzeros();
   summary->linear_solver_seconds = preconditioner->factorization_seconds();
   summary->solve_seconds = function.solve_seconds();
-  if (const auto* cholesky =
-          dynamic_cast<const CholeskyPreconditioner*>(preconditioner.get())) {
-    summary->floppy_nodes = cholesky->floppy_nodes();
-    summary->rigidity_seconds = cholesky->rigidity_seconds();
-  }
+  summary->floppy_nodes = preconditioner->floppy_nodes();
+  summary->rigidity_seconds = preconditioner->rigidity_seconds();
   char note[256];
   std::snprintf(note, sizeof(note),
                 " [%lld warm-up iterations, %s preconditioner: %d "
