@@ -1168,8 +1168,7 @@ TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyStallRule) {
 TEST(PreconditionedLbfgs, AFloppyShiftScopeShiftsThePebbleGamesFloppyNodes) {
   const Network network = MakeNetwork(24, 16, 0.35, 7);
   const RigidityAnalysis rigidity = AnalyzeRigidity(network);
-  const int64_t floppy =
-      network.num_free_nodes() - rigidity.rigid_free_nodes;
+  const int64_t floppy = network.num_free_nodes() - rigidity.rigid_free_nodes;
   ASSERT_GT(floppy, 0);
   ASSERT_GT(rigidity.rigid_free_nodes, 0);
   RelaxOptions options;

@@ -70,8 +70,8 @@ TEST(Rigidity, ATriangleOnOneHingeTurnsAsAWhole) {
   // Free triangle 1-2-3 attached to the single fixed node 0 by one spring
   // from 1: 6 degrees of freedom, 4 springs, 2 floppy modes (turning about
   // 0 and about 1), and no node rigid but the fixed one.
-  const RigidityAnalysis r = AnalyzeRigidity(
-      Framework(1, 3, {{1, 2}, {2, 3}, {1, 3}, {0, 1}}));
+  const RigidityAnalysis r =
+      AnalyzeRigidity(Framework(1, 3, {{1, 2}, {2, 3}, {1, 3}, {0, 1}}));
   EXPECT_EQ(r.floppy_modes, 2);
   EXPECT_EQ(r.redundant_springs, 0);
   EXPECT_EQ(r.rigid_with_substrate, (std::vector<uint8_t>{1, 0, 0, 0}));
@@ -82,8 +82,8 @@ TEST(Rigidity, ATriangleOnThreeBarsIsRigidThoughNoNodeHasTwoRigidNeighbours) {
   // three bars fix a rigid body's three motions, so all is rigid, but no
   // free node has two springs to the substrate (the Henneberg pre-pass
   // finds nothing; the pebble game must).
-  const RigidityAnalysis r = AnalyzeRigidity(Framework(
-      3, 3, {{3, 4}, {4, 5}, {3, 5}, {0, 3}, {1, 4}, {2, 5}}));
+  const RigidityAnalysis r = AnalyzeRigidity(
+      Framework(3, 3, {{3, 4}, {4, 5}, {3, 5}, {0, 3}, {1, 4}, {2, 5}}));
   EXPECT_EQ(r.floppy_modes, 0);
   EXPECT_EQ(r.redundant_springs, 0);
   EXPECT_EQ(r.rigid_free_nodes, 3);
@@ -106,8 +106,7 @@ TEST(Rigidity, AnIntactLatticeIsRigidThroughout) {
                         ? 0
                         : 1;
   }
-  EXPECT_EQ(r.redundant_springs,
-            constraining - 2 * network.num_free_nodes());
+  EXPECT_EQ(r.redundant_springs, constraining - 2 * network.num_free_nodes());
 }
 
 // The rigidity matrix R (one row per spring with a free end, two columns

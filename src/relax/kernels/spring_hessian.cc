@@ -87,8 +87,9 @@ void SpringHessian::Assemble(const double* x, HessianKind kind,
       dy -= x[2 * int64_t{spring.a} + 1];
     }
     const double length = SpringLength(dx, dy);
-    const SpringHessianBlock block = SpringHessianOf(
-        dx, dy, length, spring.rest_length, spring.stiffness, kind, transverse_floor);
+    const SpringHessianBlock block =
+        SpringHessianOf(dx, dy, length, spring.rest_length, spring.stiffness,
+                        kind, transverse_floor);
     const double kxx = block.xx, kxy = block.xy, kyy = block.yy;
     for (const int32_t node : {spring.a, spring.b}) {
       if (node < 0) continue;
