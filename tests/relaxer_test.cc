@@ -11,6 +11,7 @@
 #include "gtest/gtest.h"
 #include "network/network.h"
 #include "relax/kernels/energy.h"
+#include "relax/minimizers/more_thuente.h"
 #include "relax/minimizers/registry.h"
 #include "test_networks.h"
 
@@ -244,9 +245,9 @@ INSTANTIATE_TEST_SUITE_P(Minimizers, RelaxEveryMinimizer,
                          });
 
 TEST(MinimizerTable, HasOneRowPerMinimizerTypeWithDistinctNames) {
-  // The enum is dense from kLbfgs to kNewton: every value has exactly one
+  // The enum is dense from kLbfgs to kPaperLbfgs: every value has exactly one
   // row (with a function), and names convert both ways through the table.
-  const int last = static_cast<int>(MinimizerType::kNewton);
+  const int last = static_cast<int>(MinimizerType::kPaperLbfgs);
   ASSERT_EQ(MinimizerTable().size(), static_cast<size_t>(last + 1));
   std::vector<std::string> seen;
   for (int value = 0; value <= last; ++value) {
@@ -406,6 +407,166 @@ TEST(Relax, FusedLbfgsIsDeterministicOnTwoThreads) {
   const RelaxSummary second = Relax(network, options, &u2);
   EXPECT_EQ(first.iterations, second.iterations);
   EXPECT_EQ(u1, u2);
+}
+
+TEST(MoreThuente, QuadraticIsMinimisedByItsFirstInterpolation) {
+  // phi(a) = (a - 0.3)^2 from a = 1: phi(1) = 0.49 > phi(0) = 0.09 (case 1),
+  // and cubic and quadratic interpolation of a quadratic both give its
+  // minimiser 0.3, where phi' = 0: two evaluations, both Wolfe conditions.
+  int evaluations = 0;
+  const LineFunction phi = [&](double a, double* f, double* d) {
+    ++evaluations;
+    *f = (a - 0.3) * (a - 0.3);
+    *d = 2.0 * (a - 0.3);
+    return true;
+  };
+  const MoreThuenteResult result = MoreThuenteSearch(phi, 0.09, -0.6, 1.0);
+  EXPECT_EQ(result.status, MoreThuenteStatus::kConverged);
+  EXPECT_EQ(result.evaluations, 2);
+  EXPECT_EQ(evaluations, 2);
+  EXPECT_NEAR(result.step, 0.3, 1e-15);
+}
+
+TEST(MoreThuente, ReproducesThePublishedSearchesOfItsFirstTwoTestFunctions) {
+  // More and Thuente, ACM TOMS 20, 286 (1994), Tables 1 and 2: function
+  // (5.1) phi(a) = -a / (a^2 + 2) with ftol 1e-3, gtol 0.1, and (5.2)
+  // phi(a) = (a + 0.004)^5 - 2 (a + 0.004)^4 with ftol = gtol = 0.1, from
+  // a0 = 1e-3, 1e-1, 1e1, 1e3. The tables give the evaluations, the final
+  // step to two digits and phi' there to two digits.
+  struct Row {
+    double a0;
+    int evaluations;
+    double step;
+    double derivative;
+  };
+  const Row table1[] = {{1e-3, 6, 1.4, -9.2e-3},
+                        {1e-1, 3, 1.4, 4.7e-3},
+                        {1e1, 1, 10, 9.4e-3},
+                        {1e3, 4, 37, 7.3e-4}};
+  for (const Row& row : table1) {
+    const LineFunction phi = [](double a, double* f, double* d) {
+      *f = -a / (a * a + 2.0);
+      *d = (a * a - 2.0) / ((a * a + 2.0) * (a * a + 2.0));
+      return true;
+    };
+    MoreThuenteOptions options;
+    options.ftol = 1e-3;
+    options.gtol = 0.1;
+    const MoreThuenteResult r = MoreThuenteSearch(phi, 0.0, -0.5, row.a0,
+                                                  options);
+    EXPECT_EQ(r.status, MoreThuenteStatus::kConverged) << row.a0;
+    EXPECT_EQ(r.evaluations, row.evaluations) << row.a0;
+    EXPECT_NEAR(r.step, row.step, 0.05 * row.step) << row.a0;
+    EXPECT_NEAR(r.derivative, row.derivative, 0.06 * std::fabs(row.derivative))
+        << row.a0;
+    // The strong Wolfe conditions themselves.
+    EXPECT_LE(r.value, 0.0 + options.ftol * r.step * -0.5);
+    EXPECT_LE(std::fabs(r.derivative), options.gtol * 0.5);
+  }
+  const Row table2[] = {{1e-3, 12, 1.6, 0.0},
+                        {1e-1, 8, 1.6, 0.0},
+                        {1e1, 8, 1.6, 0.0},
+                        {1e3, 11, 1.6, 0.0}};
+  for (const Row& row : table2) {
+    const LineFunction phi = [](double a, double* f, double* d) {
+      const double b = a + 0.004;
+      *f = std::pow(b, 5) - 2.0 * std::pow(b, 4);
+      *d = 5.0 * std::pow(b, 4) - 8.0 * std::pow(b, 3);
+      return true;
+    };
+    double f0 = 0.0, d0 = 0.0;
+    phi(0.0, &f0, &d0);
+    MoreThuenteOptions options;
+    options.ftol = 0.1;
+    options.gtol = 0.1;
+    const MoreThuenteResult r = MoreThuenteSearch(phi, f0, d0, row.a0,
+                                                  options);
+    EXPECT_EQ(r.status, MoreThuenteStatus::kConverged) << row.a0;
+    EXPECT_EQ(r.evaluations, row.evaluations) << row.a0;
+    // The minimiser of phi is a = 1.6 - 0.004; the table's |phi'| are at
+    // most 2.3e-8.
+    EXPECT_NEAR(r.step, 1.596, 1e-3) << row.a0;
+    EXPECT_LT(std::fabs(r.derivative), 3e-8) << row.a0;
+  }
+}
+
+TEST(MoreThuente, RejectsAnAscentDirectionWithoutEvaluating) {
+  int evaluations = 0;
+  const LineFunction phi = [&](double, double*, double*) {
+    ++evaluations;
+    return true;
+  };
+  EXPECT_EQ(MoreThuenteSearch(phi, 0.0, 0.5, 1.0).status,
+            MoreThuenteStatus::kInvalidInput);
+  EXPECT_EQ(evaluations, 0);
+}
+
+TEST(PaperLbfgs, EvaluationCapStopsAtTheLastAcceptedIterate) {
+  // A run capped at 300 evaluations ends (max_evaluations) at an accepted
+  // iterate k with at most 300 evaluations; an uncapped run stopped at
+  // max_iterations = k has taken the same steps, so it ends at the same
+  // point bit for bit (one thread: the same sums in the same order).
+  const Network network = MakeNetwork(16, 12, 0.2, 7);
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kPaperLbfgs;
+  options.display.quiet = true;
+  options.threads = 1;
+  options.paper.max_evaluations = 300;
+  std::vector<double> u_capped;
+  const RelaxSummary capped = Relax(network, options, &u_capped);
+  EXPECT_EQ(capped.termination, Termination::kMaxEvaluations)
+      << capped.BriefReport();
+  EXPECT_FALSE(capped.converged);
+  EXPECT_LE(capped.evaluations, 300);
+  EXPECT_GE(capped.evaluations, 300 - 20);  // a search takes <= 20
+  ASSERT_GT(capped.iterations, 10);
+
+  options.paper.max_evaluations = 0;
+  options.max_iterations = static_cast<int>(capped.iterations);
+  std::vector<double> u_stopped;
+  const RelaxSummary stopped = Relax(network, options, &u_stopped);
+  EXPECT_EQ(stopped.termination, Termination::kMaxIterations);
+  EXPECT_EQ(stopped.iterations, capped.iterations);
+  EXPECT_EQ(u_stopped, u_capped);
+  EXPECT_EQ(stopped.energy, capped.energy);
+}
+
+TEST(PaperLbfgs, FirstStepIsAlongTheSteepestDescentDirection) {
+  // Liu and Nocedal's first iteration searches along -g from the trial step
+  // 1 / |g|_2, i.e. a first trial displacement of unit length. After one
+  // iteration u - u0 is a multiple of -g(u0), the multiple being the
+  // accepted step.
+  const Network network = MakeNetwork(8, 6, 0.0, 11);
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kPaperLbfgs;
+  options.display.quiet = true;
+  options.threads = 1;
+  options.max_iterations = 1;
+  std::vector<double> u;
+  Relax(network, options, &u);
+  // g(0) by the independent evaluation's finite differences is not needed:
+  // its direction is the displacement's direction; compare u with the
+  // independent force field at u = 0.
+  const std::vector<double> zero(2 * network.num_nodes(), 0.0);
+  double uu = 0.0, ug = 0.0, gg = 0.0;
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.node_fixed[n]) continue;
+    for (int k = 0; k < 2; ++k) {
+      // Central difference of the independent energy.
+      std::vector<double> plus = zero, minus = zero;
+      plus[2 * n + k] = 1e-6;
+      minus[2 * n + k] = -1e-6;
+      const double g = static_cast<double>(
+          (EvaluateIndependently(network, plus).energy -
+           EvaluateIndependently(network, minus).energy) /
+          2e-6L);
+      uu += u[2 * n + k] * u[2 * n + k];
+      ug += u[2 * n + k] * g;
+      gg += g * g;
+    }
+  }
+  // Anti-parallel: cos(u, g) = -1.
+  EXPECT_NEAR(ug / std::sqrt(uu * gg), -1.0, 1e-6);
 }
 
 TEST(RelaxStatistical, EveryMinimizerReachesTheSameEnergyPerSpringWithinNoise) {

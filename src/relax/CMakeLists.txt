@@ -19,6 +19,8 @@ add_library(gelnet_relax
   minimizers/fire.cc
   minimizers/preconditioned_lbfgs.cc
   minimizers/newton.cc
+  minimizers/more_thuente.cc
+  minimizers/paper_lbfgs.cc
   linalg/preconditioner.cc
   linalg/sparse_cholesky.cc
   linalg/supernodal_kernels.cc

@@ -42,6 +42,8 @@ const std::vector<OptionDescriptor<RelaxOptions>>& RelaxOptionTable() {
     Option<O>("fire_f_alpha", [](auto& o) -> auto& { return o.fire.f_alpha; }, LeftOpenClosed(0, 1), "FIRE alpha factor while P > 0 (0.999, not Table 1's 0.99: cut iterations by 40% over 8 test networks)"),
     Option<O>("fire_max_step", [](auto& o) -> auto& { return o.fire.max_step; }, GreaterThan(0), "largest displacement of a coordinate in one FIRE step"),
     Option<O>("fire_n_negative_max", [](auto& o) -> auto& { return o.fire.n_negative_max; }, AtLeast(1), "FIRE stops (stalled) after this many consecutive uphill steps"),
+    Option<O>("paper_lbfgs_memory", [](auto& o) -> auto& { return o.paper.memory; }, AtLeast(1), "correction pairs m of `paper_lbfgs` (Liu and Nocedal: 3 to 7, their driver 5)"),
+    Option<O>("paper_max_evaluations", [](auto& o) -> auto& { return o.paper.max_evaluations; }, AtLeast(0), "`paper_lbfgs` ends after this many energy-and-gradient evaluations (the paper's about 3e4 calls); 0 = no cap"),
     Option<O>("preconditioned_lbfgs_rank", [](auto& o) -> auto& { return o.preconditioned.lbfgs_rank; }, AtLeast(1), "Ceres `max_lbfgs_rank` of `preconditioned_lbfgs` (in preconditioned coordinates)"),
     Option<O>("preconditioner", [](auto& o) -> auto& { return o.preconditioned.type; }, "P of `preconditioned_lbfgs`: CHOLMOD Cholesky factor of the spring Hessian with negative geometric stiffness clipped, or its diagonal"),
     Option<O>("factor_ordering", [](auto& o) -> auto& { return o.preconditioned.ordering; }, "CHOLMOD's fill-reducing ordering (`preconditioned_lbfgs`, `newton`)"),

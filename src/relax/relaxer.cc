@@ -28,6 +28,7 @@ constexpr EnumName<Termination> kTerminationNames[] = {
     {Termination::kFunctionTolerance, "function_tolerance"},
     {Termination::kMaxIterations, "max_iterations"},
     {Termination::kMaxWallSeconds, "max_wall_seconds"},
+    {Termination::kMaxEvaluations, "max_evaluations"},
     {Termination::kStalled, "stalled"},
 };
 constexpr EnumName<PreconditionerType> kPreconditionerNames[] = {

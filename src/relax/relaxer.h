@@ -45,6 +45,11 @@ enum class MinimizerType {
   // Newton steps with the full spring Hessian, shifted by a multiple of the
   // identity until CHOLMOD factorises it, and a backtracking line search.
   kNewton,
+  // The paper's protocol: Liu and Nocedal's L-BFGS (memory, initial inverse
+  // Hessian, first step and More-Thuente line search as in their Fortran
+  // LBFGS) on the fused energy, capped at RelaxOptions::paper.max_evaluations
+  // energy-and-gradient evaluations (relax/minimizers/paper_lbfgs.h).
+  kPaperLbfgs,
 };
 
 // The preconditioner of preconditioned_lbfgs.
@@ -98,6 +103,8 @@ enum class Termination {
   kMaxIterations,
   // "max_wall_seconds": the wall-clock cap was reached.
   kMaxWallSeconds,
+  // "max_evaluations": paper_lbfgs used up RelaxOptions::paper.max_evaluations.
+  kMaxEvaluations,
   // "stalled": the minimiser gave up before the force criterion was met (a
   // line-search failure, a preconditioner that could not be factorised,
   // Ceres' parameter tolerance, ...); termination_message says why.
@@ -322,6 +329,20 @@ struct NewtonOptions {
   double max_step = 0.25;
 };
 
+// Minimizer paper_lbfgs: the relaxation the paper ran (Buendia, Mitchell and
+// Rikvold 2002: "the L-BFGS subroutine ... must be called about 3 x 10^4
+// times"), with the settings of Liu and Nocedal's LBFGS code. The line-search
+// constants are theirs and fixed (relax/minimizers/more_thuente.h).
+struct PaperLbfgsOptions {
+  // m, the correction pairs kept. Liu and Nocedal recommend 3 <= m <= 7 and
+  // their driver uses 5; the paper does not say. Requires >= 1.
+  int memory = 5;
+  // The run ends (termination max_evaluations) when this many energy and
+  // gradient evaluations have been made, the paper's "about 3 x 10^4
+  // calls" of the subroutine; 0 = no cap. Requires >= 0.
+  int max_evaluations = 30000;
+};
+
 // Minimizer preconditioned_lbfgs (ordering is read by newton too).
 struct PreconditionerOptions {
   // Ceres max_lbfgs_rank in the preconditioned coordinates
@@ -483,6 +504,7 @@ struct RelaxOptions {
       TrustRegionStrategy::kLevenbergMarquardt;
 
   FireOptions fire;
+  PaperLbfgsOptions paper;
   PreconditionerOptions preconditioned;
   NewtonOptions newton;
   DisplayOptions display;

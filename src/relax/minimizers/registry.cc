@@ -4,6 +4,7 @@
 #include "relax/minimizers/gradient.h"
 #include "relax/minimizers/lbfgs.h"
 #include "relax/minimizers/newton.h"
+#include "relax/minimizers/paper_lbfgs.h"
 #include "relax/minimizers/preconditioned_lbfgs.h"
 #include "relax/minimizers/trust_region.h"
 
@@ -28,6 +29,8 @@ const std::vector<MinimizerEntry>& MinimizerTable() {
      "Ceres L-BFGS preconditioned by a Cholesky factor of the spring Hessian (the default)"},
     {MinimizerType::kNewton, "newton", RelaxWithNewton,
      "Newton steps on the shifted full Hessian with a backtracking line search"},
+    {MinimizerType::kPaperLbfgs, "paper_lbfgs", RelaxWithPaperLbfgs,
+     "the paper's protocol: Liu-Nocedal L-BFGS (m 5, More-Thuente line search), at most 3e4 evaluations"},
   };
   // clang-format on
   return *kTable;
