@@ -515,6 +515,34 @@ TEST(Config, RejectsConcentrationOutOfRange) {
               "element 1: must be in [0, 1), got -0.1");
 }
 
+TEST(Config, ReadsRealizationsPerConcentration) {
+  const ExperimentConfig config = ParseExperimentConfig(
+      "network:\n  vacancy_concentrations: [0.0, 0.49, 0.495]\n"
+      "  realizations: 10\n  realizations_by_concentration: [10, 10, 13]\n",
+      "test.yaml");
+  EXPECT_EQ(config.RealizationsAt(0), 10);
+  EXPECT_EQ(config.RealizationsAt(2), 13);
+  EXPECT_EQ(config.NumTasks(), 33);
+  const ExperimentConfig plain = ParseExperimentConfig(
+      "network:\n  vacancy_concentrations: [0.0, 0.3]\n  realizations: 4\n",
+      "test.yaml");
+  EXPECT_EQ(plain.RealizationsAt(1), 4);
+  EXPECT_EQ(plain.NumTasks(), 8);
+}
+
+TEST(Config, RejectsRealizationsPerConcentrationOfTheWrongLength) {
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations: [0.0, 0.3]\n"
+                      "  realizations_by_concentration: [10, 10, 13]\n"),
+              3, "network.realizations_by_concentration",
+              "has 3 elements, but network.vacancy_concentrations has 2");
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations: [0.0, 0.3]\n"
+                      "  realizations_by_concentration: [10, 2.5]\n"),
+              3, "network.realizations_by_concentration", "element 1");
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations: [0.0, 0.3]\n"
+                      "  realizations_by_concentration: [10, 0]\n"),
+              3, "network.realizations_by_concentration", "element 1");
+}
+
 TEST(Config, RejectsDuplicateConcentrations) {
   ExpectError(
       ErrorOf("network:\n  vacancy_concentrations: [0.1, 0.2, 0.1000000001]\n"),
@@ -875,6 +903,13 @@ std::string ValidationError(const ExperimentConfig& c) {
                        &error)) {
     return error;
   }
+  // The one cross-key rule outside the order table (ConfigBuilder::Validate).
+  if (!c.realizations_by_concentration.empty() &&
+      c.realizations_by_concentration.size() !=
+          c.vacancy_concentrations.size()) {
+    return "network.realizations_by_concentration: one count per "
+           "concentration";
+  }
   NetworkOptions network = c.network;
   if (!network.IsValid(&error)) return error;
   if (!c.relax.IsValid(&error)) return error;
@@ -935,6 +970,9 @@ bool SetNonDefault(const Descriptor& descriptor, ExperimentConfig* c) {
                 descriptor.bounds.upper
                     ? (*descriptor.bounds.lower + *descriptor.bounds.upper) / 2
                     : 123.0);
+            if (accept()) return true;
+            // A list with one element per concentration (counts).
+            ref(*c) = T(c->vacancy_concentrations.size(), 123.0);
             return accept();
           } else {
             const double d = static_cast<double>(field);
@@ -960,11 +998,11 @@ TEST(ConfigOptions, EveryKeyHasAMeaningAndADistinctName) {
         << descriptor.key;
     keys.push_back(descriptor.key);
   }
-  // The module tables and the experiment's own 5 keys (relax.minimizer's
+  // The module tables and the experiment's own 6 keys (relax.minimizer's
   // list form replaces the relax table's row).
   EXPECT_EQ(keys.size(), NetworkOptionTable().size() +
                              RelaxOptionTable().size() +
-                             AnalysisOptionTable().size() + 5);
+                             AnalysisOptionTable().size() + 6);
 }
 
 TEST(ConfigOptions, EveryDefaultLiesWithinItsBounds) {
@@ -1039,7 +1077,8 @@ std::vector<double> Violations(const Bounds& bounds, bool integer) {
                                             : *bounds.upper);
   }
   if (bounds.multiple_of > 0) {
-    values.push_back(bounds.multiple_of * 2 + 1);
+    // 2.5 multiples: off the grid for every multiple (1: not an integer).
+    values.push_back(bounds.multiple_of * 2.5);
   }
   return values;
 }

@@ -55,8 +55,8 @@ int Run(const std::string& config_path, std::string out_dir,
   options.log = &std::cout;
   std::cout << "gelnet run " << config_path << " -> " << out_dir << " ("
             << config.network.lx << " x " << config.network.ly << ", "
-            << config.vacancy_concentrations.size() << " concentrations x "
-            << config.realizations << " realizations, minimizer "
+            << config.vacancy_concentrations.size() << " concentrations, "
+            << config.NumTasks() << " networks, minimizer "
             << gelnet::MinimizerTypeToString(config.relax.minimizer) << ")"
             << std::endl;
   const gelnet::RunReport report = gelnet::RunExperiment(config, options);

@@ -106,9 +106,10 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
   if (out_dir.empty()) out_dir = run_dir;
   int analysed = 0;
   std::vector<ConcentrationSummary> rows;
-  for (double c : config.vacancy_concentrations) {
+  for (size_t ci = 0; ci < config.vacancy_concentrations.size(); ++ci) {
+    const double c = config.vacancy_concentrations[ci];
     std::vector<NetworkAnalysis> analyses;
-    for (int r = 0; r < config.realizations; ++r) {
+    for (int r = 0; r < config.RealizationsAt(ci); ++r) {
       const std::string task =
           JoinPath(ConcentrationDirectory(c), RealizationDirectory(r));
       const std::string network_path =

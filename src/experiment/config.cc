@@ -312,7 +312,9 @@ struct Codec<std::vector<double>> {
       site.Fail(std::string("expected ") + kExpected + ", got " +
                 DescribeNode(node));
     }
-    if (node.size() == 0) site.Fail("must not be empty");
+    if (node.size() == 0 && !bounds.list_may_be_empty) {
+      site.Fail("must not be empty");
+    }
     std::vector<double> values;
     for (size_t i = 0; i < node.size(); ++i) {
       const YAML::Node element = node[i];
@@ -324,7 +326,7 @@ struct Codec<std::vector<double>> {
       const double value =
           ParseDouble(element, element_site, "a number", prefix);
       CheckBounds(element_site, bounds, value, FormatDouble(value), prefix);
-      for (size_t j = 0; j < values.size(); ++j) {
+      for (size_t j = 0; bounds.list_distinct && j < values.size(); ++j) {
         if (std::fabs(value - values[j]) <=
             1e-6 * std::max(std::fabs(value), std::fabs(values[j]))) {
           element_site.Fail(prefix + "duplicate value " + FormatDouble(value) +
@@ -360,11 +362,21 @@ std::vector<OptionDescriptor<ExperimentConfig>> TopKeys() {
     Option<C>("seed", [](auto& c) -> auto& { return c.seed; }, Unbounded(), "experiment seed; realisation r at concentration c uses `DeriveSeed(seed, round(1e6 c), r)`", "0 .. 2^64-1"),
   };
 }
+// Integers >= 1, repeats allowed, possibly none.
+Bounds CountList() {
+  Bounds bounds = AtLeast(1);
+  bounds.multiple_of = 1;
+  bounds.list_distinct = false;
+  bounds.list_may_be_empty = true;
+  return bounds;
+}
+
 std::vector<OptionDescriptor<ExperimentConfig>> NetworkKeys() {
   using C = ExperimentConfig;
   return {
     Option<C>("network.vacancy_concentrations", [](auto& c) -> auto& { return c.vacancy_concentrations; }, ClosedOpen(0, 1), "fraction c of sites removed, exactly round(c lx ly); one task per c", "number or list, each in [0, 1), distinct"),
     Option<C>("network.realizations", [](auto& c) -> auto& { return c.realizations; }, AtLeast(1), "realisations per concentration"),
+    Option<C>("network.realizations_by_concentration", [](auto& c) -> auto& { return c.realizations_by_concentration; }, CountList(), "realisations of each concentration in turn, replacing `network.realizations` (the paper: 10, and 13 at c = 0.495); empty: `network.realizations` everywhere", "empty, or one integer >= 1 per concentration"),
   };
 }
 std::vector<OptionDescriptor<ExperimentConfig>> OutputKeys() {
@@ -747,6 +759,21 @@ class ConfigBuilder {
                 std::to_string(j) + ", " + FormatDouble(concentrations[j]) +
                 ", to 1e-6 absolute: directory names and seeds use "
                 "round(1e6 c))");
+      }
+    }
+    const std::vector<double>& counts = config_->realizations_by_concentration;
+    if (!counts.empty()) {
+      const Assignment* set =
+          FindAssignment("network.realizations_by_concentration");
+      const std::string source = set ? set->source : source_;
+      const int line = set ? set->line : 0;
+      if (counts.size() != concentrations.size()) {
+        throw ConfigError(source, line, "network.realizations_by_concentration",
+                          "has " + std::to_string(counts.size()) +
+                              " elements, but "
+                              "network.vacancy_concentrations has " +
+                              std::to_string(concentrations.size()) +
+                              " (one count per concentration, or none)");
       }
     }
     for (const OptionOrder<ExperimentConfig>& order :

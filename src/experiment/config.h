@@ -56,6 +56,25 @@ struct ExperimentConfig {
   std::vector<double> vacancy_concentrations = {0.0};
   // Realisations per concentration. Requires >= 1.
   int realizations = 1;
+  // Empty, or one count per element of vacancy_concentrations (each an
+  // integer >= 1) that replaces `realizations` there: the paper used 10
+  // realisations, 13 at c = 0.495.
+  std::vector<double> realizations_by_concentration;
+
+  // The realisations of concentration number i.
+  int RealizationsAt(size_t i) const {
+    return realizations_by_concentration.empty()
+               ? realizations
+               : static_cast<int>(realizations_by_concentration[i]);
+  }
+  // Sum over concentrations.
+  int NumTasks() const {
+    int total = 0;
+    for (size_t i = 0; i < vacancy_concentrations.size(); ++i) {
+      total += RealizationsAt(i);
+    }
+    return total;
+  }
   RelaxOptions relax;
   // relax.minimizer given as a list: the minimisers to compare on the same
   // networks (`gelnet run` then runs a comparison); relax.minimizer is the

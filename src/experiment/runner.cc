@@ -91,15 +91,15 @@ RunReport RunExperiment(const ExperimentConfig& config,
   WriteFileAtomically(config_path, resolved);
 
   RunReport report;
-  const int num_tasks = static_cast<int>(config.vacancy_concentrations.size()) *
-                        config.realizations;
+  const int num_tasks = config.NumTasks();
   const ProgressSink progress = [&options](const std::string& line) {
     Log(options.log, line);
   };
   std::vector<ConcentrationSummary> concentration_summaries;
-  for (double c : config.vacancy_concentrations) {
+  for (size_t ci = 0; ci < config.vacancy_concentrations.size(); ++ci) {
+    const double c = config.vacancy_concentrations[ci];
     std::vector<NetworkAnalysis> analyses;
-    for (int r = 0; r < config.realizations; ++r) {
+    for (int r = 0; r < config.RealizationsAt(ci); ++r) {
       ++report.tasks;
       const std::string task_dir =
           JoinPath(JoinPath(options.out_dir, ConcentrationDirectory(c)),

@@ -54,6 +54,10 @@ struct Bounds {
   bool upper_inclusive = true;
   // If > 0, integers must also be a multiple of it.
   int multiple_of = 0;
+  // Lists of numbers only: whether two elements may be equal and whether
+  // the list may be empty (a list of counts, not of distinct values).
+  bool list_distinct = true;
+  bool list_may_be_empty = false;
 
   bool Contains(double value) const {
     if (std::isnan(value)) return false;
