@@ -321,6 +321,83 @@ TEST(AnalysisFiles, NetworkAnalysisReadsBackExactly) {
   EXPECT_EQ(read.layers[3].y_mean, analysis.layers[3].y_mean);
 }
 
+// The first line of a file.
+std::string HeaderLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+TEST(AnalysisFiles, TopLevelTablesAppendTheErrorsAfterTheValues) {
+  const std::vector<double> q = {0.5, 2.0};
+  ConcentrationSummary with_errors;
+  with_errors.vacancy_concentration = 0.3;
+  EnsembleAnalysis& e = with_errors.ensemble;
+  e.realizations = 3;
+  e.width_saturation = 1.25;
+  e.saturation = {0.1, 1.0 / 3};
+  e.crossover = {2.5, std::nan("")};
+  e.width_saturation_error = 0.0625;
+  e.saturation_error = {0.01, 0.2};
+  e.crossover_error = {0.3, std::nan("")};
+  e.hurst.q = q;
+  e.hurst.length = {kTableLength};
+  e.hurst.value = {{0.9}, {0.6}};
+  e.hurst.error = {{0.02}, {0.03}};
+  // One profile: AnalyzeProfileFile's ensemble has no errors at all.
+  ConcentrationSummary single;
+  single.vacancy_concentration = 0.0;
+  single.ensemble.realizations = 1;
+  single.ensemble.width_saturation = 0.5;
+  single.ensemble.saturation = {0.7, 0.8};
+  single.ensemble.crossover = {1.5, 1.75};
+  single.ensemble.hurst = e.hurst;
+  single.ensemble.hurst.error.clear();
+  const std::string directory = FreshDirectory("top_level_tables");
+  std::system(("mkdir -p '" + directory + "'").c_str());
+  WriteTopLevelTables(directory, q, {with_errors, single});
+
+  const std::string saturation_path = JoinPath(directory, "saturation.csv");
+  EXPECT_EQ(HeaderLine(saturation_path),
+            "vacancy_concentration,realizations,w_sat,Csat_0.5,Csat_2,"
+            "err_w_sat,err_Csat_0.5,err_Csat_2");
+  const CsvTable saturation = ReadCsv(saturation_path);
+  ASSERT_EQ(saturation.rows.size(), 2u);
+  EXPECT_EQ(saturation.rows[0], (std::vector<double>{0.3, 3, 1.25, 0.1, 1.0 / 3,
+                                                     0.0625, 0.01, 0.2}));
+  const std::vector<double>& lone = saturation.rows[1];
+  ASSERT_EQ(lone.size(), 8u);
+  EXPECT_EQ(std::vector<double>(lone.begin(), lone.begin() + 5),
+            (std::vector<double>{0.0, 1, 0.5, 0.7, 0.8}));
+  for (int c = 5; c < 8; ++c) EXPECT_TRUE(std::isnan(lone[c])) << c;
+
+  const std::string crossover_path = JoinPath(directory, "crossover.csv");
+  EXPECT_EQ(HeaderLine(crossover_path),
+            "vacancy_concentration,realizations,lx_0.5,lx_2,err_lx_0.5,"
+            "err_lx_2");
+  const CsvTable crossover = ReadCsv(crossover_path);
+  ASSERT_EQ(crossover.rows.size(), 2u);
+  const std::vector<double>& row = crossover.rows[0];
+  ASSERT_EQ(row.size(), 6u);
+  EXPECT_EQ(row[0], 0.3);
+  EXPECT_EQ(row[1], 3);
+  EXPECT_EQ(row[2], 2.5);
+  EXPECT_TRUE(std::isnan(row[3]));
+  EXPECT_EQ(row[4], 0.3);
+  EXPECT_TRUE(std::isnan(row[5]));
+  EXPECT_EQ(crossover.rows[1][3], 1.75);
+  EXPECT_TRUE(std::isnan(crossover.rows[1][4]));
+  EXPECT_TRUE(std::isnan(crossover.rows[1][5]));
+
+  // hurst_table.csv keeps its layout: values, then errors.
+  const std::string hurst_path = JoinPath(directory, "hurst_table.csv");
+  EXPECT_EQ(HeaderLine(hurst_path),
+            "vacancy_concentration,realizations,H_0.5,H_2,err_H_0.5,err_H_2");
+  EXPECT_EQ(ReadCsv(hurst_path).rows[0],
+            (std::vector<double>{0.3, 3, 0.9, 0.6, 0.02, 0.03}));
+}
+
 std::string WriteText(const std::string& name, const std::string& text) {
   const std::string path = FreshDirectory(name);
   std::ofstream(path) << text;

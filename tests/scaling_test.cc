@@ -682,6 +682,18 @@ TEST(AverageCorrelations, MeanAndStandardErrorOfTwoCurves) {
   EXPECT_THROW(AverageCorrelations({}), std::invalid_argument);
 }
 
+TEST(JackknifeError, SpreadOfTheLeaveOneOutEstimates) {
+  // 1, 2, 4: mean 7/3, sum of squared deviations (16 + 1 + 25) / 9 = 42/9;
+  // error = sqrt(2/3 * 42/9) = sqrt(28/9).
+  EXPECT_NEAR(JackknifeError({1.0, 2.0, 4.0}), std::sqrt(28.0 / 9.0), 1e-14);
+  // Two estimates a, b: sqrt(1/2 * 2 ((a - b) / 2)^2) = |a - b| / 2.
+  EXPECT_NEAR(JackknifeError({0.3, 1.1}), 0.4, 1e-15);
+  EXPECT_EQ(JackknifeError({0.1, 0.1, 0.1}), 0.0);
+  EXPECT_TRUE(std::isnan(JackknifeError({2.0})));
+  EXPECT_TRUE(std::isnan(JackknifeError({})));
+  EXPECT_TRUE(std::isnan(JackknifeError({1.0, std::nan(""), 2.0})));
+}
+
 TEST(EnsembleHurst, JackknifeOfTwoHandCurves) {
   // Lags 1, 2. Curve A: C = 1, 2; curve B: C = 1, 8 (same for q = 1 and 2).
   // Mean C = 1, 5: H_q = log2(5) / q.

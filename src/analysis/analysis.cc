@@ -27,6 +27,58 @@ double WidthSaturation(const WidthCurve& width, double period,
   return count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
 }
 
+// Jackknife errors of w_sat, C_sat^(1/q) and l_x over the realisations
+// (EnsembleAnalysis): theta_i from the averages of every curve but i, by the
+// estimators AnalyzeEnsemble applies to the averages of all of them. NaN for
+// fewer than 2 realisations.
+void JackknifeSaturationAndCrossover(
+    const std::vector<CorrelationCurve>& correlations,
+    const std::vector<WidthCurve>& widths, double period,
+    const ScalingOptions& options, EnsembleAnalysis* ensemble) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const size_t n = correlations.size();
+  const size_t num_saturation = ensemble->saturation.size();
+  const size_t num_crossover = ensemble->crossover.size();
+  ensemble->width_saturation_error = nan;
+  ensemble->saturation_error.assign(num_saturation, nan);
+  ensemble->crossover_error.assign(num_crossover, nan);
+  if (n < 2) return;
+  std::vector<double> width_estimates(n);
+  std::vector<std::vector<double>> saturation_estimates(num_saturation,
+                                                        std::vector<double>(n));
+  std::vector<std::vector<double>> crossover_estimates(num_crossover,
+                                                       std::vector<double>(n));
+  for (size_t i = 0; i < n; ++i) {
+    std::vector<CorrelationCurve> other_correlations;
+    std::vector<WidthCurve> other_widths;
+    for (size_t r = 0; r < n; ++r) {
+      if (r == i) continue;
+      other_correlations.push_back(correlations[r]);
+      other_widths.push_back(widths[r]);
+    }
+    const CorrelationCurve mean = AverageCorrelations(other_correlations).mean;
+    const std::vector<double> saturation =
+        SaturationValues(mean, period, options);
+    const std::vector<double> crossover =
+        CrossoverLengths(EffectiveHurst(mean), options);
+    for (size_t iq = 0; iq < num_saturation; ++iq) {
+      saturation_estimates[iq][i] = saturation[iq];
+    }
+    for (size_t iq = 0; iq < num_crossover; ++iq) {
+      crossover_estimates[iq][i] = crossover[iq];
+    }
+    width_estimates[i] =
+        WidthSaturation(AverageWidths(other_widths), period, options);
+  }
+  ensemble->width_saturation_error = JackknifeError(width_estimates);
+  for (size_t iq = 0; iq < num_saturation; ++iq) {
+    ensemble->saturation_error[iq] = JackknifeError(saturation_estimates[iq]);
+  }
+  for (size_t iq = 0; iq < num_crossover; ++iq) {
+    ensemble->crossover_error[iq] = JackknifeError(crossover_estimates[iq]);
+  }
+}
+
 }  // namespace
 
 const std::vector<OptionDescriptor<AnalysisOptions>>& AnalysisOptionTable() {
@@ -139,6 +191,8 @@ EnsembleAnalysis AnalyzeEnsemble(const std::vector<NetworkAnalysis>& runs,
       SaturationValues(ensemble.correlations.mean, period, options);
   ensemble.crossover = CrossoverLengths(ensemble.hurst, options);
   ensemble.width_saturation = WidthSaturation(ensemble.width, period, options);
+  JackknifeSaturationAndCrossover(correlations, widths, period, options,
+                                  &ensemble);
 
   // R(L): mean and standard error over realisations, per box size.
   const std::vector<DensityFluctuation>& first_bulk = runs.front().bulk;

@@ -4,6 +4,7 @@
 #ifndef GELNET_ANALYSIS_ANALYSIS_H_
 #define GELNET_ANALYSIS_ANALYSIS_H_
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,18 @@ struct EnsembleAnalysis {
   std::vector<double> saturation;
   std::vector<double> crossover;
   double width_saturation = 0.0;
+  // Jackknife standard errors over realisations (JackknifeError) of
+  // width_saturation, saturation[iq] and crossover[iq]: leave realisation i
+  // out, recompute the quantity from the ensemble average of the other n - 1
+  // with the estimator of the value itself (C_q averaged, then C_sat^(1/q)
+  // and l_x from the mean C_q; w_L from the mean w_L^2, then w_sat), error =
+  // sqrt((n-1)/n sum_i (theta_i - theta_mean)^2). NaN for fewer than 2
+  // realisations (AnalyzeEnsemble fills one entry per q). crossover_error[iq]
+  // is NaN when l_x is NaN for any leave-one-out subset (H_q never falls to
+  // crossover_hurst in it), even if the full ensemble's l_x is finite.
+  double width_saturation_error = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> saturation_error;
+  std::vector<double> crossover_error;
   // R(L) averaged over realisations, with the standard error of the mean.
   std::vector<double> bulk_length;
   std::vector<double> bulk_ratio;

@@ -536,6 +536,21 @@ CorrelationEnsemble AverageCorrelations(
   return Average(curves, all);
 }
 
+// theta_(.) = refined mean of the theta_i (exact for equal theta_i),
+// error = sqrt((n - 1)/n sum_i (theta_i - theta_(.))^2), pairwise summed.
+double JackknifeError(const std::vector<double>& leave_one_out) {
+  const std::size_t n = leave_one_out.size();
+  if (n < 2) return kNaN;
+  auto x = [&](std::size_t i) { return leave_one_out[i]; };
+  const double mean = RefinedMean(n, x);
+  const double squares = PairwiseSum(0, n, [&](std::size_t i) {
+    const double deviation = x(i) - mean;
+    return deviation * deviation;
+  });
+  const double factor = static_cast<double>(n - 1) / static_cast<double>(n);
+  return std::sqrt(factor * squares);
+}
+
 // H_q = EffectiveHurst(mean of all curves); jackknife over realisations:
 // H_(i) from the mean of the n - 1 curves without i, H_(.) = mean of H_(i),
 // error = sqrt((n - 1)/n sum_i (H_(i) - H_(.))^2).
@@ -554,18 +569,15 @@ HurstCurve EnsembleHurst(const std::vector<CorrelationCurve>& curves) {
     }
     leave_one_out.push_back(EffectiveHurst(Average(curves, others).mean));
   }
-  const double factor = static_cast<double>(n - 1) / static_cast<double>(n);
   hurst.error.assign(hurst.value.size(),
                      std::vector<double>(hurst.length.size(), 0.0));
+  std::vector<double> estimates(n);
   for (std::size_t iq = 0; iq < hurst.value.size(); ++iq) {
     for (std::size_t il = 0; il < hurst.length.size(); ++il) {
-      auto x = [&](std::size_t i) { return leave_one_out[i].value[iq][il]; };
-      const double mean = RefinedMean(n, x);
-      const double squares = PairwiseSum(0, n, [&](std::size_t i) {
-        const double deviation = x(i) - mean;
-        return deviation * deviation;
-      });
-      hurst.error[iq][il] = std::sqrt(factor * squares);
+      for (std::size_t i = 0; i < n; ++i) {
+        estimates[i] = leave_one_out[i].value[iq][il];
+      }
+      hurst.error[iq][il] = JackknifeError(estimates);
     }
   }
   return hurst;

@@ -119,10 +119,16 @@ struct CorrelationEnsemble {
 CorrelationEnsemble AverageCorrelations(
     const std::vector<CorrelationCurve>& curves);
 
+// The jackknife standard error of a quantity from its n leave-one-out
+// estimates theta_i (theta recomputed without realisation i):
+// sqrt((n-1)/n sum_i (theta_i - theta_mean)^2), theta_mean the mean of the
+// theta_i. NaN for n < 2 and if any theta_i is NaN; exactly 0 for equal
+// theta_i.
+double JackknifeError(const std::vector<double>& leave_one_out);
+
 // H_q from the averaged C_q, with jackknife errors over realisations
-// (leave one out, recompute H from the mean of the rest; error =
-// sqrt((n-1)/n sum (H_i - H_mean)^2), H_mean the mean of the leave-one-out
-// H_i); no error (empty) for fewer than 2.
+// (leave one out, recompute H from the mean of the rest; JackknifeError);
+// no error (empty) for fewer than 2.
 HurstCurve EnsembleHurst(const std::vector<CorrelationCurve>& curves);
 
 // w_L = sqrt(mean over realisations of w_L^2), error from the spread of w_L^2

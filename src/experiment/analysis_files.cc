@@ -289,7 +289,10 @@ void WriteTopLevelTables(const std::string& out_dir,
   for (double value : q) hurst << ",H_" << QName(value);
   for (double value : q) hurst << ",err_H_" << QName(value);
   for (double value : q) saturation << ",Csat_" << QName(value);
+  saturation << ",err_w_sat";
+  for (double value : q) saturation << ",err_Csat_" << QName(value);
   for (double value : q) crossover << ",lx_" << QName(value);
+  for (double value : q) crossover << ",err_lx_" << QName(value);
   hurst << '\n';
   saturation << '\n';
   crossover << '\n';
@@ -315,11 +318,23 @@ void WriteTopLevelTables(const std::string& out_dir,
       hurst << "," << Number(error);
     }
     hurst << '\n';
+    // An ensemble without errors (one profile, gelnet analyze PROFILE.csv)
+    // gets NaN error columns.
+    auto error_at = [nan](const std::vector<double>& errors, size_t i) {
+      return i < errors.size() ? errors[i] : nan;
+    };
     saturation << prefix << "," << Number(e.width_saturation);
     for (double value : e.saturation) saturation << "," << Number(value);
+    saturation << "," << Number(e.width_saturation_error);
+    for (size_t i = 0; i < q.size(); ++i) {
+      saturation << "," << Number(error_at(e.saturation_error, i));
+    }
     saturation << '\n';
     crossover << prefix;
     for (double value : e.crossover) crossover << "," << Number(value);
+    for (size_t i = 0; i < q.size(); ++i) {
+      crossover << "," << Number(error_at(e.crossover_error, i));
+    }
     crossover << '\n';
   }
   WriteFileAtomically(JoinPath(out_dir, "hurst_table.csv"), hurst.str());
