@@ -4,16 +4,16 @@ config_file: config/regression.yaml
 command: "gelnet run config/regression.yaml --set relax.minimizer=lbfgs --out OUT -q"
 minimizer: lbfgs
 seed: 2002
-git_commit: 25a8feffc3547b70722b5f6c7cda992f2959cf2d
+git_commit: 52944e8ae13bf82c54cd6e3da29bb0f435bc1cb5
 git_dirty: false
-git_src_tree: 889385767ccb72167e4b4fb98e7051b71f141de8
-date: 2026-12-17T08:30:32Z
+git_src_tree: 917d1d300de56f6707c606b2dffdc7cfc25a99c2
+date: 2026-12-17T13:38:22Z
 host: "Linux 6.18.44-fc-v2771 x86_64"
 build_type: Release
 cxx_flags: "-O3 -DNDEBUG"
 compiler: "c++ (Debian 12.2.0-14+deb12u1) 12.2.0"
 gelnet_version_line: "gelnet: frustrated spring-network model of surfactant-templated hydrogels (Buendia, Mitchell and Rikvold, PRE 66, 046119 (2002))"
-wall_seconds: 1.42
+wall_seconds: 2.32
 # The config.yaml the run wrote (every key resolved):
 resolved_config:
   name: regression
@@ -60,6 +60,10 @@ resolved_config:
     preconditioner_shift: 1e-06
     preconditioner_vacancy_shift: 0.01
     refresh_forces: [0.01, 0.0001]
+    preconditioner_transverse_stiffness: 0
+    preconditioner_vacancy_transverse_stiffness: 0.1
+    preconditioner_shift_scope: all
+    preconditioner_vacancy_shift_scope: floppy
     refresh_stall_iterations: 0
     refresh_vacancy_stall_iterations: 300
     refresh_full_hessian: false

@@ -4,16 +4,16 @@ config_file: config/regression.yaml
 command: "gelnet run config/regression.yaml --set relax.minimizer=preconditioned_lbfgs --out OUT -q"
 minimizer: preconditioned_lbfgs
 seed: 2002
-git_commit: 09810d823c19d1649a3e112b53ff8d0e3ed5d609
-git_dirty: true
-git_src_tree: 9a6b85a01f0ac2d9b0159c669a0be28c6e96d674
-date: 2026-12-17T12:13:26Z
+git_commit: 52944e8ae13bf82c54cd6e3da29bb0f435bc1cb5
+git_dirty: false
+git_src_tree: 917d1d300de56f6707c606b2dffdc7cfc25a99c2
+date: 2026-12-17T13:38:22Z
 host: "Linux 6.18.44-fc-v2771 x86_64"
 build_type: Release
 cxx_flags: "-O3 -DNDEBUG"
 compiler: "c++ (Debian 12.2.0-14+deb12u1) 12.2.0"
 gelnet_version_line: "gelnet: frustrated spring-network model of surfactant-templated hydrogels (Buendia, Mitchell and Rikvold, PRE 66, 046119 (2002))"
-wall_seconds: 0.92
+wall_seconds: 0.20
 # The config.yaml the run wrote (every key resolved):
 resolved_config:
   name: regression
