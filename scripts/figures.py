@@ -315,7 +315,10 @@ class Run:
         return int(float(value)) if value else None
 
     def jump_threshold(self):
-        return float(self.config.get("analysis.remove_jumps_threshold", "0") or 0)
+        """analysis.remove_jumps_threshold of config.yaml, or None when the
+        directory has no config.yaml (`gelnet analyze` writes none)."""
+        value = self.config.get("analysis.remove_jumps_threshold")
+        return float(value) if value else None
 
     def describe(self):
         """One line: lattice size, realisations, minimiser, jump removal."""
@@ -334,7 +337,7 @@ class Run:
         minimizer = self.config.get("relax.minimizer")
         if minimizer:
             parts.append(minimizer)
-        if self.jump_threshold() > 0:
+        if (self.jump_threshold() or 0) > 0:
             parts.append(f"jumps > {self.jump_threshold():g} removed")
         name = self.config.get("name")
         label = f"{self.path.name}" + (f" ({name})" if name and name != self.path.name else "")
@@ -386,7 +389,7 @@ def layout(root):
         studies["table1"] = run
         studies["bulk"] = run
         studies["sizes"] = [run]
-        if run.jump_threshold() > 0:
+        if (run.jump_threshold() or 0) > 0:
             studies["nojumps"] = run
     elif size_dirs(root):
         studies["kind"] = "sizes"
@@ -480,18 +483,29 @@ def network_choices(studies, targets):
     return [(c, *candidates[c]) for c in picked]
 
 
+def closeup_window(net, width=100.0, height=60.0):
+    """(x0, x1, y0, y1): the top `height` x `width` lattice units of a
+    network (5 units above its highest node), or all of a smaller one."""
+    top = float(net["position"][:, 1].max())
+    height = min(height, top + 6.0)
+    return 0.0, min(width, float(net["lx"])), top + 5.0 - height, top + 5.0
+
+
 def fig01_closeups(studies, out, written):
     choices = network_choices(studies, PANEL_TARGETS)
     require(choices, "no network.h5 in any run directory (output.network: true writes them)")
-    fig, axes = plt.subplots(len(choices), 1, figsize=(10, 6.4 * len(choices)), squeeze=False)
-    for ax, (c, file, run) in zip(axes[:, 0], choices):
+    networks = []
+    for c, file, run in choices:
         try:
-            net = load_network(file)
+            networks.append((c, file, run, load_network(file)))
         except (OSError, KeyError, ValueError) as error:
             raise DataError(f"{file}: {error}") from None
-        top = float(net["position"][:, 1].max())
-        width = min(100.0, float(net["lx"]))
-        window = (0.0, width, max(top - 55.0, -1.0), max(top - 55.0, -1.0) + 60.0)
+    windows = [closeup_window(net) for *_, net in networks]
+    aspect = max((w[3] - w[2]) / (w[1] - w[0]) for w in windows)
+    fig, axes = plt.subplots(len(choices), 1, figsize=(10, (8 * aspect + 1.2) * len(choices)),
+                             squeeze=False)
+    for ax, (c, file, run, net), window in zip(axes[:, 0], networks, windows):
+        width = window[1]
         lines = draw_network(ax, net, window=window, linewidth=0.8)
         surface = surface_of(file)
         if surface is not None:
@@ -708,17 +722,17 @@ def fig08a_synthetic(studies, out, written):
         hurst = read_table(root / kind / "hurst.csv", required=("L",))
         draw_q_curves(row[0], correlation, "C")
         draw_q_curves(row[1], hurst, "H")
-        n = len(list((root / kind).glob("r[0-9]*")))
         length = ""
         surface = root / kind / "r000" / "surface.csv"
         if surface.is_file():
             x = read_table(surface, required=("x", "h"))["x"]
             length = f", profile length {x.max() - x.min() + (x[1] - x[0] if len(x) > 1 else 0):g}"
-        label = f"{kind}: {n} realisations{length}"
+        label = f"{kind}{length}"
         row[0].set_title(f"{label}: C_q^(1/q)", fontsize=9)
         row[1].set_title(f"{label}: H_q", fontsize=9)
         row[0].legend(fontsize=7, ncol=2)
-    fig.suptitle(f"Fig. 8(a): synthetic self-affine profiles, without and with vertical jumps\n{root}",
+    fig.suptitle("Fig. 8(a): synthetic self-affine profiles, without and with vertical jumps "
+                 f"(ensemble averages; the number of realisations is not recorded)\n{root}",
                  fontsize=10, y=1.02)
     save(fig, out, "fig08a_synthetic.png", written)
 
@@ -726,9 +740,11 @@ def fig08a_synthetic(studies, out, written):
 def fig08b_nojumps(studies, out, written):
     run = studies["nojumps"]
     require(run is not None, "no nojumps/ run directory (analysis.remove_jumps_threshold > 0)")
+    threshold = run.jump_threshold()
+    threshold = f"threshold {threshold:g}" if threshold is not None else "threshold not recorded"
     fig06_hurst(studies, out, written, targets=None, name="fig08b_nojumps.png", run_key="nojumps",
                 title="Fig. 8(b): H_q(L) of the model surfaces with the jumps removed "
-                      f"(threshold {run.jump_threshold():g})")
+                      f"({threshold})")
 
 
 def vs_concentration(studies, out, written, file_name, prefix, extra, name, title, ylabel):

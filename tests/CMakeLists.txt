@@ -100,3 +100,10 @@ add_test(NAME docs.options_table
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/update_options_table.sh
                  $<TARGET_FILE:gelnet> ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(docs.options_table PROPERTIES LABELS "docs" TIMEOUT 60)
+
+# scripts/figures.py: the numbers it plots for hand-made inputs, the PNG files
+# it writes for a hand-made reproduction directory, skipped figures and the
+# malformed-file error. Needs no built target.
+add_test(NAME scripts.figures
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.py -v)
+set_tests_properties(scripts.figures PROPERTIES LABELS "scripts" TIMEOUT 300)
