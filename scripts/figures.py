@@ -442,6 +442,19 @@ def finite(x, y, err=None):
     return x[good], y[good], (None if err is None else np.asarray(err, float)[good])
 
 
+def plain_log_ticks(ax):
+    """Log-axis tick labels as plain numbers (2, 0.4), not 2 x 10^0."""
+    from matplotlib.ticker import LogFormatter
+
+    class Plain(LogFormatter):
+        def _num_to_string(self, x, vmin, vmax):
+            return f"{x:g}"
+
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_formatter(Plain(labelOnlyBase=False))
+        axis.set_minor_formatter(Plain(labelOnlyBase=False, minor_thresholds=(1, 0.4)))
+
+
 def save(fig, out, name, written):
     path = Path(out) / name
     fig.savefig(path, dpi=DPI, bbox_inches="tight")
@@ -780,6 +793,7 @@ def vs_concentration(studies, out, written, file_name, prefix, extra, name, titl
     ax_a.set_ylabel(ylabel)
     ax_b.set_xscale("log")
     ax_b.set_yscale("log")
+    plain_log_ticks(ax_b)
     ax_b.set_xlabel("eps = 1 - c/0.5")
     ax_b.set_ylabel(ylabel)
     ax_a.set_title("(a) vs c", fontsize=9)
