@@ -14,7 +14,6 @@ docs/figures.md.
 """
 import argparse
 import csv
-import math
 import re
 import sys
 from pathlib import Path
@@ -588,7 +587,10 @@ def bulk_tables(run):
     tables = [(c, read_table(run.ensemble_file(c, "bulk.csv"), required=("L", "R")))
               for c in sorted(run.concentrations_with("bulk.csv"))]
     if not tables and (run.path / "bulk.csv").is_file():
-        tables = [(None, read_table(run.path / "bulk.csv", required=("L", "R")))]
+        # a copied top-level bulk.csv (data/paper_check): its c if runs.csv has only one
+        cs = set(float(c) for c in run.runs["vacancy_concentration"]) if run.runs is not None else set()
+        tables = [(cs.pop() if len(cs) == 1 else None,
+                   read_table(run.path / "bulk.csv", required=("L", "R")))]
     return tables
 
 
