@@ -205,6 +205,50 @@ class Numbers(unittest.TestCase):
             self.assertEqual(run.jump_threshold(), 0.05)
 
 
+class Networks(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = Path(self.tmp.name)
+        self.file = self.dir / "network.h5"
+        write_network(self.file, lx=8, ly=6)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_unwrapped_springs_have_unit_length(self):
+        # every spring of the undeformed lattice has length 1 once the
+        # periodic image shift is applied; rest length 1.1 gives strain -1/11
+        net = figures.load_network(self.file)
+        length = np.hypot(*(net["segments"][:, 1] - net["segments"][:, 0]).T)
+        np.testing.assert_allclose(length, 1.0, rtol=1e-12)
+        np.testing.assert_allclose(net["strain"], -1.0 / 11.0, rtol=1e-12)
+        self.assertEqual(len(net["strain"]), 8 * 6 + 2 * 8 * 5)
+
+    def test_closeup_window_is_the_top_of_the_network(self):
+        net = figures.load_network(self.file)
+        top = 5 * math.sqrt(3) / 2
+        np.testing.assert_allclose(figures.closeup_window(net), (0.0, 8.0, -1.0, top + 5.0), rtol=1e-12)
+        net["position"][:, 1] *= 40.0  # a tall network: 60 units below top + 5
+        np.testing.assert_allclose(figures.closeup_window(net), (0.0, 8.0, 40 * top - 55.0, 40 * top + 5.0),
+                                   rtol=1e-12)
+
+    def test_plot_network_still_draws_a_png(self):
+        result = subprocess.run([sys.executable, str(REPOSITORY / "scripts" / "plot_network.py"),
+                                 str(self.file), "-o", str(self.dir / "n.png")],
+                                capture_output=True, text=True, timeout=120)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(result.stdout.strip(), str(self.dir / "n.png"))
+        png_size(self.dir / "n.png")
+
+    def test_truncated_network_file_names_the_file(self):
+        rd = self.dir / "run" / "c0.000" / "r000"
+        write_run(self.dir / "run", cs=(0.0,), network=False)
+        (rd / "network.h5").write_bytes(b"not hdf5")
+        result = run_script(self.dir / "run")
+        self.assertEqual(result.returncode, 1)
+        self.assertIn(f"figures.py: error: {rd / 'network.h5'}:", result.stderr)
+
+
 class Tables(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
@@ -240,6 +284,17 @@ class Tables(unittest.TestCase):
             value, err = figures.root_q(correlation[column], figures.error_column(correlation, column), q)
             np.testing.assert_allclose(value, 1.25 * correlation["L"], rtol=1e-12)
             np.testing.assert_allclose(err, 0.1 / q * value, rtol=1e-12)
+
+    def test_hurst_table_series_with_and_without_errors(self):
+        write_run(self.dir / "run", cs=(0.0, 0.4), network=False)
+        cs, series = figures.hurst_table_series(figures.read_table(self.dir / "run" / "hurst_table.csv"))
+        np.testing.assert_array_equal(cs, [0.0, 0.4])
+        self.assertEqual([q for q, _, _ in series], [0.5, 1.0, 2.0])
+        np.testing.assert_allclose(series[2][1], [0.8, 0.4], rtol=1e-12)  # 1 - c - 0.1 q
+        np.testing.assert_array_equal(series[2][2], [0.02, 0.02])
+        cs, series = figures.hurst_table_series(figures.read_table(figures.DEFAULT_PAPER))
+        self.assertTrue(all(err is None for _, _, err in series))
+        self.assertEqual(series[0][1][0], 1.0008)
 
     def test_paper_table_as_printed(self):
         table = figures.read_table(figures.DEFAULT_PAPER)
