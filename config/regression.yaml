@@ -1,7 +1,7 @@
 # Small fixed experiment whose results are stored in data/regression/<minimizer>/
 # (hurst_table.csv, saturation.csv, crossover.csv) and checked by ctest (label
-# "regression") once per minimiser: the reference `lbfgs` and the default
-# `preconditioned_lbfgs`, chosen on the command line with
+# "regression") once per minimiser: the reference `lbfgs`, the default
+# `preconditioned_lbfgs` and the paper's protocol `paper_lbfgs`, chosen on the command line with
 # --set relax.minimizer=<minimizer> (scripts/regenerate_regression.sh).
 # One thread, so every run of the same build is bit-for-bit deterministic.
 name: regression

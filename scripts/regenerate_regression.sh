@@ -8,6 +8,7 @@
 #   PROVENANCE.yaml                                how they were made
 #
 #   bash scripts/regenerate_regression.sh [BUILD_DIR]     (default: build)
+#   MINIMIZERS=paper_lbfgs bash scripts/regenerate_regression.sh
 #
 # Build gelnet first (cmake --build BUILD_DIR --target gelnet). Run it on a
 # clean checkout: the commit recorded in PROVENANCE.yaml is `git rev-parse
@@ -24,7 +25,8 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$(cd "${1:-${repo}/build}" && pwd)"
 gelnet="${build}/gelnet"
 config="config/regression.yaml"
-minimizers=(lbfgs preconditioned_lbfgs)
+# MINIMIZERS="a b" regenerates only those.
+read -ra minimizers <<< "${MINIMIZERS:-lbfgs preconditioned_lbfgs paper_lbfgs}"
 
 if [[ ! -x "${gelnet}" ]]; then
   echo "no gelnet at ${gelnet}: cmake --build ${build} --target gelnet" >&2

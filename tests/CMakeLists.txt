@@ -52,7 +52,8 @@ set_tests_properties(cli.end_to_end PROPERTIES LABELS "cli" TIMEOUT 600)
 
 # Regression against stored results: the fixed experiment config/regression.yaml
 # (32 x 24, seed 2002, c = 0 and 0.3, 2 realisations, 1 thread), once with the
-# reference minimiser lbfgs and once with the default preconditioned_lbfgs, must
+# reference minimiser lbfgs, once with the default preconditioned_lbfgs and once
+# with the paper's protocol paper_lbfgs, must
 # reproduce every numeric cell of hurst_table.csv, saturation.csv and
 # crossover.csv stored in data/regression/<minimizer>/ (written, with their
 # PROVENANCE.yaml, by scripts/regenerate_regression.sh, which runs the same
@@ -78,12 +79,26 @@ set_tests_properties(cli.end_to_end PROPERTIES LABELS "cli" TIMEOUT 600)
 # (compiler, -march/FMA contraction, libm, BLAS/LAPACK under CHOLMOD): rerun
 # scripts/regenerate_regression.sh on the stored commit with that build to
 # tell which. The stored tables pin the code for one build, not the physics.
-foreach(minimizer lbfgs preconditioned_lbfgs)
+foreach(minimizer lbfgs preconditioned_lbfgs paper_lbfgs)
   add_test(NAME regression.${minimizer}
            COMMAND bash -c "rm -rf regression_${minimizer} && $<TARGET_FILE:gelnet> run ${PROJECT_SOURCE_DIR}/config/regression.yaml --set relax.minimizer=${minimizer} --out regression_${minimizer} -q > regression_${minimizer}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/compare_tables.py ${PROJECT_SOURCE_DIR}/data/regression/${minimizer} regression_${minimizer} --rtol 1e-9 --atol 1e-9"
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(regression.${minimizer} PROPERTIES LABELS "regression" TIMEOUT 300)
 endforeach()
+
+# Against the paper (label "paper"): Table I at 64 x 48 with the paper's
+# ensemble (10 realisations, 13 at 49.5%) and protocol (paper_lbfgs), about
+# 3 minutes, compared cell by cell with the paper's Table I
+# (data/paper/table1.csv) at |z| <= 3.3 with sigma from the jackknife spread
+# of the realisations (0.1% false alarms per cell; scripts/check_table1.py
+# states how), and the paper's qualitative findings. The cells that disagree
+# must be exactly data/paper/known_differences.csv, each explained in
+# docs/reproduction.md: a new disagreement fails, and so does a listed one
+# that agrees again.
+add_test(NAME paper.table1
+         COMMAND bash -c "rm -rf paper_table1_ci && $<TARGET_FILE:gelnet> run ${PROJECT_SOURCE_DIR}/config/paper/table1_ci.yaml --out paper_table1_ci -q > paper_table1_ci.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_table1.py paper_table1_ci --report paper_table1_ci/check.csv"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(paper.table1 PROPERTIES LABELS "paper" TIMEOUT 1800)
 
 # compare_tables.py itself: identical and sub-tolerance copies of the stored
 # tables pass; a changed cell, a NaN, a missing column or row fail.

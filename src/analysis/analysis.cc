@@ -111,7 +111,7 @@ const std::vector<OptionDescriptor<AnalysisOptions>>& AnalysisOptionTable() {
             [](auto& o) -> auto& { return o.remove_jumps_threshold; },
             AtLeast(0),
             "if > 0, splice out surface steps larger than this between "
-            "neighbouring samples before the scaling analysis (Fig. 9b)"));
+            "neighbouring samples before the scaling analysis (Fig. 8b)"));
     return table;
   }();
   return *kTable;

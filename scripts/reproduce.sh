@@ -1,0 +1,168 @@
+#!/usr/bin/env bash
+# Runs the paper's studies (docs/reproduction.md) and draws their figures.
+#
+#   bash scripts/reproduce.sh [--reduced] [--out DIR] [--store] STUDY ...
+#
+# STUDY is one or more of
+#   table1     Table I and Figs. 1, 5, 6, 7, 9, 10: config/paper/table1.yaml
+#   sizes      Fig. 3: config/paper/sizes/*.yaml, one run per system size
+#   bulk       Figs. 2 and 4: config/paper/bulk.yaml
+#   synthetic  Fig. 8(a): `gelnet synthetic` with config/paper/synthetic.yaml
+#   nojumps    Fig. 8(b): table1's networks re-analysed with the surface's
+#              jumps spliced out (analysis.remove_jumps_threshold = 0.05)
+#   all        all of the above, in this order
+# --reduced takes the *_reduced configs (256 x 192 instead of 1024 x 768,
+# the sizes divided by 8: about 1.5 hours on 2 cores in all) and writes to
+# results/paper_reduced/ (default: results/paper/). Every study resumes: a
+# network with a summary.yaml is not relaxed again, so rerun the same command
+# after an interruption. Then scripts/figures.py draws every figure the
+# results support into DIR/figures/.
+#
+# --store copies the compact results of each study that is complete into
+# data/reproduction/<paper|reduced>/STUDY/ (tables, runs.csv, config.yaml,
+# every summary.yaml, the ensemble curves, the figures, the network.h5 and
+# surface.csv of the first realisation at the concentrations nearest 0, 0.4
+# and 0.495 for Figs. 1 and 2 of the reduced study) with a PROVENANCE.yaml:
+# command, commit, date, machine, the wall time of the relaxations. That
+# directory is written only by this command.
+#
+# Env: GELNET (build/gelnet), PYTHON (/usr/bin/python3).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+gelnet=${GELNET:-$root/build/gelnet}
+python=${PYTHON:-/usr/bin/python3}
+reduced=0
+store=0
+out=""
+studies=()
+while [ $# -gt 0 ]; do
+  case $1 in
+    --reduced) reduced=1 ;;
+    --store) store=1 ;;
+    --out) out=$2; shift ;;
+    -h|--help) sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; exit 0 ;;
+    table1|sizes|bulk|synthetic|nojumps) studies+=("$1") ;;
+    all) studies+=(table1 sizes bulk synthetic nojumps) ;;
+    *) echo "reproduce.sh: unknown argument '$1' (studies: table1 sizes bulk synthetic nojumps all; options: --reduced --out DIR --store)" >&2; exit 2 ;;
+  esac
+  shift
+done
+[ ${#studies[@]} -gt 0 ] || { echo "reproduce.sh: name a study (table1 sizes bulk synthetic nojumps all); --help" >&2; exit 2; }
+if [ ! -x "$gelnet" ]; then
+  echo "reproduce.sh: no gelnet binary at $gelnet; build it first (bash scripts/setup.sh)" >&2
+  exit 1
+fi
+suffix=""
+variant=paper
+if [ $reduced = 1 ]; then suffix=_reduced; variant=reduced; fi
+[ -n "$out" ] || out=$root/results/paper$suffix
+configs=$root/config/paper
+mkdir -p "$out"
+nojumps_threshold=0.05
+
+log() { echo "reproduce.sh: $*"; }
+
+run_table1() {
+  "$gelnet" run "$configs/table1$suffix.yaml" --out "$out/table1"
+}
+run_bulk() {
+  "$gelnet" run "$configs/bulk$suffix.yaml" --out "$out/bulk"
+}
+run_sizes() {
+  local config
+  for config in "$configs/sizes$suffix"/*.yaml; do
+    "$gelnet" run "$config" --out "$out/sizes/$(basename "$config" .yaml)" -q
+  done
+}
+run_synthetic() {
+  # key: value lines of synthetic.yaml -> --key value
+  local flags=()
+  while IFS= read -r line; do
+    line=${line%%#*}
+    [[ $line =~ ^([a-z-]+):[[:space:]]*([^[:space:]]+) ]] || continue
+    flags+=("--${BASH_REMATCH[1]}" "${BASH_REMATCH[2]}")
+  done < "$configs/synthetic.yaml"
+  "$gelnet" synthetic --out "$out/synthetic" "${flags[@]}"
+}
+run_nojumps() {
+  if [ ! -f "$out/table1/hurst_table.csv" ]; then
+    log "nojumps needs the finished table1 study in $out/table1 (run it first)"
+    return 1
+  fi
+  "$gelnet" analyze "$out/table1" --out "$out/nojumps" \
+    --set analysis.remove_jumps_threshold=$nojumps_threshold
+}
+
+# Copies the compact results of one study into data/reproduction/.
+store_study() {
+  local study=$1 seconds=$2
+  local from=$out/$study
+  local to=$root/data/reproduction/$variant/$study
+  rm -rf "$to.tmp"
+  mkdir -p "$to.tmp"
+  (cd "$from" && find . \( -name network.h5 -o -name trace.csv -o -name surface.csv \
+      -o -path '*/r[0-9]*/*.csv' \) -prune -o -type f -print) |
+    while IFS= read -r file; do
+      mkdir -p "$to.tmp/$(dirname "$file")"
+      cp "$from/$file" "$to.tmp/$file"
+    done
+  if [ $reduced = 1 ] && { [ "$study" = table1 ] || [ "$study" = bulk ]; }; then
+    # The networks of Figs. 1 and 2: r000 at the concentrations nearest 0,
+    # 0.4 and 0.495.
+    local c
+    for c in $("$python" - "$from" <<'EOF'
+import os, sys
+found = sorted(d for d in os.listdir(sys.argv[1]) if d.startswith("c") and
+               os.path.exists(os.path.join(sys.argv[1], d, "r000", "network.h5")))
+chosen = {min(found, key=lambda d: (abs(float(d[1:]) - t), d)) for t in (0, 0.4, 0.495)} if found else set()
+print(" ".join(sorted(chosen)))
+EOF
+    ); do
+      mkdir -p "$to.tmp/$c/r000"
+      cp "$from/$c/r000/network.h5" "$from/$c/r000/surface.csv" "$to.tmp/$c/r000/"
+    done
+  fi
+  local commit
+  commit=$(git -C "$root" rev-parse HEAD 2>/dev/null || echo unknown)
+  local relax_seconds
+  relax_seconds=$("$python" - "$from" <<'EOF'
+import csv, glob, os, sys
+total = 0.0
+for path in glob.glob(os.path.join(sys.argv[1], "**", "runs.csv"), recursive=True):
+    with open(path) as f:
+        total += sum(float(row["wall_seconds"]) for row in csv.DictReader(f))
+print(f"{total:.1f}")
+EOF
+  )
+  {
+    echo "study: $study"
+    echo "variant: $variant"
+    echo "command: bash scripts/reproduce.sh$([ $reduced = 1 ] && echo ' --reduced') --store $study"
+    echo "configs: config/paper/$( case $study in sizes) echo "sizes$suffix/*.yaml" ;; synthetic) echo synthetic.yaml ;; nojumps) echo "table1$suffix.yaml (analysis.remove_jumps_threshold: $nojumps_threshold)" ;; *) echo "$study$suffix.yaml" ;; esac)"
+    echo "stored_at_commit: $commit"
+    echo "gelnet: $("$gelnet" --version)"
+    echo "stored_utc: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
+    echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
+    echo "relaxation_wall_seconds: $relax_seconds   # sum of runs.csv wall_seconds (the relaxations, including earlier resumed sessions)"
+    echo "this_invocation_seconds: $seconds   # wall time of this call for the study (0 when every network was done before)"
+    echo "seeds: every network's seed is in runs.csv and its summary.yaml (derived from the config's seed)"
+  } > "$to.tmp/PROVENANCE.yaml"
+  rm -rf "$to"
+  mv "$to.tmp" "$to"
+  log "stored $study in ${to#$root/}"
+}
+
+for study in "${studies[@]}"; do
+  log "$study ($variant) -> $out/$study"
+  start=$SECONDS
+  "run_$study"
+  elapsed=$((SECONDS - start))
+  log "$study finished in $elapsed s"
+  if [ $store = 1 ]; then store_study "$study" "$elapsed"; fi
+done
+"$python" "$root/scripts/figures.py" "$out"
+if [ $store = 1 ]; then
+  mkdir -p "$root/data/reproduction/$variant/figures"
+  "$python" "$root/scripts/figures.py" "$out" --out "$root/data/reproduction/$variant/figures" > /dev/null
+  log "figures in data/reproduction/$variant/figures/"
+fi
