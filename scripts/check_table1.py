@@ -47,13 +47,13 @@ import sys
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 
 
-def read_table(path):
+def read_table(path, allow_empty=False):
     try:
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
     except OSError as e:
         sys.exit(f"check_table1.py: cannot read {path}: {e.strerror}")
-    if not rows:
+    if not rows and not allow_empty:
         sys.exit(f"check_table1.py: {path}: no rows")
     parsed = []
     for line, row in enumerate(rows, start=2):
@@ -116,7 +116,7 @@ def main():
     paper = read_table(args.paper)
     known = {}
     if os.path.exists(args.known):
-        for row in read_table(args.known):
+        for row in read_table(args.known, allow_empty=True):
             known[(round(row["vacancy_concentration"], 6), row["q"])] = row["reason"]
     lx = read_lx(args.run_dir)
     failures = []

@@ -122,3 +122,9 @@ set_tests_properties(docs.options_table PROPERTIES LABELS "docs" TIMEOUT 60)
 add_test(NAME scripts.figures
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.py -v)
 set_tests_properties(scripts.figures PROPERTIES LABELS "scripts" TIMEOUT 300)
+
+# scripts/check_table1.py (the test against the paper): z of a cell, new and
+# stale known differences, contradicted and unresolved trends, bad input.
+add_test(NAME scripts.check_table1
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_table1_test.py -v)
+set_tests_properties(scripts.check_table1 PROPERTIES LABELS "scripts" TIMEOUT 120)
