@@ -536,7 +536,8 @@ def fig01_closeups(studies, out, written):
 
 
 def fig02_bulk_detail(studies, out, written):
-    choices = network_choices(studies, (0.4,))
+    # The paper's Fig. 2 shows the bulk of a vacancy-free network.
+    choices = network_choices(studies, (0.0,))
     require(choices, "no network.h5 in any run directory (output.network: true writes them)")
     c, file, run = choices[0]
     try:
