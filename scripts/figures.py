@@ -34,7 +34,7 @@ CONNECTIVITY_SLOPE = -4.0 / 3.0  # percolation connectivity length ~ eps^(-4/3)
 TABLE1_SCALE = 2.0 ** -3.5  # the paper's "L = 0.088"
 MEAN_REST_LENGTH = 1.57  # Fig. 4's marker
 PANEL_TARGETS = (0.0, 0.4, 0.495)  # the paper's concentrations of Figs. 1, 5, 6
-STUDIES = ("table1", "sizes", "bulk", "synthetic", "nojumps")
+STUDIES = ("table1", "sizes", "bulk", "synthetic", "nojumps", "layers")
 DPI = 120
 
 
@@ -367,7 +367,7 @@ def layout(root):
     "bulk": Run, "synthetic": Path, "nojumps": Run, "kind": ...}."""
     root = Path(root)
     studies = {"kind": None, "table1": None, "sizes": [], "bulk": None, "synthetic": None,
-               "nojumps": None}
+               "nojumps": None, "layers": []}
     if any((root / s).is_dir() for s in STUDIES):
         studies["kind"] = "reproduction"
         if is_run_dir(root / "table1"):
@@ -379,6 +379,10 @@ def layout(root):
             studies["synthetic"] = root / "synthetic"
         if is_run_dir(root / "nojumps"):
             studies["nojumps"] = Run(root / "nojumps")
+        # layers/<protocol>/: the same networks relaxed by each protocol.
+        if (root / "layers").is_dir():
+            studies["layers"] = [Run(d) for d in sorted((root / "layers").iterdir())
+                                 if is_run_dir(d)]
     elif (root / "self_affine").is_dir() or (root / "with_jumps").is_dir():
         studies["kind"] = "synthetic"
         studies["synthetic"] = root
@@ -612,6 +616,34 @@ def fig04_bulk(studies, out, written):
     ax.legend(fontsize=8)
     ax.set_title(f"Fig. 4: bulk density fluctuations\n{run.describe()}", fontsize=10)
     save(fig, out, "fig04_bulk.png", written)
+
+
+def fig_layers(studies, out, written):
+    """The layer profile of each protocol: mean relaxed height of every row
+    over its reference height, against the row (the paper: a contraction
+    limited to about the top 250 of 768 layers)."""
+    runs = [run for run in studies["layers"]
+            if run.ensemble_file(0.0, "profile.csv") is not None]
+    require(runs, "no layers/<protocol>/c0.000/ensemble/profile.csv")
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for run in runs:
+        table = read_table(run.ensemble_file(0.0, "profile.csv"),
+                           required=("row", "y_reference", "y_mean"))
+        row, reference, mean = table["row"], table["y_reference"], table["y_mean"]
+        keep = (reference > 0) & np.isfinite(mean)
+        minimizer = run.config.get("relax.minimizer", "?")
+        ax.plot(row[keep], mean[keep] / reference[keep],
+                label=f"{run.path.name} ({minimizer}, {run.realizations(0.0)} realisations)")
+    size = runs[0].size()
+    if size is not None:
+        ax.axvline(size[1] - 250, color="grey", linestyle=":",
+                   label="250 rows below the top (the paper's contracted skin)")
+    ax.set_xlabel("row j (0 = substrate)")
+    ax.set_ylabel("mean relaxed y / reference y")
+    ax.legend(fontsize=8)
+    where = f"{size[0]} x {size[1]}" if size is not None else str(runs[0].path)
+    ax.set_title(f"layer profile by protocol, c = 0, {where}", fontsize=10)
+    save(fig, out, "layers_profile.png", written)
 
 
 def correlation_panels(run, cs, out, name, title, written, kind):
@@ -863,6 +895,7 @@ PAPER_FIGURES = [
     ("fig08b_nojumps.png", fig08b_nojumps),
     ("fig09_saturation.png", fig09_saturation),
     ("fig10_crossover.png", fig10_crossover),
+    ("layers_profile.png", fig_layers),
 ]
 DEFAULT_FIGURES = [
     ("default_surfaces.png", default_surfaces),

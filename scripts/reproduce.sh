@@ -10,6 +10,10 @@
 #   synthetic  Fig. 8(a): `gelnet synthetic` with config/paper/synthetic.yaml
 #   nojumps    Fig. 8(b): table1's networks re-analysed with the surface's
 #              jumps spliced out (analysis.remove_jumps_threshold = 0.05)
+#   layers     the layer profile at the paper's depth: config/paper/layers.yaml
+#              (256 x 768, c = 0) by the paper's protocol (layers/paper) and
+#              relaxed to convergence by preconditioned_lbfgs (layers/converged);
+#              the same for --reduced
 #   all        all of the above, in this order
 # --reduced takes the *_reduced configs (256 x 192 instead of 1024 x 768,
 # the sizes divided by 8: about 1.5 hours on 2 cores in all) and writes to
@@ -41,13 +45,13 @@ while [ $# -gt 0 ]; do
     --store) store=1 ;;
     --out) out=$2; shift ;;
     -h|--help) sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; exit 0 ;;
-    table1|sizes|bulk|synthetic|nojumps) studies+=("$1") ;;
-    all) studies+=(table1 sizes bulk synthetic nojumps) ;;
-    *) echo "reproduce.sh: unknown argument '$1' (studies: table1 sizes bulk synthetic nojumps all; options: --reduced --out DIR --store)" >&2; exit 2 ;;
+    table1|sizes|bulk|synthetic|nojumps|layers) studies+=("$1") ;;
+    all) studies+=(table1 sizes bulk synthetic nojumps layers) ;;
+    *) echo "reproduce.sh: unknown argument '$1' (studies: table1 sizes bulk synthetic nojumps layers all; options: --reduced --out DIR --store)" >&2; exit 2 ;;
   esac
   shift
 done
-[ ${#studies[@]} -gt 0 ] || { echo "reproduce.sh: name a study (table1 sizes bulk synthetic nojumps all); --help" >&2; exit 2; }
+[ ${#studies[@]} -gt 0 ] || { echo "reproduce.sh: name a study (table1 sizes bulk synthetic nojumps layers all); --help" >&2; exit 2; }
 if [ ! -x "$gelnet" ]; then
   echo "reproduce.sh: no gelnet binary at $gelnet; build it first (bash scripts/setup.sh)" >&2
   exit 1
@@ -91,6 +95,12 @@ run_nojumps() {
   fi
   "$gelnet" analyze "$out/table1" --out "$out/nojumps" \
     --set analysis.remove_jumps_threshold=$nojumps_threshold
+}
+
+run_layers() {
+  "$gelnet" run "$configs/layers.yaml" --out "$out/layers/paper"
+  "$gelnet" run "$configs/layers.yaml" --out "$out/layers/converged" \
+    --set relax.minimizer=preconditioned_lbfgs
 }
 
 # Copies the compact results of one study into data/reproduction/.
@@ -138,9 +148,10 @@ EOF
     echo "study: $study"
     echo "variant: $variant"
     echo "command: bash scripts/reproduce.sh$([ $reduced = 1 ] && echo ' --reduced') --store $study"
-    echo "configs: config/paper/$( case $study in sizes) echo "sizes$suffix/*.yaml" ;; synthetic) echo synthetic.yaml ;; nojumps) echo "table1$suffix.yaml (analysis.remove_jumps_threshold: $nojumps_threshold)" ;; *) echo "$study$suffix.yaml" ;; esac)"
+    echo "configs: config/paper/$( case $study in sizes) echo "sizes$suffix/*.yaml" ;; synthetic) echo synthetic.yaml ;; nojumps) echo "table1$suffix.yaml (analysis.remove_jumps_threshold: $nojumps_threshold)" ;; layers) echo "layers.yaml (layers/converged: --set relax.minimizer=preconditioned_lbfgs)" ;; *) echo "$study$suffix.yaml" ;; esac)"
     echo "stored_at_commit: $commit"
-    echo "gelnet: $("$gelnet" --version)"
+    echo "gelnet: $("$gelnet" --version)   # the binary of this call"
+    echo "relaxed_by: [$(find "$from" -name summary.yaml -exec sed -n 's/^gelnet_commit: //p' {} + | sort -u | paste -sd, -)]   # gelnet_commit of the summaries"
     echo "stored_utc: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
     echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
     echo "relaxation_wall_seconds: $relax_seconds   # sum of runs.csv wall_seconds (the relaxations, including earlier resumed sessions)"

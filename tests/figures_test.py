@@ -26,7 +26,7 @@ import figures  # noqa: E402
 PAPER_FIGURES = ["fig01_closeups.png", "fig02_bulk_detail.png", "fig03_width.png", "fig04_bulk.png",
                  "fig05_correlation.png", "fig06_hurst.png", "fig07_hurst_table.png",
                  "fig08a_synthetic.png", "fig08b_nojumps.png", "fig09_saturation.png",
-                 "fig10_crossover.png"]
+                 "fig10_crossover.png", "layers_profile.png"]
 DEFAULT_FIGURES = ["default_surfaces.png", "default_correlation.png", "default_hurst.png"]
 QS = (0.5, 1.0, 2.0)
 
@@ -134,6 +134,11 @@ def write_reproduction(root):
     write_run(root / "bulk", cs=(0.0,), network=False)
     write_synthetic(root / "synthetic")
     write_run(root / "nojumps", cs=(0.0, 0.4), network=False, threshold=0.05)
+    for protocol, ratio in (("paper", 1.0), ("converged", 0.8)):
+        write_run(root / "layers" / protocol, cs=(0.0,), network=False)
+        write_csv(root / "layers" / protocol / "c0.000" / "ensemble" / "profile.csv",
+                  ["row", "y_reference", "y_mean"],
+                  [[j, j * math.sqrt(3) / 2, ratio * j * math.sqrt(3) / 2] for j in range(6)])
 
 
 def png_size(path):
@@ -362,7 +367,7 @@ class Command(unittest.TestCase):
                       "(or in the run directory)", skipped)
         self.assertIn("figures.py: skipped fig01_closeups.png: no network.h5 in any run directory "
                       "(output.network: true writes them)", skipped)
-        self.assertEqual(len(skipped), 6, result.stderr)  # also 02, 08a, 08b
+        self.assertEqual(len(skipped), 7, result.stderr)  # also 02, 08a, 08b, layers
         self.assertIn("absent.csv not found", result.stderr)
         self.assert_pngs(self.dir / "run" / "figures",
                          ["fig03_width.png", "fig04_bulk.png", "fig06_hurst.png", "fig07_hurst_table.png",
