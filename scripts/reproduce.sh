@@ -24,9 +24,10 @@
 #
 # --store copies the compact results of each study that is complete into
 # data/reproduction/<paper|reduced>/STUDY/ (tables, runs.csv, config.yaml,
-# every summary.yaml, the ensemble curves, the figures, the network.h5 and
-# surface.csv of the first realisation at the concentrations nearest 0, 0.4
-# and 0.495 for Figs. 1 and 2 of the reduced study) with a PROVENANCE.yaml:
+# every summary.yaml, the ensemble curves, the figures, and for the reduced
+# Table I the network.h5 and surface.csv of the first realisation at the
+# concentrations nearest 0, 0.4 and 0.495 for Figs. 1 and 2) with a
+# PROVENANCE.yaml:
 # command, commit, date, machine, the wall time of the relaxations. That
 # directory is written only by this command.
 #
@@ -116,9 +117,10 @@ store_study() {
       mkdir -p "$to.tmp/$(dirname "$file")"
       cp "$from/$file" "$to.tmp/$file"
     done
-  if [ $reduced = 1 ] && { [ "$study" = table1 ] || [ "$study" = bulk ]; }; then
+  if [ $reduced = 1 ] && [ "$study" = table1 ]; then
     # The networks of Figs. 1 and 2: r000 at the concentrations nearest 0,
-    # 0.4 and 0.495.
+    # 0.4 and 0.495 (the bulk study's r000 is table1's c = 0 r000: same seed
+    # and config).
     local c
     for c in $("$python" - "$from" <<'EOF'
 import os, sys
