@@ -535,7 +535,8 @@ def fig01_closeups(studies, out, written):
         ax.set_ylabel("y")
         fig.colorbar(lines, ax=ax, label="strain (l - l0) / l0", shrink=0.8)
     fig.suptitle("Fig. 1: relaxed networks near the surface (window about 100 x 60), "
-                 "surface h(x) in green", y=1.0)
+                 "surface h(x) in green")
+    fig.tight_layout()
     save(fig, out, "fig01_closeups.png", written)
 
 
