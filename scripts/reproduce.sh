@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the paper's studies (docs/reproduction.md) and draws their figures.
 #
-#   bash scripts/reproduce.sh [--reduced] [--out DIR] [--store] STUDY ...
+#   bash scripts/reproduce.sh [--reduced] [--out DIR] [--store] [--no-run] STUDY ...
 #
 # STUDY is one or more of
 #   table1     Table I and Figs. 1, 5, 6, 7, 9, 10: config/paper/table1.yaml
@@ -22,14 +22,19 @@
 # after an interruption. Then scripts/figures.py draws every figure the
 # results support into DIR/figures/.
 #
-# --store copies the compact results of each study that is complete into
-# data/reproduction/<paper|reduced>/STUDY/ (tables, runs.csv, config.yaml,
-# every summary.yaml, the ensemble curves, the figures, and for the reduced
+# --store copies the compact results of each study, complete or as far as
+# it got, into data/reproduction/<paper|reduced>/STUDY/ (tables, runs.csv,
+# config.yaml, every network's summary.yaml and small curves (hurst.csv,
+# correlation.csv, width.csv, profile.csv, bulk.csv; not surface.csv,
+# trace.csv, network.h5), the ensemble curves, the figures, and for the reduced
 # Table I the network.h5 and surface.csv of the first realisation at the
 # concentrations nearest 0, 0.4 and 0.495 for Figs. 1 and 2) with a
 # PROVENANCE.yaml:
 # command, commit, date, machine, the wall time of the relaxations. That
 # directory is written only by this command.
+#
+# --no-run skips the relaxations: with --store, it stores a study as far as
+# an earlier (perhaps interrupted) run got.
 #
 # Env: GELNET (build/gelnet), PYTHON (/usr/bin/python3).
 set -euo pipefail
@@ -38,17 +43,19 @@ gelnet=${GELNET:-$root/build/gelnet}
 python=${PYTHON:-/usr/bin/python3}
 reduced=0
 store=0
+run=1
 out=""
 studies=()
 while [ $# -gt 0 ]; do
   case $1 in
     --reduced) reduced=1 ;;
     --store) store=1 ;;
+    --no-run) run=0 ;;
     --out) out=$2; shift ;;
     -h|--help) sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; exit 0 ;;
     table1|sizes|bulk|synthetic|nojumps|layers) studies+=("$1") ;;
     all) studies+=(table1 sizes bulk synthetic nojumps layers) ;;
-    *) echo "reproduce.sh: unknown argument '$1' (studies: table1 sizes bulk synthetic nojumps layers all; options: --reduced --out DIR --store)" >&2; exit 2 ;;
+    *) echo "reproduce.sh: unknown argument '$1' (studies: table1 sizes bulk synthetic nojumps layers all; options: --reduced --out DIR --store --no-run)" >&2; exit 2 ;;
   esac
   shift
 done
@@ -112,7 +119,7 @@ store_study() {
   rm -rf "$to.tmp"
   mkdir -p "$to.tmp"
   (cd "$from" && find . \( -name network.h5 -o -name trace.csv -o -name surface.csv \
-      -o -path '*/r[0-9]*/*.csv' \) -prune -o -type f -print) |
+      -o -name '*.tmp' \) -prune -o -type f -print) |
     while IFS= read -r file; do
       mkdir -p "$to.tmp/$(dirname "$file")"
       cp "$from/$file" "$to.tmp/$file"
@@ -169,7 +176,7 @@ EOF
 for study in "${studies[@]}"; do
   log "$study ($variant) -> $out/$study"
   start=$SECONDS
-  "run_$study"
+  if [ $run = 1 ]; then "run_$study"; fi
   elapsed=$((SECONDS - start))
   log "$study finished in $elapsed s"
   if [ $store = 1 ]; then store_study "$study" "$elapsed"; fi

@@ -2,10 +2,10 @@ study: bulk
 variant: reduced
 command: bash scripts/reproduce.sh --reduced --store bulk
 configs: config/paper/bulk_reduced.yaml
-stored_at_commit: 885bd4c7b6f2e5b844d0caf9706963ed43e2918a
+stored_at_commit: f3015ea12cb5f317344ae88533d461d059033bd3
 gelnet: gelnet 0.1.0 (commit 4e2e0f9fa037d8309530f7188bd1bcfc662075b4)   # the binary of this call
 relaxed_by: [4e2e0f9fa037d8309530f7188bd1bcfc662075b4]   # gelnet_commit of the summaries
-stored_utc: 2026-12-17T14:49:17Z
+stored_utc: 2026-12-17T15:10:19Z
 machine: 2 cores, AMD EPYC
 relaxation_wall_seconds: 443.9   # sum of runs.csv wall_seconds (the relaxations, including earlier resumed sessions)
 this_invocation_seconds: 0   # wall time of this call for the study (0 when every network was done before)

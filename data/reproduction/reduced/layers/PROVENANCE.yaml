@@ -2,9 +2,10 @@ study: layers
 variant: reduced
 command: bash scripts/reproduce.sh --reduced --store layers
 configs: config/paper/layers.yaml (layers/converged: --set relax.minimizer=preconditioned_lbfgs)
-stored_at_commit: e0f681f360b73300cbbc21cecd6669684f191c95
-gelnet: gelnet 0.1.0 (commit 9635873a994d7fadcd43eecd670d5f8772b356ae-dirty)
-stored_utc: 2026-12-17T14:23:32Z
+stored_at_commit: f3015ea12cb5f317344ae88533d461d059033bd3
+gelnet: gelnet 0.1.0 (commit 4e2e0f9fa037d8309530f7188bd1bcfc662075b4)   # the binary of this call
+relaxed_by: [9690c90dd8095018f09103931689ed01bf09e1a4]   # gelnet_commit of the summaries
+stored_utc: 2026-12-17T15:10:33Z
 machine: 2 cores, AMD EPYC
 relaxation_wall_seconds: 698.8   # sum of runs.csv wall_seconds (the relaxations, including earlier resumed sessions)
 this_invocation_seconds: 0   # wall time of this call for the study (0 when every network was done before)

@@ -2,12 +2,12 @@ study: sizes
 variant: reduced
 command: bash scripts/reproduce.sh --reduced --store sizes
 configs: config/paper/sizes_reduced/*.yaml
-stored_at_commit: 68bf141287a7e7f219a82f6fd3fcab18812eba6a
+stored_at_commit: f3015ea12cb5f317344ae88533d461d059033bd3
 gelnet: gelnet 0.1.0 (commit 4e2e0f9fa037d8309530f7188bd1bcfc662075b4)   # the binary of this call
 relaxed_by: [4e2e0f9fa037d8309530f7188bd1bcfc662075b4]   # gelnet_commit of the summaries
-stored_utc: 2026-12-17T14:41:06Z
+stored_utc: 2026-12-17T15:10:17Z
 machine: 2 cores, AMD EPYC
 relaxation_wall_seconds: 480.1   # sum of runs.csv wall_seconds (the relaxations, including earlier resumed sessions)
-this_invocation_seconds: 482   # wall time of this call for the study (0 when every network was done before)
+this_invocation_seconds: 0   # wall time of this call for the study (0 when every network was done before)
 networks_done: 60   # networks with a summary.yaml (a study still running or cut short has fewer than its config asks for)
 seeds: every network's seed is in runs.csv and its summary.yaml (derived from the config's seed)

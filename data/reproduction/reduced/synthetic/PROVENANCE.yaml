@@ -2,12 +2,12 @@ study: synthetic
 variant: reduced
 command: bash scripts/reproduce.sh --reduced --store synthetic
 configs: config/paper/synthetic.yaml
-stored_at_commit: afe56d224a1f0b8d3caf5f99e66ca390003584f2
+stored_at_commit: f3015ea12cb5f317344ae88533d461d059033bd3
 gelnet: gelnet 0.1.0 (commit 4e2e0f9fa037d8309530f7188bd1bcfc662075b4)   # the binary of this call
 relaxed_by: []   # gelnet_commit of the summaries
-stored_utc: 2026-12-17T14:55:22Z
+stored_utc: 2026-12-17T15:10:20Z
 machine: 2 cores, AMD EPYC
 relaxation_wall_seconds: 0.0   # sum of runs.csv wall_seconds (the relaxations, including earlier resumed sessions)
-this_invocation_seconds: 5   # wall time of this call for the study (0 when every network was done before)
+this_invocation_seconds: 0   # wall time of this call for the study (0 when every network was done before)
 networks_done: 0   # networks with a summary.yaml (a study still running or cut short has fewer than its config asks for)
 seeds: every network's seed is in runs.csv and its summary.yaml (derived from the config's seed)
