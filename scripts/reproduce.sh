@@ -14,7 +14,10 @@
 #              (256 x 768, c = 0) by the paper's protocol (layers/paper) and
 #              relaxed to convergence by preconditioned_lbfgs (layers/converged);
 #              the same for --reduced
-#   all        all of the above, in this order
+#   converged  table1's networks relaxed to convergence by preconditioned_lbfgs
+#              (the fast path), for paired comparison with the paper's protocol
+#              (into table1_converged/; not part of all)
+#   all        all of the above but converged, in this order
 # --reduced takes the *_reduced configs (256 x 192 instead of 1024 x 768,
 # the sizes divided by 8: about 1.5 hours on 2 cores in all) and writes to
 # results/paper_reduced/ (default: results/paper/). Every study resumes: a
@@ -53,9 +56,9 @@ while [ $# -gt 0 ]; do
     --no-run) run=0 ;;
     --out) out=$2; shift ;;
     -h|--help) sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; exit 0 ;;
-    table1|sizes|bulk|synthetic|nojumps|layers) studies+=("$1") ;;
+    table1|sizes|bulk|synthetic|nojumps|layers|converged) studies+=("$1") ;;
     all) studies+=(table1 sizes bulk synthetic nojumps layers) ;;
-    *) echo "reproduce.sh: unknown argument '$1' (studies: table1 sizes bulk synthetic nojumps layers all; options: --reduced --out DIR --store --no-run)" >&2; exit 2 ;;
+    *) echo "reproduce.sh: unknown argument '$1' (studies: table1 sizes bulk synthetic nojumps layers converged all; options: --reduced --out DIR --store --no-run)" >&2; exit 2 ;;
   esac
   shift
 done
@@ -105,6 +108,10 @@ run_nojumps() {
     --set analysis.remove_jumps_threshold=$nojumps_threshold
 }
 
+run_converged() {
+  "$gelnet" run "$configs/table1$suffix.yaml" --out "$out/table1_converged" \
+    --set relax.minimizer=preconditioned_lbfgs
+}
 run_layers() {
   "$gelnet" run "$configs/layers.yaml" --out "$out/layers/paper"
   "$gelnet" run "$configs/layers.yaml" --out "$out/layers/converged" \
@@ -116,6 +123,10 @@ store_study() {
   local study=$1 seconds=$2
   local from=$out/$study
   local to=$root/data/reproduction/$variant/$study
+  if [ "$study" = converged ]; then
+    from=$out/table1_converged
+    to=$root/data/reproduction/$variant/table1_converged
+  fi
   rm -rf "$to.tmp"
   mkdir -p "$to.tmp"
   (cd "$from" && find . \( -name network.h5 -o -name trace.csv -o -name surface.csv \
@@ -157,7 +168,7 @@ EOF
     echo "study: $study"
     echo "variant: $variant"
     echo "command: bash scripts/reproduce.sh$([ $reduced = 1 ] && echo ' --reduced') --store $study"
-    echo "configs: config/paper/$( case $study in sizes) echo "sizes$suffix/*.yaml" ;; synthetic) echo synthetic.yaml ;; nojumps) echo "table1$suffix.yaml (analysis.remove_jumps_threshold: $nojumps_threshold)" ;; layers) echo "layers.yaml (layers/converged: --set relax.minimizer=preconditioned_lbfgs)" ;; *) echo "$study$suffix.yaml" ;; esac)"
+    echo "configs: config/paper/$( case $study in sizes) echo "sizes$suffix/*.yaml" ;; synthetic) echo synthetic.yaml ;; nojumps) echo "table1$suffix.yaml (analysis.remove_jumps_threshold: $nojumps_threshold)" ;; layers) echo "layers.yaml (layers/converged: --set relax.minimizer=preconditioned_lbfgs)" ;; converged) echo "table1$suffix.yaml --set relax.minimizer=preconditioned_lbfgs" ;; *) echo "$study$suffix.yaml" ;; esac)"
     echo "stored_at_commit: $commit"
     echo "gelnet: $("$gelnet" --version)   # the binary of this call"
     echo "relaxed_by: [$(find "$from" -name summary.yaml -exec sed -n 's/^gelnet_commit: //p' {} + | sort -u | paste -sd, -)]   # gelnet_commit of the summaries"
