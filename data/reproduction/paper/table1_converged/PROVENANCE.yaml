@@ -1,0 +1,13 @@
+study: converged
+variant: paper
+command: bash scripts/reproduce.sh --store converged
+configs: config/paper/table1.yaml --set relax.minimizer=preconditioned_lbfgs
+stored_at_commit: c0e0b142cdeca64dcdf310999294ecb11ebdcc58
+gelnet: gelnet 0.1.0 (commit 4e2e0f9fa037d8309530f7188bd1bcfc662075b4)   # the binary of this call
+relaxed_by: [4e2e0f9fa037d8309530f7188bd1bcfc662075b4]   # gelnet_commit of the summaries
+stored_utc: 2026-12-17T15:39:30Z
+machine: 2 cores, AMD EPYC
+relaxation_wall_seconds: 344.2   # sum of runs.csv wall_seconds (the relaxations, including earlier resumed sessions)
+this_invocation_seconds: 0   # wall time of this call for the study (0 when every network was done before)
+networks_done: 1   # networks with a summary.yaml (a study still running or cut short has fewer than its config asks for)
+seeds: every network's seed is in runs.csv and its summary.yaml (derived from the config's seed)
