@@ -1,7 +1,7 @@
 # Table I at 64 x 48 with the paper's ensemble (10 realisations, 13 at 49.5%)
 # and protocol: the statistical test against the paper's Table I that CI runs
 # (ctest label "paper": scripts/check_table1.py with
-# data/paper/known_differences.csv). About 3 minutes on 2 cores.
+# data/paper/known_differences.csv). About 2 minutes on 2 cores.
 name: paper_table1_ci
 seed: 2002
 network:
