@@ -88,7 +88,7 @@ endforeach()
 
 # Against the paper (label "paper"): Table I at 64 x 48 with the paper's
 # ensemble (10 realisations, 13 at 49.5%) and protocol (paper_lbfgs), about
-# 3 minutes, compared cell by cell with the paper's Table I
+# 2 minutes, compared cell by cell with the paper's Table I
 # (data/paper/table1.csv) at |z| <= 3.3 with sigma from the jackknife spread
 # of the realisations (0.1% false alarms per cell; scripts/check_table1.py
 # states how), and the paper's qualitative findings. The cells that disagree
