@@ -94,8 +94,17 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
     return max_evaluations <= 0 || evaluations < max_evaluations;
   };
 
+  double max_force = 0.0;
+  const auto report_evaluation_cap = [&]() {
+    summary->termination = Termination::kMaxEvaluations;
+    summary->termination_message = Sentence(
+        "paper_lbfgs reached the evaluation limit of %.0f with max force "
+        "%.3e.",
+        static_cast<double>(max_evaluations), max_force);
+  };
+
   CompensatedSum reference = evaluate(x.data(), g.data());
-  double max_force = MaxAbs(g);
+  max_force = MaxAbs(g);
   bool converged = monitor->Observe(0, reference.Result(), max_force);
   double lowest_max_force = max_force;
   double lowest_before_segment = std::numeric_limits<double>::infinity();
@@ -130,20 +139,15 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
       break;
     }
     if (!budget_left()) {
-      summary->termination = Termination::kMaxEvaluations;
-      summary->termination_message = Sentence(
-          "paper_lbfgs reached the evaluation limit of %.0f with max force "
-          "%.3e.",
-          static_cast<double>(max_evaluations), max_force);
+      report_evaluation_cap();
       break;
     }
 
     double initial_step = 1.0;
+    for (int64_t i = 0; i < n; ++i) d[i] = -g[i];
     if (fresh) {
-      for (int64_t i = 0; i < n; ++i) d[i] = -g[i];
       initial_step = 1.0 / std::sqrt(Dot(g.data(), g.data(), n));
     } else {
-      for (int64_t i = 0; i < n; ++i) d[i] = -g[i];
       int slot = newest;
       for (int k = 0; k < pairs; ++k) {
         const double* si = &s[static_cast<size_t>(slot) * n];
@@ -182,11 +186,7 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
     if (search.status == MoreThuenteStatus::kBudgetExhausted) {
       x = x0;
       g = g0;
-      summary->termination = Termination::kMaxEvaluations;
-      summary->termination_message = Sentence(
-          "paper_lbfgs reached the evaluation limit of %.0f with max force "
-          "%.3e.",
-          static_cast<double>(max_evaluations), max_force);
+      report_evaluation_cap();
       break;
     }
     if (search.status != MoreThuenteStatus::kConverged) {
