@@ -315,7 +315,8 @@ class Run:
 
     def jump_threshold(self):
         """analysis.remove_jumps_threshold of config.yaml, or None when the
-        directory has no config.yaml (`gelnet analyze` writes none)."""
+        directory has none (`gelnet analyze` into another directory writes
+        one since it records its settings; older results have none)."""
         value = self.config.get("analysis.remove_jumps_threshold")
         return float(value) if value else None
 
@@ -780,8 +781,15 @@ def fig08a_synthetic(studies, out, written):
         row[0].set_title(f"{label}: C_q^(1/q)", fontsize=9)
         row[1].set_title(f"{label}: H_q", fontsize=9)
         row[0].legend(fontsize=7, ncol=2)
+    record = root / "synthetic.yaml"
+    settings = parse_simple_yaml(record) if record.is_file() else {}
+    if settings.get("realizations"):
+        ensemble = (f"averages over {settings['realizations']} realisations, H = {settings.get('hurst')}, "
+                    f"{settings.get('jump-density')} jumps per unit length")
+    else:
+        ensemble = "ensemble averages; the number of realisations is not recorded"
     fig.suptitle("Fig. 8(a): synthetic self-affine profiles, without and with vertical jumps "
-                 f"(ensemble averages; the number of realisations is not recorded)\n{root}",
+                 f"({ensemble})\n{root}",
                  fontsize=10, y=1.02)
     save(fig, out, "fig08a_synthetic.png", written)
 

@@ -140,6 +140,17 @@ status=$?
 [ $status -eq 0 ] && cmp -s "$work/out/c0.300/r001/correlation.csv" "$work/reanalysed/c0.300/r001/correlation.csv" \
   && cmp -s "$work/out/hurst_table.csv" "$work/reanalysed/hurst_table.csv" \
   && pass "analyze RUN_DIR reproduces the run's analysis" || { fail "analyze RUN_DIR reproduces the run's analysis ($status)"; cat "$work/reanalyse.log"; }
+cmp -s "$work/out/runs.csv" "$work/reanalysed/runs.csv" && cmp -s "$work/out/config.yaml" "$work/reanalysed/config.yaml" \
+  && grep -q '^networks_analysed: 4$' "$work/reanalysed/analyze.yaml" && grep -q '^networks_missing: 0$' "$work/reanalysed/analyze.yaml" \
+  && pass "analyze RUN_DIR --out records the run's config, runs.csv and the networks analysed" \
+  || { fail "analyze RUN_DIR --out records the run's config, runs.csv and the networks analysed"; cat "$work/reanalysed/analyze.yaml"; }
+"$gelnet" analyze "$work/out" --out "$work/nojumps" --set analysis.remove_jumps_threshold=0.05 > "$work/nojumps.log" 2>&1
+status=$?
+[ $status -eq 0 ] && grep -q '^  remove_jumps_threshold: 0.05$' "$work/nojumps/config.yaml" \
+  && grep -q '^overrides: \["analysis.remove_jumps_threshold=0.05"\]$' "$work/nojumps/analyze.yaml" \
+  && ! grep -q 'remove_jumps_threshold: 0.05' "$work/out/config.yaml" \
+  && pass "analyze --set writes the applied threshold into the new directory's config.yaml only" \
+  || { fail "analyze --set writes the applied threshold into the new directory's config.yaml only ($status)"; cat "$work/nojumps.log"; }
 
 # --- analyze PROFILE.csv -------------------------------------------------------
 $py - "$work" <<'PY'
@@ -355,6 +366,9 @@ grep -Eq "^growth per doubling: 1\.500 \+- 0\.05[01] \(8 runs, 4 sizes\)" "$work
 "$gelnet" synthetic --out "$work/synthetic" --levels 8 --realizations 2 --q 1,2 > "$work/synthetic.log" 2>&1
 [ $? -eq 0 ] && [ -f "$work/synthetic/self_affine/hurst.csv" ] && [ -f "$work/synthetic/with_jumps/r000/surface.csv" ] \
   && pass "synthetic writes both ensembles" || { fail "synthetic writes both ensembles"; cat "$work/synthetic.log"; }
+grep -q '^realizations: 2$' "$work/synthetic/synthetic.yaml" && grep -q '^levels: 8$' "$work/synthetic/synthetic.yaml" \
+  && grep -q '^q: 1,2$' "$work/synthetic/synthetic.yaml" \
+  && pass "synthetic records its options in synthetic.yaml" || { fail "synthetic records its options in synthetic.yaml"; cat "$work/synthetic/synthetic.yaml"; }
 rm -rf "$work/bad_out"
 "$gelnet" synthetic --out "$work/bad_out" --hurst 1.5 > "$work/bad.log" 2>&1
 [ $? -eq 2 ] && grep -q "hurst must be in (0, 1)" "$work/bad.log" && [ ! -e "$work/bad_out" ] \

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analysis/analysis.h"
+#include "analysis/synthetic.h"
 #include "experiment/analysis_files.h"
 #include "experiment/analyze.h"
 #include "experiment/config.h"
@@ -19,8 +20,10 @@
 #include "experiment/runner.h"
 #include "experiment/summary_file.h"
 #include "experiment/synthetic_study.h"
+#include "experiment/version.h"
 #include "gtest/gtest.h"
 #include "network/network.h"
+#include "network/random.h"
 
 namespace gelnet {
 namespace {
@@ -471,6 +474,53 @@ TEST(SyntheticStudy,
     EXPECT_NEAR(jumps.rows[row][jumps.Column("H_4")], 0.25, 0.1);
   }
   EXPECT_EQ(matched, 1);
+}
+
+TEST(SyntheticStudy, RecordsItsOptionsUnderTheFlagNames) {
+  SyntheticStudyOptions options;
+  options.levels = 6;
+  options.realizations = 3;
+  options.jump_density = 0.25;
+  options.seed = 17;
+  options.scaling.q = {0.5, 2.0};
+  const std::string directory = FreshDirectory("synthetic_record");
+  RunSyntheticStudy(options, directory, nullptr);
+  const std::string record = ReadFile(directory + "/synthetic.yaml");
+  for (const char* line :
+       {"\nhurst: 0.75\n", "\nlevels: 6\n", "\nsamples-per-unit: 64\n",
+        "\njump-density: 0.25\n", "\njump-size: 1\n", "\nrealizations: 3\n",
+        "\nseed: 17\n", "\nq: 0.5,2\n"}) {
+    EXPECT_NE(record.find(line), std::string::npos) << line << " in\n"
+                                                    << record;
+  }
+  // The jump count is the one the study inserted: rerun by hand.
+  int jumps = 0;
+  for (int r = 0; r < options.realizations; ++r) {
+    Xoshiro256StarStar rng(
+        DeriveSeed(options.seed, 0, static_cast<uint64_t>(r), 0));
+    HeightProfile profile = InterpolateUnitSegments(
+        VossSuccessiveAdditions(options.levels, options.hurst, &rng),
+        options.samples_per_unit);
+    jumps +=
+        InsertJumps(&profile, options.jump_density, options.jump_size, &rng);
+  }
+  EXPECT_NE(record.find("\njumps_inserted: " + std::to_string(jumps) + "\n"),
+            std::string::npos)
+      << record;
+}
+
+TEST(Analyze, RecordQuotesPathsAndListsOverrides) {
+  const std::string record =
+      AnalyzeRecordYaml("runs/a \"b\"", {"analysis.q=[1,2]", "x=y"}, 7, 2);
+  const std::string expected =
+      "# gelnet analyze: the run re-analysed and the settings applied\n"
+      "source: \"runs/a \\\"b\\\"\"\n"
+      "overrides: [\"analysis.q=[1,2]\", \"x=y\"]\n"
+      "networks_analysed: 7\n"
+      "networks_missing: 2\n";
+  EXPECT_EQ(record.substr(0, expected.size()), expected);
+  EXPECT_NE(record.find(std::string("\ngelnet_commit: ") + GelnetCommit()),
+            std::string::npos);
 }
 
 }  // namespace

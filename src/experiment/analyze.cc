@@ -3,20 +3,70 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
+#include <string>
+#include <system_error>
 
 #include "experiment/analysis_files.h"
 #include "experiment/config.h"
 #include "experiment/files.h"
 #include "experiment/network_file.h"
 #include "experiment/runner.h"
+#include "experiment/version.h"
 
 namespace gelnet {
 namespace {
 
 constexpr int kMinimumProfilePoints = 16;
 
+// A YAML double-quoted scalar.
+std::string Quoted(const std::string& text) {
+  std::string quoted = "\"";
+  for (const char ch : text) {
+    if (ch == '"' || ch == '\\') {
+      quoted += '\\';
+      quoted += ch;
+    } else if (static_cast<unsigned char>(ch) < 0x20) {
+      char escape[8];
+      std::snprintf(escape, sizeof(escape), "\\x%02x",
+                    static_cast<unsigned char>(ch));
+      quoted += escape;
+    } else {
+      quoted += ch;
+    }
+  }
+  return quoted + "\"";
+}
+
+bool SameDirectory(const std::string& a, const std::string& b) {
+  std::error_code error;
+  const std::filesystem::path pa = std::filesystem::weakly_canonical(a, error);
+  if (error) return a == b;
+  const std::filesystem::path pb = std::filesystem::weakly_canonical(b, error);
+  if (error) return a == b;
+  return pa == pb;
+}
+
 }  // namespace
+
+std::string AnalyzeRecordYaml(const std::string& run_dir,
+                              const std::vector<std::string>& overrides,
+                              int networks_analysed, int networks_missing) {
+  std::string yaml =
+      "# gelnet analyze: the run re-analysed and the settings applied\n";
+  yaml += "source: " + Quoted(run_dir) + "\n";
+  yaml += "overrides: [";
+  for (size_t i = 0; i < overrides.size(); ++i) {
+    yaml += (i ? ", " : "") + Quoted(overrides[i]);
+  }
+  yaml += "]\n";
+  yaml += "networks_analysed: " + std::to_string(networks_analysed) + "\n";
+  yaml += "networks_missing: " + std::to_string(networks_missing) + "\n";
+  yaml += std::string("gelnet_version: ") + GelnetVersion() + "\n";
+  yaml += std::string("gelnet_commit: ") + GelnetCommit() + "\n";
+  return yaml;
+}
 
 HeightProfile ReadProfileCsv(const std::string& path) {
   CsvTable table;
@@ -105,6 +155,7 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
   const ExperimentConfig config = LoadExperimentConfig(config_path, overrides);
   if (out_dir.empty()) out_dir = run_dir;
   int analysed = 0;
+  int missing = 0;
   std::vector<ConcentrationSummary> rows;
   for (size_t ci = 0; ci < config.vacancy_concentrations.size(); ++ci) {
     const double c = config.vacancy_concentrations[ci];
@@ -116,6 +167,7 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
           JoinPath(JoinPath(run_dir, task), "network.h5");
       if (!PathExists(network_path)) {
         if (log) *log << task << ": no network.h5, skipped" << std::endl;
+        ++missing;
         continue;
       }
       Network network;
@@ -149,6 +201,18 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
     throw AnalyzeInputError(run_dir + ": no network.h5 files to analyse");
   }
   WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
+  if (!SameDirectory(run_dir, out_dir)) {
+    // A run directory of its own: the config with the analysis settings
+    // actually applied, and the run's table of relaxations.
+    WriteFileAtomically(JoinPath(out_dir, "config.yaml"),
+                        ResolvedConfigYaml(config));
+    const std::string runs_path = JoinPath(run_dir, "runs.csv");
+    if (PathExists(runs_path)) {
+      WriteFileAtomically(JoinPath(out_dir, "runs.csv"), ReadFile(runs_path));
+    }
+  }
+  WriteFileAtomically(JoinPath(out_dir, "analyze.yaml"),
+                      AnalyzeRecordYaml(run_dir, overrides, analysed, missing));
   return analysed;
 }
 

@@ -34,8 +34,18 @@ ProfileAnalysis AnalyzeProfileFile(const std::string& path,
 // Re-analyses every OUT/cC/rRRR/network.h5 of the run in run_dir (its
 // config.yaml gives the concentrations and analysis options; `overrides` are
 // "analysis.key=value" strings applied on top) and writes the analysis files,
-// ensembles and top-level tables into out_dir (run_dir itself if empty).
+// ensembles and top-level tables into out_dir (run_dir itself if empty),
+// and out_dir/analyze.yaml (AnalyzeRecordYaml). When out_dir is another
+// directory it also gets config.yaml (the run's, with the overrides applied:
+// the settings its tables were computed with) and a copy of runs.csv.
 // Returns the number of networks analysed.
+// The record of a re-analysis: source run directory, the overrides, the
+// numbers of networks analysed and of tasks without a network.h5, and the
+// gelnet version and commit.
+std::string AnalyzeRecordYaml(const std::string& run_dir,
+                              const std::vector<std::string>& overrides,
+                              int networks_analysed, int networks_missing);
+
 int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
                         const std::vector<std::string>& overrides,
                         std::ostream* log);

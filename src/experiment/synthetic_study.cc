@@ -3,12 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "analysis/analysis.h"
 #include "analysis/synthetic.h"
 #include "experiment/analysis_files.h"
 #include "experiment/files.h"
+#include "experiment/version.h"
 #include "network/random.h"
 
 namespace gelnet {
@@ -44,6 +46,36 @@ void WriteVariant(const std::string& directory,
 }
 
 }  // namespace
+
+std::string SyntheticStudyYaml(const SyntheticStudyOptions& options,
+                               int jumps_inserted) {
+  // The keys are the `gelnet synthetic` options, so that this file can be
+  // read back as a config of the study (config/paper/synthetic.yaml).
+  auto number = [](double value) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.17g", value);
+    return std::string(text);
+  };
+  std::string q;
+  for (const double order : options.scaling.q) {
+    q += (q.empty() ? "" : ",") + number(order);
+  }
+  std::string yaml =
+      "# gelnet synthetic: the options of this study and what it inserted\n";
+  yaml += "hurst: " + number(options.hurst) + "\n";
+  yaml += "levels: " + std::to_string(options.levels) + "\n";
+  yaml +=
+      "samples-per-unit: " + std::to_string(options.samples_per_unit) + "\n";
+  yaml += "jump-density: " + number(options.jump_density) + "\n";
+  yaml += "jump-size: " + number(options.jump_size) + "\n";
+  yaml += "realizations: " + std::to_string(options.realizations) + "\n";
+  yaml += "seed: " + std::to_string(options.seed) + "\n";
+  yaml += "q: " + q + "\n";
+  yaml += "jumps_inserted: " + std::to_string(jumps_inserted) + "\n";
+  yaml += std::string("gelnet_version: ") + GelnetVersion() + "\n";
+  yaml += std::string("gelnet_commit: ") + GelnetCommit() + "\n";
+  return yaml;
+}
 
 bool SyntheticStudyOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& message) {
@@ -88,6 +120,8 @@ void RunSyntheticStudy(const SyntheticStudyOptions& options,
                "self-affine");
   WriteVariant(out_dir + "/with_jumps", with_jumps, options.scaling, log,
                "with jumps");
+  WriteFileAtomically(JoinPath(out_dir, "synthetic.yaml"),
+                      SyntheticStudyYaml(options, jumps));
 }
 
 }  // namespace gelnet

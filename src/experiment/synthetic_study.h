@@ -35,8 +35,15 @@ struct SyntheticStudyOptions {
 
 // Writes OUT/self_affine/ and OUT/with_jumps/, each with the ensemble
 // width.csv, correlation.csv and hurst.csv, and r000/ with the first
-// realisation's surface.csv and its own analysis. Throws std::invalid_argument
-// for invalid options.
+// realisation's surface.csv and its own analysis, and OUT/synthetic.yaml
+// (SyntheticStudyYaml). Throws std::invalid_argument for invalid options.
+// The record of a study: its options under the names of the `gelnet
+// synthetic` flags (hurst, levels, samples-per-unit, jump-density, jump-size,
+// realizations, seed, q), the number of jumps inserted over all
+// realisations, and the gelnet version and commit.
+std::string SyntheticStudyYaml(const SyntheticStudyOptions& options,
+                               int jumps_inserted);
+
 void RunSyntheticStudy(const SyntheticStudyOptions& options,
                        const std::string& out_dir, std::ostream* log);
 
