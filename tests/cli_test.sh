@@ -230,6 +230,52 @@ done
 [ $? -eq 0 ] && [ "$(find "$work/killed" -name summary.yaml | wc -l)" -eq 3 ] \
   && pass "killed run resumes to completion" || { fail "killed run resumes to completion"; cat "$work/killed.log"; }
 
+# --- tasks, --tasks, collect -------------------------------------------------------
+"$gelnet" tasks "$work/small.yaml" --out "$work/out" --csv > "$work/tasks.csv" 2> "$work/tasks.log"
+[ $? -eq 0 ] && [ "$(head -1 "$work/tasks.csv")" = "index,vacancy_concentration,realization,seed,directory,state" ] \
+  && [ "$(grep -c ',done$' "$work/tasks.csv")" -eq 4 ] && grep -q "^3,0.3,1,[0-9]*,$work/out/c0.300/r001,done$" "$work/tasks.csv" \
+  && pass "tasks --csv lists the 4 tasks of a finished run as done" || { fail "tasks --csv lists the 4 tasks of a finished run as done"; cat "$work/tasks.csv" "$work/tasks.log"; }
+"$gelnet" run "$work/small.yaml" --out "$work/split" --tasks 3,2 -q > "$work/split.log" 2>&1 \
+  && [ ! -e "$work/split/hurst_table.csv" ] && [ -f "$work/split/c0.300/r001/summary.yaml" ] && [ ! -e "$work/split/c0.000" ] \
+  && pass "run --tasks runs only those and leaves the tables to collect" || { fail "run --tasks runs only those and leaves the tables to collect"; cat "$work/split.log"; }
+"$gelnet" collect "$work/split" > "$work/collect.log" 2>&1
+status=$?
+[ $status -eq 3 ] && grep -q "collected 2 of 4 tasks" "$work/collect.log" && grep -q "2 missing: 0,1" "$work/collect.log" \
+  && pass "collect of an incomplete set exits 3 and lists the missing tasks" || { fail "collect of an incomplete set exits 3 and lists the missing tasks ($status)"; cat "$work/collect.log"; }
+"$gelnet" run "$work/small.yaml" --out "$work/split" --task 0-1 -q > "$work/split.log" 2>&1
+"$gelnet" collect "$work/split" > "$work/collect.log" 2>&1
+status=$?
+[ $status -eq 0 ] && cmp -s "$work/out/hurst_table.csv" "$work/split/hurst_table.csv" \
+  && cmp -s "$work/out/c0.300/ensemble/correlation.csv" "$work/split/c0.300/ensemble/correlation.csv" \
+  && [ "$(cut -d, -f1-18 "$work/out/runs.csv")" = "$(cut -d, -f1-18 "$work/split/runs.csv")" ] \
+  && pass "tasks run in two parts and collected equal the full run" || { fail "tasks run in two parts and collected equal the full run ($status)"; cat "$work/collect.log"; }
+rm -rf "$work/bad_out"
+"$gelnet" run "$work/small.yaml" --out "$work/bad_out" --tasks 2,9 > "$work/bad.log" 2>&1
+status=$?
+[ $status -eq 2 ] && grep -q "'9' is out of range; allowed task indices: 0..3" "$work/bad.log" && [ ! -e "$work/bad_out" ] \
+  && pass "run --tasks 2,9 of 4 tasks -> exit 2 naming the range, nothing written" || { fail "run --tasks 2,9 of 4 tasks -> exit 2 ($status)"; cat "$work/bad.log"; }
+"$gelnet" collect "$work/nowhere" > "$work/bad.log" 2>&1
+[ $? -eq 2 ] && grep -q "not a gelnet run directory" "$work/bad.log" \
+  && pass "collect of a directory without config.yaml -> exit 2" || { fail "collect of a directory without config.yaml -> exit 2"; cat "$work/bad.log"; }
+# Two processes given the same task: the second says who runs it and skips it
+# (plain L-BFGS on 64 x 48: several seconds, so the first still holds it).
+cat > "$work/slow.yaml" <<'YAML'
+network: {lx: 64, ly: 48, vacancy_concentrations: [0.0], realizations: 2}
+relax: {minimizer: lbfgs, force_tolerance: 1.0e-6, threads: 1}
+YAML
+"$gelnet" run "$work/slow.yaml" --out "$work/shared" --tasks 0 -q > "$work/first.log" 2>&1 &
+pid=$!
+for i in $(seq 1 100); do
+  grep -q ',running$' <("$gelnet" tasks "$work/slow.yaml" --out "$work/shared" --csv 2> /dev/null) && break
+  sleep 0.1
+done
+"$gelnet" run "$work/slow.yaml" --out "$work/shared" --tasks 0 -q > "$work/second.log" 2>&1
+status=$?
+wait $pid
+[ $status -eq 0 ] && grep -q "r=000: being run by pid $pid on " "$work/second.log" && grep -q "1 being run by another process" "$work/second.log" \
+  && [ -f "$work/shared/c0.000/r000/summary.yaml" ] \
+  && pass "a task locked by another process is skipped with the holder named" || { fail "a task locked by another process is skipped with the holder named ($status)"; cat "$work/second.log"; }
+
 # --- bad input: exit 2, a message naming file, line and key, nothing written ---
 bad_case() {  # name expected-regex yaml-text [extra args...]
   local name=$1 expect=$2 text=$3; shift 3

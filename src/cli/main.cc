@@ -1,20 +1,26 @@
 // gelnet: the command line. Parses arguments, hands them to the experiment
 // layer, maps errors to exit statuses: 0 success, 1 a failure while running,
-// 2 bad input (command line or configuration), with nothing written.
+// 2 bad input (command line or configuration), with nothing written, 3 from
+// `gelnet collect` when tasks are missing.
 #include <sys/stat.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "experiment/analyze.h"
+#include "experiment/collect.h"
 #include "experiment/compare.h"
 #include "experiment/config.h"
 #include "experiment/runner.h"
 #include "experiment/synthetic_study.h"
+#include "experiment/tasks.h"
 #include "experiment/version.h"
 
 namespace {
@@ -36,11 +42,23 @@ int Compare(gelnet::ExperimentConfig config,
   return 0;
 }
 
+constexpr int kExitIncomplete = 3;
+
 int Run(const std::string& config_path, std::string out_dir,
-        const std::vector<std::string>& overrides, bool quiet, bool overwrite) {
+        const std::vector<std::string>& overrides, bool quiet, bool overwrite,
+        const std::string& task_list) {
   gelnet::ExperimentConfig config =
       gelnet::LoadExperimentConfig(config_path, overrides);
+  std::vector<int> selected;
+  if (!task_list.empty()) {
+    selected = gelnet::ParseTaskSelection(task_list, config.NumTasks());
+  }
   if (config.minimizers.size() > 1) {
+    if (!selected.empty()) {
+      throw gelnet::TaskSelectionError(
+          "--tasks: relax.minimizer lists several minimisers (a comparison); "
+          "select tasks of a single-minimiser config");
+    }
     std::cout << "gelnet run " << config_path << ": relax.minimizer lists "
               << config.minimizers.size()
               << " minimisers; comparing them on the same networks"
@@ -53,22 +71,102 @@ int Run(const std::string& config_path, std::string out_dir,
   options.out_dir = out_dir;
   options.overwrite = overwrite;
   options.log = &std::cout;
+  options.tasks = selected;
   std::cout << "gelnet run " << config_path << " -> " << out_dir << " ("
             << config.network.lx << " x " << config.network.ly << ", "
             << config.vacancy_concentrations.size() << " concentrations, "
             << config.NumTasks() << " networks, minimizer "
-            << gelnet::MinimizerTypeToString(config.relax.minimizer) << ")"
-            << std::endl;
+            << gelnet::MinimizerTypeToString(config.relax.minimizer) << ")";
+  if (!selected.empty()) {
+    std::cout << ", tasks " << task_list << " (" << selected.size() << ")";
+  }
+  std::cout << std::endl;
   const gelnet::RunReport report = gelnet::RunExperiment(config, options);
   std::cout << "done: " << report.tasks << " tasks (" << report.skipped
-            << " from earlier runs), " << report.converged
-            << " converged; results in " << out_dir << std::endl;
-  if (report.converged < report.tasks) {
-    std::cout << "warning: " << report.tasks - report.converged
+            << " from earlier runs";
+  if (report.busy > 0) {
+    std::cout << ", " << report.busy << " being run by another process";
+  }
+  std::cout << "), " << report.converged << " converged; results in " << out_dir
+            << std::endl;
+  if (!selected.empty()) {
+    std::cout << "the ensembles and tables over all finished tasks: gelnet "
+                 "collect "
+              << out_dir << std::endl;
+  }
+  if (report.converged < report.tasks - report.busy) {
+    std::cout << "warning: " << report.tasks - report.busy - report.converged
               << " task(s) did not reach relax.force_tolerance; see " << out_dir
               << "/runs.csv (termination column)" << std::endl;
   }
   return 0;
+}
+
+// gelnet tasks: the task list of a config, as a table or CSV.
+int Tasks(const std::string& config_path,
+          const std::vector<std::string>& overrides, std::string out_dir,
+          bool csv) {
+  const gelnet::ExperimentConfig config =
+      gelnet::LoadExperimentConfig(config_path, overrides);
+  if (out_dir.empty()) out_dir = "results/" + config.name;
+  const std::vector<gelnet::ExperimentTask> tasks =
+      gelnet::ExperimentTasks(config);
+  const std::string table = gelnet::TasksCsv(tasks, out_dir);
+  if (csv) {
+    std::cout << table;
+    return 0;
+  }
+  std::cout << tasks.size() << " tasks in " << config_path << " -> " << out_dir
+            << "\n";
+  std::printf("%6s %8s %5s %22s  %-8s %s\n", "index", "c", "r", "seed", "state",
+              "directory");
+  std::fflush(stdout);
+  std::istringstream rows(table);
+  std::string row;
+  std::getline(rows, row);  // header
+  while (std::getline(rows, row)) {
+    std::vector<std::string> field;
+    std::istringstream cells(row);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) field.push_back(cell);
+    if (field.size() != 6) continue;
+    std::printf("%6s %8.3f %5s %22s  %-8s %s\n", field[0].c_str(),
+                std::strtod(field[1].c_str(), nullptr), field[2].c_str(),
+                field[3].c_str(), field[5].c_str(), field[4].c_str());
+  }
+  std::fflush(stdout);
+  return 0;
+}
+
+// gelnet collect: the shared files from the finished tasks; exit status 0
+// when every task is done, kExitIncomplete otherwise.
+int Collect(const std::string& out_dir) {
+  const std::string config_path = out_dir + "/config.yaml";
+  struct stat info;
+  if (::stat(config_path.c_str(), &info) != 0) {
+    throw gelnet::AnalyzeInputError(
+        out_dir + ": not a gelnet run directory (no config.yaml)");
+  }
+  const gelnet::ExperimentConfig config =
+      gelnet::LoadExperimentConfig(config_path, {});
+  const gelnet::CollectReport report = gelnet::CollectExperiment(
+      config, out_dir, gelnet::CollectScope::kEverything);
+  std::cout << "collected " << report.complete << " of " << report.tasks
+            << " tasks into " << out_dir << std::endl;
+  if (report.IsComplete()) return 0;
+  std::cout << report.missing.size() << " missing";
+  if (!report.running.empty()) {
+    std::cout << " (" << report.running.size() << " running now)";
+  }
+  std::cout << ":";
+  const size_t shown = std::min<size_t>(report.missing.size(), 40);
+  for (size_t i = 0; i < shown; ++i) {
+    std::cout << (i ? "," : " ") << report.missing[i].index;
+  }
+  if (shown < report.missing.size()) std::cout << ",...";
+  std::cout << "\nrun them with: gelnet run CONFIG --out " << out_dir
+            << " --tasks LIST (gelnet tasks CONFIG lists them)" << std::endl;
+  return kExitIncomplete;
 }
 
 bool IsDirectory(const std::string& path) {
@@ -179,6 +277,32 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet,-q", quiet, "no progress lines during relaxation");
   run->add_flag("--overwrite", overwrite,
                 "recompute tasks already done in the output directory");
+  std::string task_list;
+  run->add_option("--tasks,--task", task_list,
+                  "run only these task indices (0-based, as `gelnet tasks` "
+                  "lists them), e.g. --tasks 3,7-12");
+
+  CLI::App* tasks = app.add_subcommand(
+      "tasks",
+      "list the tasks of a YAML experiment: index, concentration, "
+      "realisation, seed, output directory and state");
+  std::string tasks_config;
+  std::string tasks_out;
+  std::vector<std::string> tasks_overrides;
+  bool tasks_csv = false;
+  tasks->add_option("config", tasks_config, "experiment YAML file")->required();
+  tasks->add_option("--out", tasks_out,
+                    "output directory (default results/<name>)");
+  tasks->add_option("--set", tasks_overrides, "override a key")->take_all();
+  tasks->add_flag("--csv", tasks_csv, "as CSV (for scripts)");
+
+  CLI::App* collect = app.add_subcommand(
+      "collect",
+      "write runs.csv, the ensembles and the tables of OUT from its finished "
+      "tasks; exit status 0 if all are done, 3 if some are missing");
+  std::string collect_out;
+  collect->add_option("out", collect_out, "output directory of a run")
+      ->required();
 
   CLI::App* options = app.add_subcommand(
       "options",
@@ -276,8 +400,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (run->parsed()) {
-      return Run(config_path, out_dir, overrides, quiet, overwrite);
+      return Run(config_path, out_dir, overrides, quiet, overwrite, task_list);
     }
+    if (tasks->parsed()) {
+      return Tasks(tasks_config, tasks_overrides, tasks_out, tasks_csv);
+    }
+    if (collect->parsed()) return Collect(collect_out);
     if (compare->parsed()) {
       gelnet::ExperimentConfig config =
           gelnet::LoadExperimentConfig(compare_config, compare_overrides);
@@ -337,6 +465,9 @@ int main(int argc, char** argv) {
     std::cerr << "gelnet: " << e.what() << std::endl;
     return kExitBadInput;
   } catch (const gelnet::RunSetupError& e) {
+    std::cerr << "gelnet: " << e.what() << std::endl;
+    return kExitBadInput;
+  } catch (const gelnet::TaskSelectionError& e) {
     std::cerr << "gelnet: " << e.what() << std::endl;
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -11,6 +11,7 @@ add_custom_target(gelnet_version_source
 add_library(gelnet_experiment
   analysis_files.cc
   analyze.cc
+  collect.cc
   compare.cc
   config.cc
   files.cc
@@ -18,6 +19,7 @@ add_library(gelnet_experiment
   runner.cc
   summary_file.cc
   synthetic_study.cc
+  tasks.cc
   ${GELNET_VERSION_SOURCE})
 add_dependencies(gelnet_experiment gelnet_version_source)
 target_link_libraries(gelnet_experiment

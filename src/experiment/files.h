@@ -28,8 +28,47 @@ bool PathExists(const std::string& path);
 // mkdir -p; throws std::runtime_error naming the directory on failure.
 void MakeDirectories(const std::string& path);
 
+// The shortest decimal text (6 to 17 significant digits) that reads back to
+// exactly `value`.
+std::string ShortestRoundTrip(double value);
+
 // "a/b" from "a" and "b" (no doubled slash).
 std::string JoinPath(const std::string& directory, const std::string& name);
+
+// An exclusive advisory lock on a lock file (an open-file-description lock,
+// fcntl F_OFD_SETLK, which excludes other threads of the same process too).
+// The kernel drops it when the holder closes the file or dies, so a crashed
+// holder never leaves it stuck; the file itself stays behind and means
+// nothing without a holder. The holder writes "pid P on HOST since TIME" into
+// it for the others' messages. Move-only; released on destruction.
+class FileLock {
+ public:
+  // Takes the lock if no one holds it; held() says whether it did. Creates
+  // the file (not its directory). Throws std::runtime_error naming the path
+  // if the file cannot be opened or locked for another reason.
+  static FileLock TryAcquire(const std::string& path);
+  // Waits until the lock is free, then takes it.
+  static FileLock Acquire(const std::string& path);
+  // True if someone holds the lock on `path` (false if there is no such
+  // file); changes nothing and needs only read access.
+  static bool IsHeld(const std::string& path);
+
+  FileLock() = default;
+  FileLock(FileLock&& other) noexcept;
+  FileLock& operator=(FileLock&& other) noexcept;
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+  ~FileLock();
+
+  bool held() const { return fd_ >= 0; }
+  // When TryAcquire failed: what the holder wrote into the file.
+  const std::string& holder() const { return holder_; }
+  void Release();
+
+ private:
+  int fd_ = -1;
+  std::string holder_;
+};
 
 }  // namespace gelnet
 

@@ -8,6 +8,7 @@
 
 #include "analysis/analysis.h"
 #include "experiment/analysis_files.h"
+#include "experiment/collect.h"
 #include "experiment/files.h"
 #include "experiment/network_file.h"
 #include "network/network.h"
@@ -41,18 +42,6 @@ std::vector<double> RelaxedPositions(const Network& network,
   return position;
 }
 
-std::string ConcentrationDirectory(double vacancy_concentration) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "c%.3f", vacancy_concentration);
-  return name;
-}
-
-std::string RealizationDirectory(int realization) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "r%03d", realization);
-  return name;
-}
-
 RunReport RunExperiment(const ExperimentConfig& config,
                         const RunOptions& options) {
   for (size_t i = 0; i < config.vacancy_concentrations.size(); ++i) {
@@ -69,9 +58,25 @@ RunReport RunExperiment(const ExperimentConfig& config,
       }
     }
   }
+  const std::vector<ExperimentTask> tasks = ExperimentTasks(config);
+  const int num_tasks = static_cast<int>(tasks.size());
+  std::vector<int> selected = options.tasks;
+  const bool full_run = selected.empty();
+  if (full_run) {
+    for (int i = 0; i < num_tasks; ++i) selected.push_back(i);
+  }
+  for (const int index : selected) {
+    if (index < 0 || index >= num_tasks) {
+      throw RunSetupError("task " + std::to_string(index) +
+                          " does not exist; the experiment has tasks 0.." +
+                          std::to_string(num_tasks - 1));
+    }
+  }
+
   const std::string resolved = ResolvedConfigYaml(config);
   const std::string config_path = JoinPath(options.out_dir, "config.yaml");
-  if (PathExists(config_path) && !options.overwrite) {
+  auto check_previous_config = [&] {
+    if (!PathExists(config_path) || options.overwrite) return;
     const ExperimentConfig previous =
         ParseExperimentConfig(ReadFile(config_path), config_path);
     // Settings that only affect printing may change between resumed runs.
@@ -86,123 +91,142 @@ RunReport RunExperiment(const ExperimentConfig& config,
           config_path +
           "); choose another --out, or pass --overwrite to recompute");
     }
-  }
+  };
+  // Refuse before creating anything, then again under the lock (another
+  // process may have written config.yaml in between).
+  check_previous_config();
   MakeDirectories(options.out_dir);
-  WriteFileAtomically(config_path, resolved);
+  {
+    const FileLock lock =
+        FileLock::Acquire(SharedFilesLockPath(options.out_dir));
+    check_previous_config();
+    WriteFileAtomically(config_path, resolved);
+  }
 
   RunReport report;
-  const int num_tasks = config.NumTasks();
   const ProgressSink progress = [&options](const std::string& line) {
     Log(options.log, line);
   };
-  std::vector<ConcentrationSummary> concentration_summaries;
-  for (size_t ci = 0; ci < config.vacancy_concentrations.size(); ++ci) {
-    const double c = config.vacancy_concentrations[ci];
-    std::vector<NetworkAnalysis> analyses;
-    for (int r = 0; r < config.RealizationsAt(ci); ++r) {
-      ++report.tasks;
-      const std::string task_dir =
-          JoinPath(JoinPath(options.out_dir, ConcentrationDirectory(c)),
-                   RealizationDirectory(r));
-      const std::string summary_path = JoinPath(task_dir, "summary.yaml");
-      char header[128];
-      std::snprintf(header, sizeof(header), "[%d/%d] c=%.3f r=%03d",
-                    report.tasks, num_tasks, c, r);
-      if (PathExists(summary_path) && !options.overwrite) {
-        report.results.push_back(
-            ParseSummaryYaml(ReadFile(summary_path), summary_path));
-        if (config.analysis.enabled) {
-          analyses.push_back(ReadNetworkAnalysis(task_dir));
-        }
-        ++report.skipped;
-        report.converged += report.results.back().relax.converged ? 1 : 0;
-        Log(options.log, std::string(header) + ": done earlier, skipped (" +
-                             summary_path + ")");
-        continue;
+  for (size_t position = 0; position < selected.size(); ++position) {
+    const ExperimentTask& task = tasks[selected[position]];
+    const double c = task.vacancy_concentration;
+    const int r = task.realization;
+    ++report.tasks;
+    const std::string task_dir = JoinPath(options.out_dir, task.directory);
+    const std::string summary_path = TaskSummaryPath(options.out_dir, task);
+    char header[128];
+    std::snprintf(header, sizeof(header), "[%d/%d] c=%.3f r=%03d",
+                  task.index + 1, num_tasks, c, r);
+    // A full run writes a concentration's ensemble and the tables when it
+    // has passed that concentration's last task.
+    const bool last_of_concentration =
+        position + 1 == selected.size() ||
+        tasks[selected[position + 1]].concentration_index !=
+            task.concentration_index;
+    auto finish_task = [&] {
+      if (full_run && last_of_concentration) {
+        CollectExperiment(config, options.out_dir, CollectScope::kEverything);
+      } else {
+        CollectExperiment(config, options.out_dir, CollectScope::kRunsTable);
       }
-      MakeDirectories(task_dir);
-
-      RealizationResult result;
-      result.experiment_seed = config.seed;
-      result.seed = RealizationSeed(config, c, r);
-      result.vacancy_concentration = c;
-      result.realization = r;
-      result.lx = config.network.lx;
-      result.ly = config.network.ly;
-      result.threads = config.relax.threads;
-      result.lbfgs_rank = config.relax.line_search.lbfgs_rank;
-
-      NetworkOptions network_options = config.network;
-      network_options.vacancy_concentration = c;
-      const auto build_start = std::chrono::steady_clock::now();
-      const Network network = BuildNetwork(network_options, result.seed);
-      result.network_build_seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                        build_start)
-              .count();
-      result.vacancies = network.vacancies;
-      result.discarded_nodes = network.discarded_nodes;
-      result.nodes = network.num_nodes();
-      result.free_nodes = network.num_free_nodes();
-      result.springs = network.num_springs();
-      char counts[256];
-      std::snprintf(counts, sizeof(counts),
-                    "%s: seed %llu, %lld vacancies, %lld nodes discarded, "
-                    "%lld nodes, %lld springs",
-                    header, static_cast<unsigned long long>(result.seed),
-                    static_cast<long long>(result.vacancies),
-                    static_cast<long long>(result.discarded_nodes),
-                    static_cast<long long>(result.nodes),
-                    static_cast<long long>(result.springs));
-      Log(options.log, counts);
-
-      std::vector<double> displacement;
-      result.relax = Relax(network, config.relax, &displacement, progress);
-      Log(options.log, std::string(header) + ": " + result.relax.BriefReport());
-
-      if (config.output.network) {
-        WriteNetworkFile(JoinPath(task_dir, "network.h5"), network,
-                         displacement);
-      }
-      WriteFileAtomically(JoinPath(task_dir, "trace.csv"),
-                          TraceCsv(result.relax.trace));
-      if (config.analysis.enabled) {
-        const NetworkAnalysis analysis = AnalyzeNetwork(
-            network, RelaxedPositions(network, displacement), config.analysis);
-        WriteNetworkAnalysis(task_dir, analysis);
-        analyses.push_back(analysis);
-        const int q2 = QIndex(config, 2.0);
-        char line[160];
-        std::snprintf(
-            line, sizeof(line),
-            "%s: analysed in %.2f s, w_sat %.4g, H_2(2^-3.5) %.4f", header,
-            analysis.seconds, analysis.surface.width_saturation,
-            q2 >= 0 ? HurstAt(analysis.surface.hurst, q2, kTableLength)
-                    : std::nan(""));
-        Log(options.log, line);
-      }
-      // summary.yaml last: its presence marks the task complete.
-      WriteFileAtomically(summary_path, SummaryYaml(result));
-      report.converged += result.relax.converged ? 1 : 0;
-      report.results.push_back(result);
-      WriteFileAtomically(JoinPath(options.out_dir, "runs.csv"),
-                          RunsCsv(report.results));
+    };
+    auto skip_done = [&] {
+      report.results.push_back(
+          ParseSummaryYaml(ReadFile(summary_path), summary_path));
+      ++report.skipped;
+      report.converged += report.results.back().relax.converged ? 1 : 0;
+      Log(options.log, std::string(header) + ": done earlier, skipped (" +
+                           summary_path + ")");
+      if (full_run && last_of_concentration) finish_task();
+    };
+    if (PathExists(summary_path) && !options.overwrite) {
+      skip_done();
+      continue;
     }
+    MakeDirectories(task_dir);
+    FileLock task_lock =
+        FileLock::TryAcquire(TaskLockPath(options.out_dir, task));
+    if (!task_lock.held()) {
+      ++report.busy;
+      Log(options.log, std::string(header) + ": being run by " +
+                           task_lock.holder() + " (" +
+                           TaskLockPath(options.out_dir, task) + "), skipped");
+      continue;
+    }
+    // It may have finished between the check above and the lock.
+    if (PathExists(summary_path) && !options.overwrite) {
+      task_lock.Release();
+      skip_done();
+      continue;
+    }
+
+    RealizationResult result;
+    result.experiment_seed = config.seed;
+    result.seed = task.seed;
+    result.vacancy_concentration = c;
+    result.realization = r;
+    result.lx = config.network.lx;
+    result.ly = config.network.ly;
+    result.threads = config.relax.threads;
+    result.lbfgs_rank = config.relax.line_search.lbfgs_rank;
+
+    NetworkOptions network_options = config.network;
+    network_options.vacancy_concentration = c;
+    const auto build_start = std::chrono::steady_clock::now();
+    const Network network = BuildNetwork(network_options, result.seed);
+    result.network_build_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                      build_start)
+            .count();
+    result.vacancies = network.vacancies;
+    result.discarded_nodes = network.discarded_nodes;
+    result.nodes = network.num_nodes();
+    result.free_nodes = network.num_free_nodes();
+    result.springs = network.num_springs();
+    char counts[256];
+    std::snprintf(counts, sizeof(counts),
+                  "%s: seed %llu, %lld vacancies, %lld nodes discarded, "
+                  "%lld nodes, %lld springs",
+                  header, static_cast<unsigned long long>(result.seed),
+                  static_cast<long long>(result.vacancies),
+                  static_cast<long long>(result.discarded_nodes),
+                  static_cast<long long>(result.nodes),
+                  static_cast<long long>(result.springs));
+    Log(options.log, counts);
+
+    std::vector<double> displacement;
+    result.relax = Relax(network, config.relax, &displacement, progress);
+    Log(options.log, std::string(header) + ": " + result.relax.BriefReport());
+
+    if (config.output.network) {
+      WriteNetworkFile(JoinPath(task_dir, "network.h5"), network, displacement);
+    }
+    WriteFileAtomically(JoinPath(task_dir, "trace.csv"),
+                        TraceCsv(result.relax.trace));
     if (config.analysis.enabled) {
-      ConcentrationSummary summary;
-      summary.vacancy_concentration = c;
-      summary.ensemble = AnalyzeEnsemble(analyses, config.analysis.scaling);
-      const std::string ensemble_dir = JoinPath(
-          JoinPath(options.out_dir, ConcentrationDirectory(c)), "ensemble");
-      MakeDirectories(ensemble_dir);
-      WriteEnsembleAnalysis(ensemble_dir, summary.ensemble);
-      concentration_summaries.push_back(std::move(summary));
-      WriteTopLevelTables(options.out_dir, config.analysis.scaling.q,
-                          concentration_summaries);
+      const NetworkAnalysis analysis = AnalyzeNetwork(
+          network, RelaxedPositions(network, displacement), config.analysis);
+      WriteNetworkAnalysis(task_dir, analysis);
+      const int q2 = QIndex(config, 2.0);
+      char line[160];
+      std::snprintf(line, sizeof(line),
+                    "%s: analysed in %.2f s, w_sat %.4g, H_2(2^-3.5) %.4f",
+                    header, analysis.seconds, analysis.surface.width_saturation,
+                    q2 >= 0 ? HurstAt(analysis.surface.hurst, q2, kTableLength)
+                            : std::nan(""));
+      Log(options.log, line);
     }
+    // summary.yaml last: its presence marks the task complete.
+    WriteFileAtomically(summary_path, SummaryYaml(result));
+    report.converged += result.relax.converged ? 1 : 0;
+    report.results.push_back(result);
+    task_lock.Release();
+    finish_task();
   }
-  WriteFileAtomically(JoinPath(options.out_dir, "runs.csv"),
-                      RunsCsv(report.results));
+  // Concentrations whose last task was busy here still get their ensemble.
+  if (full_run && report.busy > 0) {
+    CollectExperiment(config, options.out_dir, CollectScope::kEverything);
+  }
   return report;
 }
 

@@ -10,6 +10,7 @@
 
 #include "experiment/config.h"
 #include "experiment/summary_file.h"
+#include "experiment/tasks.h"
 #include "network/network.h"
 
 namespace gelnet {
@@ -21,6 +22,9 @@ struct RunOptions {
   bool overwrite = false;
   // Where progress goes; nullptr for silence.
   std::ostream* log = nullptr;
+  // The task indices to run (ExperimentTasks; ParseTaskSelection); empty for
+  // all of them.
+  std::vector<int> tasks;
 };
 
 // A run refused before anything was written (e.g. OUT holds another
@@ -31,8 +35,11 @@ class RunSetupError : public std::runtime_error {
 };
 
 struct RunReport {
+  // Tasks selected, of them done earlier (skipped), being run by another
+  // process (busy, skipped), and converged (this run's or earlier).
   int tasks = 0;
   int skipped = 0;
+  int busy = 0;
   int converged = 0;
   std::vector<RealizationResult> results;
 };
@@ -41,19 +48,18 @@ struct RunReport {
 std::vector<double> RelaxedPositions(const Network& network,
                                      const std::vector<double>& u);
 
-// "c0.400": the directory of concentration c (three decimals).
-std::string ConcentrationDirectory(double vacancy_concentration);
-// "r000": the directory of realisation r.
-std::string RealizationDirectory(int realization);
-
-// Writes OUT/config.yaml (the resolved configuration), then for each task
-// OUT/cC/rRRR/network.h5 (if config.output.network), the analysis CSVs (if
-// config.analysis.enabled) and summary.yaml, and after each task OUT/runs.csv;
-// after each concentration OUT/cC/ensemble/ and the top-level tables
-// hurst_table.csv, saturation.csv and crossover.csv. A task whose
-// summary.yaml exists is skipped (resume; its analysis is read back) unless
-// options.overwrite. Throws RunSetupError if OUT/config.yaml exists and
-// describes a different experiment.
+// Writes OUT/config.yaml (the resolved configuration), then for each
+// selected task OUT/cC/rRRR/network.h5 (if config.output.network), the
+// analysis CSVs (if config.analysis.enabled) and summary.yaml, and after each
+// task OUT/runs.csv (CollectExperiment, kRunsTable); a full run (no
+// options.tasks) also writes, after each concentration, OUT/cC/ensemble/ and
+// the top-level tables (kEverything), while a run of selected tasks leaves
+// those to `gelnet collect`. A task whose summary.yaml exists is skipped
+// (resume) unless options.overwrite; a task whose lock another process holds
+// is skipped as busy. Processes may run tasks of one OUT at once: each task
+// writes only its own directory under its lock, and the shared files are
+// written under OUT's lock. Throws RunSetupError if OUT/config.yaml exists and
+// describes a different experiment, or a selected task does not exist.
 RunReport RunExperiment(const ExperimentConfig& config,
                         const RunOptions& options);
 

@@ -6,20 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "experiment/files.h"
 #include "experiment/version.h"
 
 namespace gelnet {
 namespace {
 
-// Shortest text that reads back to the same double.
-std::string Exact(double value) {
-  char buffer[32];
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof(buffer), "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
+std::string Exact(double value) { return ShortestRoundTrip(value); }
 
 template <typename T>
 T Field(const YAML::Node& node, const char* key, const std::string& source) {

@@ -1,0 +1,69 @@
+#include "experiment/collect.h"
+
+#include <utility>
+
+#include "analysis/analysis.h"
+#include "experiment/analysis_files.h"
+#include "experiment/files.h"
+#include "experiment/summary_file.h"
+
+namespace gelnet {
+
+std::string SharedFilesLockPath(const std::string& out_dir) {
+  return JoinPath(out_dir, ".lock");
+}
+
+CollectReport CollectExperiment(const ExperimentConfig& config,
+                                const std::string& out_dir,
+                                CollectScope scope) {
+  const std::vector<ExperimentTask> tasks = ExperimentTasks(config);
+  CollectReport report;
+  report.tasks = static_cast<int>(tasks.size());
+  const FileLock lock = FileLock::Acquire(SharedFilesLockPath(out_dir));
+
+  std::vector<RealizationResult> results;
+  std::vector<std::vector<int>> complete_by_concentration(
+      config.vacancy_concentrations.size());
+  for (const ExperimentTask& task : tasks) {
+    const std::string summary_path = TaskSummaryPath(out_dir, task);
+    if (!PathExists(summary_path)) {
+      report.missing.push_back(task);
+      if (TaskStateIn(out_dir, task) == TaskState::kRunning) {
+        report.running.push_back(task);
+      }
+      continue;
+    }
+    results.push_back(ParseSummaryYaml(ReadFile(summary_path), summary_path));
+    complete_by_concentration[task.concentration_index].push_back(task.index);
+    ++report.complete;
+  }
+  WriteFileAtomically(JoinPath(out_dir, "runs.csv"), RunsCsv(results));
+  if (scope == CollectScope::kRunsTable || !config.analysis.enabled) {
+    return report;
+  }
+
+  std::vector<ConcentrationSummary> rows;
+  for (size_t ci = 0; ci < config.vacancy_concentrations.size(); ++ci) {
+    if (complete_by_concentration[ci].empty()) continue;
+    std::vector<NetworkAnalysis> analyses;
+    for (const int index : complete_by_concentration[ci]) {
+      analyses.push_back(
+          ReadNetworkAnalysis(JoinPath(out_dir, tasks[index].directory)));
+    }
+    ConcentrationSummary row;
+    row.vacancy_concentration = config.vacancy_concentrations[ci];
+    row.ensemble = AnalyzeEnsemble(analyses, config.analysis.scaling);
+    const std::string ensemble_dir = JoinPath(
+        JoinPath(out_dir, ConcentrationDirectory(row.vacancy_concentration)),
+        "ensemble");
+    MakeDirectories(ensemble_dir);
+    WriteEnsembleAnalysis(ensemble_dir, row.ensemble);
+    rows.push_back(std::move(row));
+  }
+  if (!rows.empty()) {
+    WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
+  }
+  return report;
+}
+
+}  // namespace gelnet

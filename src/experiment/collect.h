@@ -1,0 +1,48 @@
+// `gelnet collect`: the shared files of an output directory (runs.csv, the
+// ensembles and the top-level tables), built from the tasks found complete
+// on disk, so that any number of processes may have run the tasks.
+#ifndef GELNET_EXPERIMENT_COLLECT_H_
+#define GELNET_EXPERIMENT_COLLECT_H_
+
+#include <string>
+#include <vector>
+
+#include "experiment/config.h"
+#include "experiment/tasks.h"
+
+namespace gelnet {
+
+enum class CollectScope {
+  // OUT/runs.csv only: cheap, after every task.
+  kRunsTable,
+  // runs.csv, OUT/cC/ensemble/ and hurst_table.csv, saturation.csv,
+  // crossover.csv.
+  kEverything,
+};
+
+struct CollectReport {
+  int tasks = 0;
+  int complete = 0;
+  // Tasks without a summary.yaml, in index order, and those of them that
+  // another process is running now.
+  std::vector<ExperimentTask> missing;
+  std::vector<ExperimentTask> running;
+
+  bool IsComplete() const { return missing.empty(); }
+};
+
+// The lock that serialises writers of the shared files of out_dir.
+std::string SharedFilesLockPath(const std::string& out_dir);
+
+// Writes, under the lock of SharedFilesLockPath and each file atomically:
+// OUT/runs.csv (one row per complete task, in index order) and, for
+// kEverything with config.analysis.enabled, OUT/cC/ensemble/ of every
+// concentration with at least one complete task and the top-level tables
+// over those concentrations (their `realizations` column counts the tasks
+// used). Throws std::runtime_error naming a file that cannot be read.
+CollectReport CollectExperiment(const ExperimentConfig& config,
+                                const std::string& out_dir, CollectScope scope);
+
+}  // namespace gelnet
+
+#endif  // GELNET_EXPERIMENT_COLLECT_H_

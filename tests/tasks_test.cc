@@ -1,0 +1,272 @@
+// Tasks, task selection, locks and collect: the pieces that let several
+// processes (or Slurm array elements) share one output directory.
+#include "experiment/tasks.h"
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "experiment/analysis_files.h"
+#include "experiment/collect.h"
+#include "experiment/config.h"
+#include "experiment/files.h"
+#include "experiment/runner.h"
+#include "gtest/gtest.h"
+
+namespace gelnet {
+namespace {
+
+bool Exists(const std::string& path) {
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+std::string FreshDirectory(const std::string& name) {
+  const std::string path = ::testing::TempDir() + "gelnet_tasks_test_" + name;
+  std::system(("rm -rf '" + path + "'").c_str());
+  return path;
+}
+
+// Two concentrations with 2 and 3 realisations: 5 tasks.
+ExperimentConfig SmallConfig() {
+  return ParseExperimentConfig(
+      "name: small\n"
+      "seed: 11\n"
+      "network: {lx: 8, ly: 6, vacancy_concentrations: [0.0, 0.2], "
+      "realizations_by_concentration: [2, 3]}\n"
+      "relax: {quiet: true, threads: 1}\n",
+      "small.yaml");
+}
+
+TEST(Tasks, AreNumberedInRunOrderWithTheirDerivedSeedsAndDirectories) {
+  const ExperimentConfig config = SmallConfig();
+  const std::vector<ExperimentTask> tasks = ExperimentTasks(config);
+  ASSERT_EQ(tasks.size(), 5u);
+  const double c[] = {0.0, 0.0, 0.2, 0.2, 0.2};
+  const int r[] = {0, 1, 0, 1, 2};
+  const char* directory[] = {"c0.000/r000", "c0.000/r001", "c0.200/r000",
+                             "c0.200/r001", "c0.200/r002"};
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(tasks[i].index, i);
+    EXPECT_EQ(tasks[i].vacancy_concentration, c[i]);
+    EXPECT_EQ(tasks[i].concentration_index, i < 2 ? 0 : 1);
+    EXPECT_EQ(tasks[i].realization, r[i]);
+    EXPECT_EQ(tasks[i].seed, RealizationSeed(config, c[i], r[i]));
+    EXPECT_EQ(tasks[i].directory, directory[i]);
+  }
+  EXPECT_EQ(static_cast<int>(tasks.size()), config.NumTasks());
+}
+
+TEST(Tasks, SelectionTakesListsAndRangesSortedAndDistinct) {
+  EXPECT_EQ(ParseTaskSelection("3", 10), (std::vector<int>{3}));
+  EXPECT_EQ(ParseTaskSelection("7-9,3,8", 10), (std::vector<int>{3, 7, 8, 9}));
+  EXPECT_EQ(ParseTaskSelection("0-9", 10).size(), 10u);
+  EXPECT_EQ(ParseTaskSelection("4-4", 10), (std::vector<int>{4}));
+}
+
+TEST(Tasks, SelectionErrorsNameTheFieldAndTheAllowedRange) {
+  for (const char* bad :
+       {"", "a", "5-3", "10", "1,", "-1", "2-", "1,,2", "3.5", " 3"}) {
+    try {
+      ParseTaskSelection(bad, 10);
+      ADD_FAILURE() << "'" << bad << "' was accepted";
+    } catch (const TaskSelectionError& e) {
+      EXPECT_NE(std::string(e.what()).find("allowed task indices: 0..9"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+TEST(FileLock, ExcludesASecondHolderUntilReleased) {
+  const std::string path = FreshDirectory("lock");
+  MakeDirectories(path);
+  const std::string file = path + "/.lock";
+  EXPECT_FALSE(FileLock::IsHeld(file));  // no file yet
+  FileLock first = FileLock::TryAcquire(file);
+  ASSERT_TRUE(first.held());
+  EXPECT_TRUE(FileLock::IsHeld(file));
+  const FileLock second = FileLock::TryAcquire(file);
+  EXPECT_FALSE(second.held());
+  EXPECT_EQ(
+      second.holder().rfind("pid " + std::to_string(::getpid()) + " on ", 0),
+      0u)
+      << second.holder();
+  first.Release();
+  EXPECT_FALSE(FileLock::IsHeld(file));
+  const FileLock third = FileLock::TryAcquire(file);
+  EXPECT_TRUE(third.held());
+}
+
+TEST(FileLock, IsFreedWhenItsHolderProcessIsKilled) {
+  const std::string path = FreshDirectory("lock_killed");
+  MakeDirectories(path);
+  const std::string file = path + "/.lock";
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    FileLock lock = FileLock::TryAcquire(file);
+    const char byte = lock.held() ? 'y' : 'n';
+    [[maybe_unused]] const ssize_t written = ::write(ready[1], &byte, 1);
+    ::pause();  // killed by the parent while holding the lock
+    ::_exit(0);
+  }
+  char byte = 0;
+  ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+  ASSERT_EQ(byte, 'y');
+  EXPECT_TRUE(FileLock::IsHeld(file));
+  EXPECT_FALSE(FileLock::TryAcquire(file).held());
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ::close(ready[0]);
+  ::close(ready[1]);
+  EXPECT_FALSE(FileLock::IsHeld(file));
+  EXPECT_TRUE(FileLock::TryAcquire(file).held());
+}
+
+// Every file a full run writes that does not hold a wall time.
+std::vector<std::string> ResultFiles(const ExperimentConfig& config) {
+  std::vector<std::string> files = {"hurst_table.csv", "saturation.csv",
+                                    "crossover.csv", "config.yaml"};
+  for (const double c : config.vacancy_concentrations) {
+    for (const char* name : {"correlation.csv", "hurst.csv", "width.csv"}) {
+      files.push_back(ConcentrationDirectory(c) + "/ensemble/" + name);
+    }
+  }
+  for (const ExperimentTask& task : ExperimentTasks(config)) {
+    for (const char* name : {"surface.csv", "correlation.csv", "hurst.csv",
+                             "width.csv", "network.h5"}) {
+      files.push_back(task.directory + "/" + name);
+    }
+  }
+  return files;
+}
+
+// The lines of OUT/runs.csv without their last field (wall_seconds).
+std::vector<std::string> RunsRowsButWallTime(const std::string& out_dir) {
+  std::vector<std::string> rows;
+  const std::string text = ReadFile(out_dir + "/runs.csv");
+  size_t start = 0;
+  while (start < text.size()) {
+    const size_t end = text.find('\n', start);
+    const std::string line = text.substr(start, end - start);
+    EXPECT_NE(line.rfind(','), std::string::npos) << line;
+    rows.push_back(line.substr(0, line.rfind(',')));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return rows;
+}
+
+TEST(Runner, SelectedTasksThenCollectEqualAFullRunBitForBit) {
+  const ExperimentConfig config = SmallConfig();
+  RunOptions full;
+  full.out_dir = FreshDirectory("full");
+  RunExperiment(config, full);
+
+  RunOptions part;
+  part.out_dir = FreshDirectory("part");
+  part.tasks = {4, 2};
+  const RunReport first = RunExperiment(config, part);
+  EXPECT_EQ(first.tasks, 2);
+  // A selection leaves the ensembles and tables to collect.
+  EXPECT_FALSE(Exists(part.out_dir + "/hurst_table.csv"));
+  EXPECT_TRUE(Exists(part.out_dir + "/runs.csv"));
+  EXPECT_EQ(RunsRowsButWallTime(part.out_dir).size(), 3u);  // header + 2
+  part.tasks = {0, 1, 3};
+  RunExperiment(config, part);
+  const CollectReport collected =
+      CollectExperiment(config, part.out_dir, CollectScope::kEverything);
+  EXPECT_TRUE(collected.IsComplete());
+  EXPECT_EQ(collected.complete, 5);
+
+  for (const std::string& file : ResultFiles(config)) {
+    ASSERT_TRUE(Exists(full.out_dir + "/" + file)) << file;
+    EXPECT_EQ(ReadFile(part.out_dir + "/" + file),
+              ReadFile(full.out_dir + "/" + file))
+        << file;
+  }
+  // runs.csv: the same rows in the same order, but for the wall time.
+  EXPECT_EQ(RunsRowsButWallTime(part.out_dir),
+            RunsRowsButWallTime(full.out_dir));
+  EXPECT_EQ(RunsRowsButWallTime(part.out_dir).size(), 6u);
+}
+
+TEST(Runner, SkipsATaskWhoseLockIsHeldAndCollectReportsItRunning) {
+  const ExperimentConfig config = SmallConfig();
+  const std::vector<ExperimentTask> tasks = ExperimentTasks(config);
+  RunOptions options;
+  options.out_dir = FreshDirectory("busy");
+  MakeDirectories(options.out_dir + "/" + tasks[3].directory);
+  FileLock other =
+      FileLock::TryAcquire(TaskLockPath(options.out_dir, tasks[3]));
+  ASSERT_TRUE(other.held());
+
+  const RunReport report = RunExperiment(config, options);
+  EXPECT_EQ(report.tasks, 5);
+  EXPECT_EQ(report.busy, 1);
+  EXPECT_EQ(report.results.size(), 4u);
+  EXPECT_FALSE(Exists(TaskSummaryPath(options.out_dir, tasks[3])));
+  EXPECT_EQ(TaskStateIn(options.out_dir, tasks[3]), TaskState::kRunning);
+  EXPECT_EQ(TaskStateIn(options.out_dir, tasks[4]), TaskState::kDone);
+
+  const CollectReport partial =
+      CollectExperiment(config, options.out_dir, CollectScope::kEverything);
+  EXPECT_FALSE(partial.IsComplete());
+  ASSERT_EQ(partial.missing.size(), 1u);
+  EXPECT_EQ(partial.missing[0].index, 3);
+  ASSERT_EQ(partial.running.size(), 1u);
+  // The tables are over the finished tasks: 2 at c = 0 and 2 of 3 at 0.2.
+  const CsvTable table = ReadCsv(options.out_dir + "/hurst_table.csv");
+  ASSERT_EQ(table.rows.size(), 2u);
+  EXPECT_EQ(table.rows[0][table.Column("realizations")], 2.0);
+  EXPECT_EQ(table.rows[1][table.Column("realizations")], 2.0);
+
+  other.Release();
+  EXPECT_EQ(TaskStateIn(options.out_dir, tasks[3]), TaskState::kPending);
+  const RunReport second = RunExperiment(config, options);
+  EXPECT_EQ(second.skipped, 4);
+  EXPECT_EQ(second.busy, 0);
+  const CollectReport complete =
+      CollectExperiment(config, options.out_dir, CollectScope::kEverything);
+  EXPECT_TRUE(complete.IsComplete());
+  EXPECT_EQ(ReadCsv(options.out_dir + "/hurst_table.csv")
+                .rows[1][table.Column("realizations")],
+            3.0);
+}
+
+TEST(Runner, RejectsATaskThatDoesNotExistBeforeWritingAnything) {
+  RunOptions options;
+  options.out_dir = FreshDirectory("no_such_task");
+  options.tasks = {5};
+  EXPECT_THROW(RunExperiment(SmallConfig(), options), RunSetupError);
+  EXPECT_FALSE(Exists(options.out_dir));
+}
+
+TEST(Tasks, CsvListsEveryTaskWithItsState) {
+  const ExperimentConfig config = SmallConfig();
+  RunOptions options;
+  options.out_dir = FreshDirectory("csv");
+  options.tasks = {1};
+  RunExperiment(config, options);
+  const std::string csv = TasksCsv(ExperimentTasks(config), options.out_dir);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "index,vacancy_concentration,realization,seed,directory,state");
+  const std::string row1 = "\n1,0,1," +
+                           std::to_string(RealizationSeed(config, 0.0, 1)) +
+                           "," + options.out_dir + "/c0.000/r001,done\n";
+  EXPECT_NE(csv.find(row1), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n4,0.2,2,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("/c0.200/r002,pending\n"), std::string::npos) << csv;
+}
+
+}  // namespace
+}  // namespace gelnet
