@@ -238,6 +238,77 @@ TEST_P(RelaxEveryMinimizer, FunctionToleranceActsOnTheTotalEnergy) {
   }
 }
 
+TEST_P(RelaxEveryMinimizer, ResumedFromACheckpointMeetsTheSameCriterion) {
+  RelaxOptions options = Options();
+  if (!MinimizerSupportsCheckpoints(options.minimizer)) {
+    // No checkpoints: asking for them changes nothing and writes none.
+    options.checkpoint_seconds = 1e-9;
+    int written = 0;
+    std::vector<double> u;
+    const RelaxSummary summary =
+        Relax(MakeNetwork(8, 6, 0.0, 3), options, &u, nullptr, nullptr,
+              [&written](const RelaxCheckpoint&) { ++written; });
+    EXPECT_EQ(written, 0);
+    EXPECT_EQ(summary.checkpoints, 0);
+    return;
+  }
+  // A checkpoint at every iteration (checkpoint_seconds far below one
+  // iteration's time); resume from the one taken at a third of the run.
+  const Network network = MakeNetwork(12, 10, 0.0, 42);
+  options.force_tolerance = 1e-7;
+  options.checkpoint_seconds = 1e-9;
+  std::vector<RelaxCheckpoint> checkpoints;
+  std::vector<double> u_full;
+  const RelaxSummary full =
+      Relax(network, options, &u_full, nullptr, nullptr,
+            [&](const RelaxCheckpoint& c) { checkpoints.push_back(c); });
+  ASSERT_TRUE(full.converged) << full.BriefReport();
+  ASSERT_GT(checkpoints.size(), 3u);
+  EXPECT_EQ(full.checkpoints, static_cast<int>(checkpoints.size()));
+  const RelaxCheckpoint& middle = checkpoints[checkpoints.size() / 3];
+  EXPECT_EQ(middle.minimizer, options.minimizer);
+  EXPECT_EQ(middle.initial_energy, full.initial_energy);
+  EXPECT_GT(middle.iterations, 0);
+  EXPECT_LT(middle.iterations, full.iterations);
+  ASSERT_FALSE(middle.trace.empty());
+  EXPECT_EQ(middle.trace.back().iteration, middle.iterations);
+  // The checkpoint's displacements are where the run was: their energy is
+  // the trace's energy at that iteration.
+  EXPECT_NEAR(NetworkEnergy(network, middle.displacement, nullptr),
+              middle.trace.back().energy, 1e-9 * full.initial_energy);
+
+  options.checkpoint_seconds = 0.0;
+  std::vector<double> u_resumed(u_full.size(), 0.0);
+  const RelaxSummary resumed =
+      Relax(network, options, &u_resumed, nullptr, &middle);
+  EXPECT_TRUE(resumed.converged) << resumed.BriefReport();
+  EXPECT_LT(EvaluateIndependently(network, u_resumed).max_force, 1e-7);
+  EXPECT_TRUE(resumed.resumed);
+  EXPECT_EQ(resumed.resumed_at_iteration, middle.iterations);
+  EXPECT_GT(resumed.iterations, middle.iterations);
+  EXPECT_EQ(resumed.initial_energy, full.initial_energy);
+  EXPECT_GE(resumed.wall_seconds, middle.wall_seconds);
+  EXPECT_EQ(resumed.trace.front().iteration, 0);
+  EXPECT_EQ(resumed.trace.back().iteration, resumed.iterations);
+}
+
+TEST_P(RelaxEveryMinimizer, RefusesACheckpointOfAnotherMinimizerOrSize) {
+  const Network network = MakeNetwork(8, 6, 0.0, 3);
+  RelaxOptions options = Options();
+  RelaxCheckpoint checkpoint;
+  checkpoint.minimizer = options.minimizer;
+  checkpoint.displacement.assign(2 * network.num_nodes() + 2, 0.0);
+  std::vector<double> u;
+  EXPECT_THROW(Relax(network, options, &u, nullptr, &checkpoint),
+               std::invalid_argument);
+  checkpoint.displacement.assign(2 * network.num_nodes(), 0.0);
+  checkpoint.minimizer = options.minimizer == MinimizerType::kFire
+                             ? MinimizerType::kNewton
+                             : MinimizerType::kFire;
+  EXPECT_THROW(Relax(network, options, &u, nullptr, &checkpoint),
+               std::invalid_argument);
+}
+
 INSTANTIATE_TEST_SUITE_P(Minimizers, RelaxEveryMinimizer,
                          ::testing::ValuesIn(MinimizerTypeNames()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
@@ -452,8 +523,8 @@ TEST(MoreThuente, ReproducesThePublishedSearchesOfItsFirstTwoTestFunctions) {
     MoreThuenteOptions options;
     options.ftol = 1e-3;
     options.gtol = 0.1;
-    const MoreThuenteResult r = MoreThuenteSearch(phi, 0.0, -0.5, row.a0,
-                                                  options);
+    const MoreThuenteResult r =
+        MoreThuenteSearch(phi, 0.0, -0.5, row.a0, options);
     EXPECT_EQ(r.status, MoreThuenteStatus::kConverged) << row.a0;
     EXPECT_EQ(r.evaluations, row.evaluations) << row.a0;
     EXPECT_NEAR(r.step, row.step, 0.05 * row.step) << row.a0;
@@ -479,8 +550,7 @@ TEST(MoreThuente, ReproducesThePublishedSearchesOfItsFirstTwoTestFunctions) {
     MoreThuenteOptions options;
     options.ftol = 0.1;
     options.gtol = 0.1;
-    const MoreThuenteResult r = MoreThuenteSearch(phi, f0, d0, row.a0,
-                                                  options);
+    const MoreThuenteResult r = MoreThuenteSearch(phi, f0, d0, row.a0, options);
     EXPECT_EQ(r.status, MoreThuenteStatus::kConverged) << row.a0;
     EXPECT_EQ(r.evaluations, row.evaluations) << row.a0;
     // The minimiser of phi is a = 1.6 - 0.004; the table's |phi'| are at
@@ -531,6 +601,56 @@ TEST(PaperLbfgs, EvaluationCapStopsAtTheLastAcceptedIterate) {
   EXPECT_EQ(stopped.energy, capped.energy);
 }
 
+TEST(PaperLbfgs, ResumedFromACheckpointEndsBitForBitAsTheUninterruptedRun) {
+  // The paper's protocol stops at its evaluation cap, not at a minimum, so
+  // a resumed run must retrace the uninterrupted one exactly: same steps,
+  // same evaluations, the same final point. Checkpoints at every iteration;
+  // resume from three of them, the last after a line-search restart if one
+  // happened.
+  const Network network = MakeNetwork(16, 12, 0.2, 7);
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kPaperLbfgs;
+  options.display.quiet = true;
+  options.threads = 1;
+  options.paper.max_evaluations = 400;
+  options.checkpoint_seconds = 1e-9;
+  std::vector<RelaxCheckpoint> checkpoints;
+  std::vector<double> u_full;
+  const RelaxSummary full =
+      Relax(network, options, &u_full, nullptr, nullptr,
+            [&](const RelaxCheckpoint& c) { checkpoints.push_back(c); });
+  ASSERT_EQ(full.termination, Termination::kMaxEvaluations)
+      << full.BriefReport();
+  ASSERT_GT(checkpoints.size(), 20u);
+  options.checkpoint_seconds = 0.0;
+  for (const size_t k :
+       {size_t{0}, checkpoints.size() / 2, checkpoints.size() - 1}) {
+    const RelaxCheckpoint& checkpoint = checkpoints[k];
+    EXPECT_FALSE(checkpoint.state.empty());
+    std::vector<double> u;
+    const RelaxSummary resumed =
+        Relax(network, options, &u, nullptr, &checkpoint);
+    EXPECT_EQ(u, u_full) << "from iteration " << checkpoint.iterations;
+    EXPECT_EQ(resumed.iterations, full.iterations);
+    EXPECT_EQ(resumed.evaluations, full.evaluations);
+    EXPECT_EQ(resumed.restarts, full.restarts);
+    EXPECT_EQ(resumed.energy, full.energy);
+    EXPECT_EQ(resumed.termination, full.termination);
+  }
+  // A checkpoint without its state restarts from the displacements: the
+  // same criterion, not the same path.
+  RelaxCheckpoint positions = checkpoints[checkpoints.size() / 2];
+  positions.state.clear();
+  positions.state_integers.clear();
+  std::vector<double> u;
+  const RelaxSummary restarted =
+      Relax(network, options, &u, nullptr, &positions);
+  EXPECT_EQ(restarted.termination, Termination::kMaxEvaluations);
+  EXPECT_LE(restarted.evaluations, options.paper.max_evaluations);
+  // ... and a different end point: what makes the exact state necessary.
+  EXPECT_NE(u, u_full);
+}
+
 TEST(PaperLbfgs, FirstStepIsAlongTheSteepestDescentDirection) {
   // Liu and Nocedal's first iteration searches along -g from the trial step
   // 1 / |g|_2, i.e. a first trial displacement of unit length. After one
@@ -556,10 +676,10 @@ TEST(PaperLbfgs, FirstStepIsAlongTheSteepestDescentDirection) {
       std::vector<double> plus = zero, minus = zero;
       plus[2 * n + k] = 1e-6;
       minus[2 * n + k] = -1e-6;
-      const double g = static_cast<double>(
-          (EvaluateIndependently(network, plus).energy -
-           EvaluateIndependently(network, minus).energy) /
-          2e-6L);
+      const double g =
+          static_cast<double>((EvaluateIndependently(network, plus).energy -
+                               EvaluateIndependently(network, minus).energy) /
+                              2e-6L);
       uu += u[2 * n + k] * u[2 * n + k];
       ug += u[2 * n + k] * g;
       gg += g * g;

@@ -24,8 +24,24 @@ double ConvergenceMonitor::ElapsedSeconds() const {
       .count();
 }
 
-bool ConvergenceMonitor::Observe(int64_t iteration, double energy,
+void ConvergenceMonitor::Resume(const RelaxCheckpoint& checkpoint) {
+  resumed_from_ = &checkpoint;
+  iteration_offset_ = checkpoint.iterations;
+  seconds_offset_ = checkpoint.wall_seconds;
+  trace_ = checkpoint.trace;
+  last_print_iteration_ = checkpoint.iterations;
+}
+
+void ConvergenceMonitor::EnableCheckpoints(double seconds, CheckpointSink sink,
+                                           const RelaxCheckpoint& base) {
+  checkpoint_seconds_ = seconds;
+  sink_ = std::move(sink);
+  base_ = base;
+}
+
+bool ConvergenceMonitor::Observe(int64_t session_iteration, double energy,
                                  double max_force, bool accepted_step) {
+  const int64_t iteration = iteration_offset_ + session_iteration;
   if (function_tolerance_ > 0.0 && accepted_step && has_previous_ &&
       iteration > previous_iteration_ &&
       std::fabs(energy - previous_energy_) <=
@@ -40,7 +56,8 @@ bool ConvergenceMonitor::Observe(int64_t iteration, double energy,
   iteration_ = iteration;
   energy_ = energy;
   max_force_ = max_force;
-  const double seconds = ElapsedSeconds();
+  const double session_seconds = ElapsedSeconds();
+  const double seconds = seconds_offset_ + session_seconds;
   // Every iteration, or a point when the iteration or the time has grown by
   // 2%. (A restarted segment observes its first iteration again: kept once.)
   const bool record =
@@ -53,18 +70,36 @@ bool ConvergenceMonitor::Observe(int64_t iteration, double energy,
     trace_.push_back({iteration, seconds, energy, max_force});
   }
   if (!quiet_) {
-    const double elapsed = seconds;
-    if (iteration == 0 ||
-        elapsed - last_print_seconds_ >= progress_interval_seconds_) {
-      Print("");
+    if (session_iteration == 0 ||
+        session_seconds - last_print_seconds_ >= progress_interval_seconds_) {
+      Print(session_iteration == 0 && iteration_offset_ > 0 ? " (resumed)"
+                                                            : "");
     }
+  }
+  if (checkpoint_seconds_ > 0.0 && sink_ && capture_ && session_iteration > 0 &&
+      session_seconds - last_checkpoint_seconds_ >= checkpoint_seconds_) {
+    RelaxCheckpoint checkpoint = base_;
+    capture_(&checkpoint);
+    checkpoint.iterations = iteration;
+    checkpoint.evaluations += base_.evaluations;
+    checkpoint.restarts += base_.restarts;
+    checkpoint.wall_seconds = seconds;
+    checkpoint.trace = trace_;
+    if (checkpoint.trace.empty() ||
+        checkpoint.trace.back().iteration != iteration) {
+      checkpoint.trace.push_back({iteration, seconds, energy, max_force});
+    }
+    sink_(checkpoint);
+    ++checkpoints_written_;
+    last_checkpoint_seconds_ = ElapsedSeconds();
   }
   return max_force < force_tolerance_;
 }
 
 void ConvergenceMonitor::Finish() {
   if (!trace_.empty() && trace_.back().iteration != iteration_) {
-    trace_.push_back({iteration_, ElapsedSeconds(), energy_, max_force_});
+    trace_.push_back(
+        {iteration_, seconds_offset_ + ElapsedSeconds(), energy_, max_force_});
   }
   if (!quiet_ && last_print_iteration_ != iteration_) Print(" (final)");
 }
@@ -79,7 +114,7 @@ void ConvergenceMonitor::Print(const char* tag) {
                 "  iter %8lld  E/spring %.12e  max force %.3e  elapsed %8.1f s"
                 "  rate %7.1f it/s%s",
                 static_cast<long long>(iteration_), energy_ / num_springs_,
-                max_force_, elapsed, rate, tag);
+                max_force_, seconds_offset_ + elapsed, rate, tag);
   progress_(line);
   last_print_seconds_ = elapsed;
   last_print_iteration_ = iteration_;

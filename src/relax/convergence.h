@@ -6,7 +6,9 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "relax/relaxer.h"
@@ -47,6 +49,28 @@ class ConvergenceMonitor {
   // state.
   const std::vector<TracePoint>& trace() const { return trace_; }
 
+  // Continuing a checkpoint: the minimiser counts its iterations from 0
+  // again, and the monitor reports, traces and checkpoints totals (its
+  // iteration plus `checkpoint.iterations`, its time plus
+  // `checkpoint.wall_seconds`), starting from the checkpoint's trace.
+  void Resume(const RelaxCheckpoint& checkpoint);
+  // The checkpoint given to Resume(), or nullptr: a minimiser that continues
+  // exactly reads its state there.
+  const RelaxCheckpoint* resumed_from() const { return resumed_from_; }
+
+  // Checkpoints: every `seconds` of this session, at the first Observe()
+  // after, if a minimiser has set a capture, `sink` gets a checkpoint. The
+  // capture fills the displacement, the session's evaluations and restarts
+  // and the minimiser's state; the monitor adds the totals, the trace and
+  // `base` (minimiser, initial energy, earlier sessions' counts).
+  using CheckpointCapture = std::function<void(RelaxCheckpoint* checkpoint)>;
+  void EnableCheckpoints(double seconds, CheckpointSink sink,
+                         const RelaxCheckpoint& base);
+  void set_checkpoint_capture(CheckpointCapture capture) {
+    capture_ = std::move(capture);
+  }
+  int checkpoints_written() const { return checkpoints_written_; }
+
  private:
   void Print(const char* tag);
 
@@ -68,6 +92,17 @@ class ConvergenceMonitor {
   double energy_ = 0.0;
   double max_force_ = 0.0;
   std::vector<TracePoint> trace_;
+  // Resume() offsets.
+  int64_t iteration_offset_ = 0;
+  double seconds_offset_ = 0.0;
+  // Checkpoints.
+  double checkpoint_seconds_ = 0.0;
+  double last_checkpoint_seconds_ = 0.0;
+  CheckpointSink sink_;
+  CheckpointCapture capture_;
+  RelaxCheckpoint base_;
+  int checkpoints_written_ = 0;
+  const RelaxCheckpoint* resumed_from_ = nullptr;
 };
 
 }  // namespace gelnet

@@ -223,12 +223,52 @@ void ConfigureProcessForRelaxation() {
   });
 }
 
-RelaxSummary Relax(const Network& network, const RelaxOptions& options,
+bool MinimizerSupportsCheckpoints(MinimizerType minimizer) {
+  switch (minimizer) {
+    case MinimizerType::kPaperLbfgs:
+    case MinimizerType::kLbfgs:
+    case MinimizerType::kFusedLbfgs:
+    case MinimizerType::kSteepestDescent:
+    case MinimizerType::kNonlinearCg:
+    case MinimizerType::kFire:
+    case MinimizerType::kPreconditionedLbfgs:
+      return true;
+    default:
+      return false;
+  }
+}
+
+RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
                    std::vector<double>* displacement,
-                   const ProgressSink& progress) {
+                   const ProgressSink& progress, const RelaxCheckpoint* resume,
+                   const CheckpointSink& checkpoint) {
   std::string error;
-  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  if (!requested.IsValid(&error)) throw std::invalid_argument(error);
   const size_t size = 2 * static_cast<size_t>(network.num_nodes());
+  RelaxOptions options = requested;
+  if (resume != nullptr) {
+    if (resume->minimizer != requested.minimizer) {
+      throw std::invalid_argument(
+          std::string("the checkpoint is of minimizer ") +
+          MinimizerTypeToString(resume->minimizer) + ", the run uses " +
+          MinimizerTypeToString(requested.minimizer));
+    }
+    if (resume->displacement.size() != size) {
+      throw std::invalid_argument(
+          "the checkpoint has " + std::to_string(resume->displacement.size()) +
+          " displacements, the network needs " + std::to_string(size));
+    }
+    *displacement = resume->displacement;
+    // The caps count what the earlier sessions did.
+    options.max_iterations = static_cast<int>(
+        std::max<int64_t>(0, requested.max_iterations - resume->iterations));
+    options.max_restarts =
+        std::max(0, requested.max_restarts - resume->restarts);
+    if (requested.paper.max_evaluations > 0) {
+      options.paper.max_evaluations = static_cast<int>(std::max<int64_t>(
+          1, requested.paper.max_evaluations - resume->evaluations));
+    }
+  }
   if (displacement->empty()) displacement->assign(size, 0.0);
   if (displacement->size() != size) {
     throw std::invalid_argument(
@@ -249,7 +289,32 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& options,
   summary.initial_energy = NetworkEnergy(network, *displacement, &gradient);
 
   ConvergenceMonitor monitor(options, network.num_springs(), progress);
-  if (network.num_free_nodes() == 0) {
+  RelaxCheckpoint base;
+  base.minimizer = options.minimizer;
+  base.initial_energy = summary.initial_energy;
+  if (resume != nullptr) {
+    base = *resume;
+    base.state.clear();
+    base.state_integers.clear();
+    base.trace.clear();
+    base.displacement.clear();
+    summary.initial_energy = resume->initial_energy;
+    summary.resumed = true;
+    summary.resumed_at_iteration = resume->iterations;
+    monitor.Resume(*resume);
+  }
+  if (options.checkpoint_seconds > 0.0 && checkpoint) {
+    monitor.EnableCheckpoints(options.checkpoint_seconds, checkpoint, base);
+  }
+  const bool out_of_evaluations =
+      resume != nullptr && requested.paper.max_evaluations > 0 &&
+      options.minimizer == MinimizerType::kPaperLbfgs &&
+      resume->evaluations >= requested.paper.max_evaluations;
+  if (out_of_evaluations) {
+    summary.termination = Termination::kMaxEvaluations;
+    summary.termination_message =
+        "paper_lbfgs had used up its evaluations before the checkpoint.";
+  } else if (network.num_free_nodes() == 0) {
     summary.termination = Termination::kForceTolerance;
     summary.termination_message = "no free nodes";
   } else {
@@ -260,8 +325,16 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& options,
           std::to_string(static_cast<int>(options.minimizer)));
     }
     entry->relax(network, options, &monitor, displacement, &summary);
+    monitor.set_checkpoint_capture(nullptr);  // it refers to the minimiser's
   }
   monitor.Finish();
+  if (resume != nullptr) {
+    summary.iterations += resume->iterations;
+    summary.evaluations += resume->evaluations;
+    summary.gradient_evaluations += resume->evaluations;
+    summary.restarts += resume->restarts;
+  }
+  summary.checkpoints = monitor.checkpoints_written();
 
   summary.energy = NetworkEnergy(network, *displacement, &gradient);
   summary.max_force = MaxFreeForce(network, gradient);
@@ -275,7 +348,8 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& options,
         " (minimiser's gradient met the tolerance, the recomputed force did "
         "not)";
   }
-  summary.wall_seconds = monitor.ElapsedSeconds();
+  summary.wall_seconds = monitor.ElapsedSeconds() +
+                         (resume != nullptr ? resume->wall_seconds : 0.0);
   summary.trace = monitor.trace();
   return summary;
 }

@@ -494,6 +494,16 @@ struct RelaxOptions {
   // Ceres num_threads for residual and Jacobian evaluation. Requires >= 1.
   int threads = 2;
 
+  // A relaxation hands a RelaxCheckpoint to Relax()'s CheckpointSink every
+  // checkpoint_seconds of its run (at the first iteration after), so that a
+  // killed run can continue (Relax(..., resume)). 0: never. Minimisers that
+  // support it: paper_lbfgs (exactly: it continues as if never stopped),
+  // lbfgs, fused_lbfgs, steepest_descent, nonlinear_cg, fire and
+  // preconditioned_lbfgs (from the checkpoint's displacements, with fresh
+  // internal state: a new factorisation, an empty L-BFGS memory, no
+  // warm-up); not trust_region and newton. Requires >= 0.
+  double checkpoint_seconds = 0.0;
+
   LineSearchOptions line_search;
 
   // Ceres nonlinear_conjugate_gradient_type, for minimizer nonlinear_cg.
@@ -594,6 +604,13 @@ struct RelaxSummary {
     double max_force = 0.0;
   };
   std::vector<Refresh> refreshes;
+  // Continued from a checkpoint (Relax(..., resume)): the iterations,
+  // evaluations and seconds above are totals over every session, and
+  // resumed_at_iteration is where the last session started.
+  bool resumed = false;
+  int64_t resumed_at_iteration = 0;
+  // Checkpoints handed to the sink in this session.
+  int checkpoints = 0;
   // Energy and max force against iteration and time, sampled about
   // logarithmically (iteration 0, then whenever the iteration count or the
   // elapsed time has grown by 2%), and the final state.
@@ -619,13 +636,54 @@ void ConfigureProcessForRelaxation();
 // Called with each progress line, already formatted.
 using ProgressSink = std::function<void(const std::string& line)>;
 
+// What a relaxation needs to continue where it stopped
+// (RelaxOptions::checkpoint_seconds): the displacements, the counts and
+// time so far, and for a minimiser that continues exactly (paper_lbfgs) its
+// own state.
+struct RelaxCheckpoint {
+  MinimizerType minimizer = MinimizerType::kPreconditionedLbfgs;
+  // Every node's displacement (2 per node) at the checkpoint.
+  std::vector<double> displacement;
+  // Totals over every session so far.
+  int64_t iterations = 0;
+  int64_t evaluations = 0;
+  int restarts = 0;
+  double wall_seconds = 0.0;
+  // The energy the first session started from (RelaxSummary::initial_energy).
+  double initial_energy = 0.0;
+  // The trace so far (RelaxSummary::trace), seconds counted from the start
+  // of the first session.
+  std::vector<TracePoint> trace;
+  // The minimiser's own state, in the minimiser's layout; empty when it
+  // restarts from `displacement` with fresh internal state.
+  std::vector<double> state;
+  std::vector<int64_t> state_integers;
+};
+
+// Receives each checkpoint; it should store it before returning.
+using CheckpointSink = std::function<void(const RelaxCheckpoint& checkpoint)>;
+
 // Relaxes `network` from the displacements in *displacement (2 per node, x
 // then y, zero for the reference configuration; resized and zeroed if empty)
 // and leaves the final displacements there. Fixed nodes keep zero
 // displacement. Throws std::invalid_argument if the options are invalid.
+//
+// With `resume` (a checkpoint of the same network and minimiser), the run
+// continues from it: *displacement is replaced by its displacements, the
+// iteration and evaluation caps count the iterations and evaluations done
+// before, and the summary's counts, times and trace are totals. With
+// options.checkpoint_seconds > 0 and a minimiser that supports it,
+// `checkpoint` receives a RelaxCheckpoint that often. Throws
+// std::invalid_argument if a resume checkpoint is of another minimiser or
+// network size.
 RelaxSummary Relax(const Network& network, const RelaxOptions& options,
                    std::vector<double>* displacement,
-                   const ProgressSink& progress = nullptr);
+                   const ProgressSink& progress = nullptr,
+                   const RelaxCheckpoint* resume = nullptr,
+                   const CheckpointSink& checkpoint = nullptr);
+
+// True if `minimizer` writes checkpoints (RelaxOptions::checkpoint_seconds).
+bool MinimizerSupportsCheckpoints(MinimizerType minimizer);
 
 }  // namespace gelnet
 

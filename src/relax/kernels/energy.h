@@ -34,6 +34,15 @@ class CompensatedSum {
     compensation_ += other.compensation_;
   }
   double Result() const { return sum_ + compensation_; }
+  // The two parts, and a sum rebuilt from them (checkpoints).
+  double sum() const { return sum_; }
+  double compensation() const { return compensation_; }
+  static CompensatedSum FromParts(double sum, double compensation) {
+    CompensatedSum result;
+    result.sum_ = sum;
+    result.compensation_ = compensation;
+    return result;
+  }
   // this - reference, accurate to about one rounding of the difference
   // rather than of the sums (their leading parts cancel exactly when close).
   double Minus(const CompensatedSum& reference) const {

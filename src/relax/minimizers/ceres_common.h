@@ -104,6 +104,9 @@ void SetLineSearchOptions(const RelaxOptions& options,
           ? ceres::HESTENES_STIEFEL
           : ceres::FLETCHER_REEVES;
   ceres_options->max_lbfgs_rank = options.line_search.lbfgs_rank;
+  // The parameters are current in the iteration callbacks, for checkpoints
+  // (a copy per iteration; no change in arithmetic).
+  ceres_options->update_state_every_iteration = true;
   ceres_options->use_approximate_eigenvalue_bfgs_scaling =
       options.line_search.approximate_eigenvalue_scaling;
   // Ceres requires WOLFE for (L-)BFGS; other directions may use either.

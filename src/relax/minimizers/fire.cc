@@ -117,6 +117,10 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
   int64_t n_negative = 0;
   int64_t iteration = 0;
   // (Evaluate before Observe reads max_force: argument order is unspecified.)
+  monitor->set_checkpoint_capture([&](RelaxCheckpoint* checkpoint) {
+    energy.FromParameters(x.data(), &checkpoint->displacement);
+    checkpoint->evaluations = evaluations;
+  });
   double e = evaluate();
   bool converged = monitor->Observe(0, e, max_force);
 

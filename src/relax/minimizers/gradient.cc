@@ -63,6 +63,12 @@ void RelaxWithGradientProblem(const Network& network,
   SetLineSearchOptions(options, Direction(options.minimizer), &solver_options);
   ForceToleranceCallback callback(monitor);
   solver_options.callbacks.push_back(&callback);
+  // x is current in the callbacks (update_state_every_iteration).
+  monitor->set_checkpoint_capture([&](RelaxCheckpoint* checkpoint) {
+    energy.FromParameters(x.data(), &checkpoint->displacement);
+    checkpoint->evaluations = summary->evaluations;
+    checkpoint->restarts = summary->restarts;
+  });
 
   RunSegments(
       options, monitor, &callback,

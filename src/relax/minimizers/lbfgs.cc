@@ -50,6 +50,13 @@ void RelaxWithCeresProblem(const Network& network, const RelaxOptions& options,
   solver_options.num_threads = options.threads;
   ForceToleranceCallback callback(monitor);
   solver_options.callbacks.push_back(&callback);
+  // The parameter blocks are *u itself, current in the callbacks
+  // (update_state_every_iteration).
+  monitor->set_checkpoint_capture([&](RelaxCheckpoint* checkpoint) {
+    checkpoint->displacement = *u;
+    checkpoint->evaluations = summary->evaluations;
+    checkpoint->restarts = summary->restarts;
+  });
 
   // Each segment re-references the energy at its starting point: residual
   // block i contributes (1/2)(r_i^2 - r_i,ref^2), tiny near the reference, so

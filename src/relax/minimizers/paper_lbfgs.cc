@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -103,16 +104,72 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
         static_cast<double>(max_evaluations), max_force);
   };
 
-  CompensatedSum reference = evaluate(x.data(), g.data());
-  max_force = MaxAbs(g);
-  bool converged = monitor->Observe(0, reference.Result(), max_force);
-  double lowest_max_force = max_force;
+  CompensatedSum reference;
+  double lowest_max_force = 0.0;
   double lowest_before_segment = std::numeric_limits<double>::infinity();
-
   int64_t iteration = 0;
   int pairs = 0;    // pairs stored, <= memory
   int newest = -1;  // slot of the newest pair
   bool fresh = true;
+
+  // The checkpoint state: x, g, s, y, rho, then the reference energy's two
+  // parts, the max force, the lowest max force and the lowest before the
+  // current segment; integers n, m, pairs, newest, fresh. With it a resumed
+  // run continues bit for bit as the uninterrupted one.
+  const size_t state_size = static_cast<size_t>(2 * n) + 2 * s.size() +
+                            static_cast<size_t>(memory) + 5;
+  monitor->set_checkpoint_capture([&](RelaxCheckpoint* checkpoint) {
+    energy.FromParameters(x.data(), &checkpoint->displacement);
+    checkpoint->evaluations = evaluations;
+    checkpoint->restarts = summary->restarts;
+    std::vector<double>& state = checkpoint->state;
+    state.clear();
+    state.reserve(state_size);
+    state.insert(state.end(), x.begin(), x.end());
+    state.insert(state.end(), g.begin(), g.end());
+    state.insert(state.end(), s.begin(), s.end());
+    state.insert(state.end(), y.begin(), y.end());
+    state.insert(state.end(), rho.begin(), rho.end());
+    state.insert(state.end(),
+                 {reference.sum(), reference.compensation(), max_force,
+                  lowest_max_force, lowest_before_segment});
+    checkpoint->state_integers = {n, memory, pairs, newest, fresh ? 1 : 0};
+  });
+
+  bool converged = false;
+  const RelaxCheckpoint* resume = monitor->resumed_from();
+  if (resume != nullptr && !resume->state.empty()) {
+    const std::vector<int64_t>& integers = resume->state_integers;
+    if (resume->state.size() != state_size || integers.size() != 5 ||
+        integers[0] != n || integers[1] != memory) {
+      throw std::invalid_argument(
+          "paper_lbfgs: the checkpoint's state is of another network size or "
+          "relax.paper_lbfgs_memory");
+    }
+    const double* state = resume->state.data();
+    auto take = [&state](std::vector<double>* into) {
+      std::copy(state, state + into->size(), into->begin());
+      state += into->size();
+    };
+    take(&x);
+    take(&g);
+    take(&s);
+    take(&y);
+    take(&rho);
+    reference = CompensatedSum::FromParts(state[0], state[1]);
+    max_force = state[2];
+    lowest_max_force = state[3];
+    lowest_before_segment = state[4];
+    pairs = static_cast<int>(integers[2]);
+    newest = static_cast<int>(integers[3]);
+    fresh = integers[4] != 0;
+    converged = monitor->Observe(0, reference.Result(), max_force);
+  } else {
+    reference = evaluate(x.data(), g.data());
+    max_force = MaxAbs(g);
+    converged = monitor->Observe(0, reference.Result(), max_force);
+    lowest_max_force = max_force;
+  }
   while (!converged) {
     if (monitor->function_tolerance_met()) {
       summary->termination = Termination::kFunctionTolerance;

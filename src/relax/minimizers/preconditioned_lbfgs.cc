@@ -188,8 +188,10 @@ void RelaxWithPreconditionedLbfgs(
   // network: intact or with_vacancies, chosen once here.
   const PreconditionerOptions::PerNetwork& per_network =
       options.preconditioned.ForNetwork(network);
-  if (options.preconditioned.warmup_force > options.force_tolerance ||
-      per_network.warmup_iterations > 0) {
+  // A resumed run (from a checkpoint) does not repeat the warm-up.
+  if (monitor->resumed_from() == nullptr &&
+      (options.preconditioned.warmup_force > options.force_tolerance ||
+       per_network.warmup_iterations > 0)) {
     // Plain L-BFGS first, with the same monitor (clock, trace, progress).
     RelaxOptions warmup = options;
     warmup.minimizer = MinimizerType::kFusedLbfgs;
@@ -229,6 +231,14 @@ void RelaxWithPreconditionedLbfgs(
   RefreshCallback callback(&force_callback, &function, z.data(),
                            options.preconditioned, per_network);
   solver_options.callbacks.push_back(&callback);
+  // z is current in the callbacks; x = x_base + M z.
+  std::vector<double> x_checkpoint(n);
+  monitor->set_checkpoint_capture([&](RelaxCheckpoint* checkpoint) {
+    function.ToDisplacements(z.data(), x_checkpoint.data());
+    energy.FromParameters(x_checkpoint.data(), &checkpoint->displacement);
+    checkpoint->evaluations = summary->evaluations;
+    checkpoint->restarts = summary->restarts;
+  });
 
   // A factorisation that failed is tried again by the next segment (a
   // restart); a later success leaves no trace of the failure but the
