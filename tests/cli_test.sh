@@ -276,6 +276,53 @@ wait $pid
   && [ -f "$work/shared/c0.000/r000/summary.yaml" ] \
   && pass "a task locked by another process is skipped with the holder named" || { fail "a task locked by another process is skipped with the holder named ($status)"; cat "$work/second.log"; }
 
+# --- checkpoints: kill -9 mid-relaxation, then the same command ---------------------
+# The paper's protocol (capped, path-dependent) must continue bit for bit.
+cat > "$work/ck.yaml" <<'YAML'
+network: {lx: 128, ly: 96, vacancy_concentrations: [0.0], realizations: 2}
+relax: {minimizer: paper_lbfgs, paper_max_evaluations: 8000, threads: 1, checkpoint_seconds: 0.3}
+YAML
+"$gelnet" run "$work/ck.yaml" --out "$work/ck_ref" -q > /dev/null 2>&1
+"$gelnet" run "$work/ck.yaml" --out "$work/ck" -q --tasks 0 > /dev/null 2>&1   # task 0 finished
+"$gelnet" run "$work/ck.yaml" --out "$work/ck" -q > /dev/null 2>&1 &
+pid=$!
+for i in $(seq 1 400); do [ -f "$work/ck/c0.000/r001/checkpoint.bin" ] && break; sleep 0.05; done
+kill -9 $pid 2> /dev/null; wait $pid 2> /dev/null
+[ -f "$work/ck/c0.000/r001/checkpoint.bin" ] && [ ! -f "$work/ck/c0.000/r001/summary.yaml" ] \
+  && pass "a killed relaxation leaves its checkpoint and no summary" || fail "a killed relaxation leaves its checkpoint and no summary"
+summary0=$(stat -c %Y.%s "$work/ck/c0.000/r000/summary.yaml")
+"$gelnet" run "$work/ck.yaml" --out "$work/ck" -q > "$work/ck.log" 2>&1
+status=$?
+[ $status -eq 0 ] && grep -q "r=001: resuming from .*checkpoint.bin (iteration [1-9]" "$work/ck.log" \
+  && grep -q "r=000: done earlier" "$work/ck.log" && [ "$(stat -c %Y.%s "$work/ck/c0.000/r000/summary.yaml")" = "$summary0" ] \
+  && grep -q "^  resumed: true" "$work/ck/c0.000/r001/summary.yaml" && [ ! -e "$work/ck/c0.000/r001/checkpoint.bin" ] \
+  && pass "the rerun reuses the finished task and resumes the killed one from its checkpoint" \
+  || { fail "the rerun reuses the finished task and resumes the killed one from its checkpoint ($status)"; cat "$work/ck.log"; }
+same=1
+for f in hurst_table.csv saturation.csv c0.000/r001/surface.csv c0.000/r001/correlation.csv c0.000/ensemble/correlation.csv; do
+  cmp -s "$work/ck_ref/$f" "$work/ck/$f" || { same=0; echo "differs: $f"; }
+done
+[ "$(grep -E '^(iterations|evaluations|energy):' "$work/ck_ref/c0.000/r001/summary.yaml")" = "$(grep -E '^(iterations|evaluations|energy):' "$work/ck/c0.000/r001/summary.yaml")" ] || { same=0; echo "summary counts differ"; }
+[ $same -eq 1 ] && pass "paper_lbfgs resumed after kill -9 equals the uninterrupted run bit for bit" || fail "paper_lbfgs resumed after kill -9 equals the uninterrupted run bit for bit"
+# A damaged checkpoint is reported and the relaxation starts again.
+mkdir -p "$work/ck_bad/c0.000/r000"
+"$gelnet" run "$work/ck.yaml" --out "$work/ck_bad" -q --tasks 1 > /dev/null 2>&1
+head -c 1000 /dev/urandom > "$work/ck_bad/c0.000/r000/checkpoint.bin"
+"$gelnet" run "$work/ck.yaml" --out "$work/ck_bad" -q --tasks 0 > "$work/ck_bad.log" 2>&1
+[ $? -eq 0 ] && grep -q "r=000: checkpoint not used (.*not a gelnet checkpoint" "$work/ck_bad.log" \
+  && cmp -s "$work/ck_ref/c0.000/r000/surface.csv" "$work/ck_bad/c0.000/r000/surface.csv" \
+  && pass "a damaged checkpoint is reported and the task relaxed from the start" || { fail "a damaged checkpoint is reported and the task relaxed from the start"; cat "$work/ck_bad.log"; }
+# A damaged summary.yaml (checksum) is set aside and its task redone.
+sed -i 's/^iterations: \([0-9]\)/iterations: 9\1/' "$work/ck_bad/c0.000/r001/summary.yaml"
+"$gelnet" collect "$work/ck_bad" > "$work/ck_collect.log" 2>&1
+status=$?
+"$gelnet" run "$work/ck.yaml" --out "$work/ck_bad" -q > "$work/ck_bad.log" 2>&1
+[ $status -eq 3 ] && grep -q "damaged: .*r001/summary.yaml: checksum mismatch" "$work/ck_collect.log" \
+  && grep -q "r=001: .*checksum mismatch.*set aside as summary.yaml.corrupt, the task is redone" "$work/ck_bad.log" \
+  && [ -f "$work/ck_bad/c0.000/r001/summary.yaml.corrupt" ] && cmp -s "$work/ck_ref/hurst_table.csv" "$work/ck_bad/hurst_table.csv" \
+  && pass "a summary.yaml with a wrong checksum counts as missing and its task is redone" \
+  || { fail "a summary.yaml with a wrong checksum counts as missing and its task is redone ($status)"; cat "$work/ck_collect.log" "$work/ck_bad.log"; }
+
 # --- bad input: exit 2, a message naming file, line and key, nothing written ---
 bad_case() {  # name expected-regex yaml-text [extra args...]
   local name=$1 expect=$2 text=$3; shift 3

@@ -14,6 +14,7 @@
 #include "analysis/synthetic.h"
 #include "experiment/analysis_files.h"
 #include "experiment/analyze.h"
+#include "experiment/checkpoint_file.h"
 #include "experiment/config.h"
 #include "experiment/files.h"
 #include "experiment/network_file.h"
@@ -178,6 +179,112 @@ TEST(SummaryFile, RoundTripsEveryFieldExactly) {
     EXPECT_EQ(read.relax.refreshes[i].max_force,
               result.relax.refreshes[i].max_force);
   }
+}
+
+TEST(SummaryFile, RecordsTheCheckpointFields) {
+  RealizationResult result = SampleResult();
+  result.relax.resumed = true;
+  result.relax.resumed_at_iteration = 4526;
+  result.relax.checkpoints = 5;
+  const RealizationResult read =
+      ParseSummaryYaml(SummaryYaml(result), "summary.yaml");
+  EXPECT_TRUE(read.relax.resumed);
+  EXPECT_EQ(read.relax.resumed_at_iteration, 4526);
+  EXPECT_EQ(read.relax.checkpoints, 5);
+}
+
+TEST(SummaryFile, ChecksumDetectsAnEditAndATruncation) {
+  const std::string text = SummaryYaml(SampleResult());
+  const size_t last_line = text.rfind("\nchecksum: fnv1a64:");
+  ASSERT_NE(last_line, std::string::npos);
+  EXPECT_EQ(text.substr(last_line + 1),
+            "checksum: " + TextChecksum(text.substr(0, last_line + 1)) + "\n");
+  // One digit changed anywhere above the checksum.
+  std::string edited = text;
+  const size_t digit = edited.find("iterations: ") + 12;
+  edited[digit] = edited[digit] == '9' ? '8' : '9';
+  EXPECT_THROW(ParseSummaryYaml(edited, "s.yaml"), CorruptFileError);
+  // Cut short, with or without its checksum line.
+  EXPECT_THROW(ParseSummaryYaml(text.substr(0, last_line + 1), "s.yaml"),
+               CorruptFileError);
+  EXPECT_THROW(ParseSummaryYaml(text.substr(0, text.size() - 5), "s.yaml"),
+               CorruptFileError);
+  // A summary from before checksums (no checkpoints map, no checksum) reads.
+  const size_t checkpoints = text.find("checkpoints:\n");
+  ASSERT_NE(checkpoints, std::string::npos);
+  const std::string old_format = text.substr(0, checkpoints);
+  EXPECT_EQ(ParseSummaryYaml(old_format, "old.yaml").relax.energy,
+            SampleResult().relax.energy);
+}
+
+ExperimentConfig TinyConfig();
+
+RelaxCheckpoint SampleCheckpoint() {
+  RelaxCheckpoint checkpoint;
+  checkpoint.minimizer = MinimizerType::kPaperLbfgs;
+  checkpoint.displacement = {0.0, 0.0, 0.125, -1.0 / 3.0, 1e-300, -0.0};
+  checkpoint.iterations = 4526;
+  checkpoint.evaluations = 4700;
+  checkpoint.restarts = 2;
+  checkpoint.wall_seconds = 1.6180339887;
+  checkpoint.initial_energy = 14000.123456789;
+  checkpoint.state = {1.0, 2.0, std::nan(""), 3.5};
+  checkpoint.state_integers = {-1, 5, 1LL << 40};
+  checkpoint.trace = {{0, 0.0, 14000.1, 3.2}, {4526, 1.6, 160.25, 0.125}};
+  return checkpoint;
+}
+
+TEST(CheckpointFile, RoundTripsEveryFieldExactly) {
+  const std::string path = FreshDirectory("checkpoint.bin");
+  const RelaxCheckpoint written = SampleCheckpoint();
+  WriteCheckpointFile(path, 77, written);
+  EXPECT_FALSE(Exists(TemporaryPath(path)));
+  const RelaxCheckpoint read = ReadCheckpointFile(path, 77);
+  EXPECT_EQ(read.minimizer, written.minimizer);
+  EXPECT_EQ(read.displacement, written.displacement);
+  EXPECT_EQ(std::signbit(read.displacement[5]), true);
+  EXPECT_EQ(read.iterations, written.iterations);
+  EXPECT_EQ(read.evaluations, written.evaluations);
+  EXPECT_EQ(read.restarts, written.restarts);
+  EXPECT_EQ(read.wall_seconds, written.wall_seconds);
+  EXPECT_EQ(read.initial_energy, written.initial_energy);
+  ASSERT_EQ(read.state.size(), 4u);
+  EXPECT_EQ(read.state[1], 2.0);
+  EXPECT_TRUE(std::isnan(read.state[2]));
+  EXPECT_EQ(read.state_integers, written.state_integers);
+  ASSERT_EQ(read.trace.size(), 2u);
+  EXPECT_EQ(read.trace[1].iteration, 4526);
+  EXPECT_EQ(read.trace[1].energy, 160.25);
+  EXPECT_EQ(read.trace[1].max_force, 0.125);
+}
+
+TEST(CheckpointFile, DetectsEveryFlippedByteATruncationAndAnotherTask) {
+  const std::string path = FreshDirectory("checkpoint_bad.bin");
+  WriteCheckpointFile(path, 77, SampleCheckpoint());
+  const std::string good = ReadFile(path);
+  EXPECT_THROW(ReadCheckpointFile(path, 78), std::runtime_error);
+  for (size_t at = 0; at < good.size(); ++at) {
+    std::string bad = good;
+    bad[at] = static_cast<char>(bad[at] ^ 0x10);
+    WriteFileAtomically(path, bad);
+    EXPECT_THROW(ReadCheckpointFile(path, 77), CorruptFileError) << at;
+  }
+  for (const size_t length :
+       {size_t{0}, size_t{7}, good.size() / 2, good.size() - 1}) {
+    WriteFileAtomically(path, good.substr(0, length));
+    EXPECT_THROW(ReadCheckpointFile(path, 77), CorruptFileError) << length;
+  }
+}
+
+TEST(CheckpointFile, IdentityNamesTheSeedAndTheConfigurationButNotTheDisplay) {
+  ExperimentConfig config = TinyConfig();
+  const uint64_t base = CheckpointIdentity(config, 5);
+  EXPECT_NE(CheckpointIdentity(config, 6), base);
+  config.relax.display.quiet = !config.relax.display.quiet;
+  config.relax.display.progress_interval_seconds = 123.0;
+  EXPECT_EQ(CheckpointIdentity(config, 5), base);
+  config.relax.force_tolerance *= 2.0;
+  EXPECT_NE(CheckpointIdentity(config, 5), base);
 }
 
 TEST(SummaryFile, MissingFieldIsAnErrorNamingTheSourceAndField) {

@@ -153,6 +153,9 @@ int Collect(const std::string& out_dir) {
       config, out_dir, gelnet::CollectScope::kEverything);
   std::cout << "collected " << report.complete << " of " << report.tasks
             << " tasks into " << out_dir << std::endl;
+  for (const std::string& message : report.corrupt) {
+    std::cout << "damaged: " << message << " (counted as missing)" << std::endl;
+  }
   if (report.IsComplete()) return 0;
   std::cout << report.missing.size() << " missing";
   if (!report.running.empty()) {

@@ -11,6 +11,7 @@ add_custom_target(gelnet_version_source
 add_library(gelnet_experiment
   analysis_files.cc
   analyze.cc
+  checkpoint_file.cc
   collect.cc
   compare.cc
   config.cc

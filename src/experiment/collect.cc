@@ -33,7 +33,13 @@ CollectReport CollectExperiment(const ExperimentConfig& config,
       }
       continue;
     }
-    results.push_back(ParseSummaryYaml(ReadFile(summary_path), summary_path));
+    try {
+      results.push_back(ParseSummaryYaml(ReadFile(summary_path), summary_path));
+    } catch (const CorruptFileError& e) {
+      report.missing.push_back(task);
+      report.corrupt.push_back(e.what());
+      continue;
+    }
     complete_by_concentration[task.concentration_index].push_back(task.index);
     ++report.complete;
   }

@@ -27,6 +27,9 @@ struct CollectReport {
   // another process is running now.
   std::vector<ExperimentTask> missing;
   std::vector<ExperimentTask> running;
+  // Messages for damaged summary.yaml files (counted as missing: a run
+  // redoes those tasks).
+  std::vector<std::string> corrupt;
 
   bool IsComplete() const { return missing.empty(); }
 };

@@ -16,6 +16,23 @@
 
 namespace gelnet {
 
+uint64_t Fnv1a64(const void* data, size_t size, uint64_t hash) {
+  const unsigned char* bytes = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < size; ++i) {
+    hash ^= bytes[i];
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+std::string TextChecksum(const std::string& text) {
+  char buffer[32];
+  std::snprintf(
+      buffer, sizeof(buffer), "fnv1a64:%016llx",
+      static_cast<unsigned long long>(Fnv1a64(text.data(), text.size())));
+  return buffer;
+}
+
 std::string TemporaryPath(const std::string& path) { return path + ".tmp"; }
 
 void RenameIntoPlace(const std::string& temporary, const std::string& path) {

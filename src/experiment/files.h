@@ -5,9 +5,26 @@
 #ifndef GELNET_EXPERIMENT_FILES_H_
 #define GELNET_EXPERIMENT_FILES_H_
 
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 
 namespace gelnet {
+
+// A result or checkpoint file that is truncated or whose checksum does not
+// match its content: the task it belongs to is redone.
+class CorruptFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// 64-bit FNV-1a of `size` bytes, continuing from `hash` (the checksum of
+// summary.yaml and checkpoint.bin).
+constexpr uint64_t kFnv1aOffset = 14695981039346656037ull;
+uint64_t Fnv1a64(const void* data, size_t size, uint64_t hash = kFnv1aOffset);
+// "fnv1a64:" and 16 hex digits of Fnv1a64(text).
+std::string TextChecksum(const std::string& text);
 
 // The temporary name a file is written under before RenameIntoPlace.
 std::string TemporaryPath(const std::string& path);

@@ -8,6 +8,7 @@
 
 #include "analysis/analysis.h"
 #include "experiment/analysis_files.h"
+#include "experiment/checkpoint_file.h"
 #include "experiment/collect.h"
 #include "experiment/files.h"
 #include "experiment/network_file.h"
@@ -130,16 +131,31 @@ RunReport RunExperiment(const ExperimentConfig& config,
         CollectExperiment(config, options.out_dir, CollectScope::kRunsTable);
       }
     };
+    // A valid summary.yaml means done; a damaged one is set aside
+    // (summary.yaml.corrupt) and the task redone.
+    RealizationResult done;
+    auto is_done = [&]() -> bool {
+      if (options.overwrite || !PathExists(summary_path)) return false;
+      try {
+        done = ParseSummaryYaml(ReadFile(summary_path), summary_path);
+        return true;
+      } catch (const CorruptFileError& e) {
+        Log(options.log, std::string(header) + ": " + e.what() +
+                             "; set aside as summary.yaml.corrupt, the task "
+                             "is redone");
+        RenameIntoPlace(summary_path, summary_path + ".corrupt");
+        return false;
+      }
+    };
     auto skip_done = [&] {
-      report.results.push_back(
-          ParseSummaryYaml(ReadFile(summary_path), summary_path));
+      report.results.push_back(done);
       ++report.skipped;
-      report.converged += report.results.back().relax.converged ? 1 : 0;
+      report.converged += done.relax.converged ? 1 : 0;
       Log(options.log, std::string(header) + ": done earlier, skipped (" +
                            summary_path + ")");
       if (full_run && last_of_concentration) finish_task();
     };
-    if (PathExists(summary_path) && !options.overwrite) {
+    if (is_done()) {
       skip_done();
       continue;
     }
@@ -154,7 +170,7 @@ RunReport RunExperiment(const ExperimentConfig& config,
       continue;
     }
     // It may have finished between the check above and the lock.
-    if (PathExists(summary_path) && !options.overwrite) {
+    if (is_done()) {
       task_lock.Release();
       skip_done();
       continue;
@@ -194,8 +210,61 @@ RunReport RunExperiment(const ExperimentConfig& config,
                   static_cast<long long>(result.springs));
     Log(options.log, counts);
 
+    // Checkpoints: continue one left by a killed run of this task, and
+    // write new ones every relax.checkpoint_seconds.
+    const std::string checkpoint_path = JoinPath(task_dir, "checkpoint.bin");
+    const uint64_t identity = CheckpointIdentity(config, task.seed);
+    RelaxCheckpoint resume;
+    bool resuming = false;
+    if (PathExists(checkpoint_path)) {
+      if (options.overwrite) {
+        std::remove(checkpoint_path.c_str());
+      } else {
+        try {
+          resume = ReadCheckpointFile(checkpoint_path, identity);
+          if (resume.minimizer != config.relax.minimizer ||
+              resume.displacement.size() !=
+                  2 * static_cast<size_t>(network.num_nodes())) {
+            throw std::runtime_error(checkpoint_path +
+                                     ": checkpoint of another minimiser or "
+                                     "network");
+          }
+          resuming = true;
+          char line[256];
+          std::snprintf(line, sizeof(line),
+                        "%s: resuming from %s (iteration %lld, %.1f s of "
+                        "relaxation before)",
+                        header, checkpoint_path.c_str(),
+                        static_cast<long long>(resume.iterations),
+                        resume.wall_seconds);
+          Log(options.log, line);
+        } catch (const std::exception& e) {
+          Log(options.log, std::string(header) + ": checkpoint not used (" +
+                               e.what() + "); the relaxation starts again");
+          std::remove(checkpoint_path.c_str());
+        }
+      }
+    }
+    bool checkpoint_failed = false;
+    const CheckpointSink write_checkpoint = [&](const RelaxCheckpoint& c) {
+      try {
+        WriteCheckpointFile(checkpoint_path, identity, c);
+      } catch (const std::exception& e) {
+        // A failed checkpoint must not end a long relaxation: say so once.
+        if (!checkpoint_failed) {
+          Log(options.log, std::string(header) + ": checkpoint not written (" +
+                               e.what() + "); the relaxation goes on");
+        }
+        checkpoint_failed = true;
+      }
+    };
+
     std::vector<double> displacement;
-    result.relax = Relax(network, config.relax, &displacement, progress);
+    result.relax =
+        Relax(network, config.relax, &displacement, progress,
+              resuming ? &resume : nullptr,
+              config.relax.checkpoint_seconds > 0.0 ? write_checkpoint
+                                                    : CheckpointSink());
     Log(options.log, std::string(header) + ": " + result.relax.BriefReport());
 
     if (config.output.network) {
@@ -218,6 +287,9 @@ RunReport RunExperiment(const ExperimentConfig& config,
     }
     // summary.yaml last: its presence marks the task complete.
     WriteFileAtomically(summary_path, SummaryYaml(result));
+    // The task is complete: its checkpoint is no longer needed.
+    std::remove(checkpoint_path.c_str());
+    std::remove(TemporaryPath(checkpoint_path).c_str());
     report.converged += result.relax.converged ? 1 : 0;
     report.results.push_back(result);
     task_lock.Release();

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,6 +12,8 @@
 
 namespace gelnet {
 namespace {
+
+constexpr char kChecksumKey[] = "checksum: ";
 
 std::string Exact(double value) { return ShortestRoundTrip(value); }
 
@@ -117,12 +120,43 @@ std::string SummaryYaml(const RealizationResult& result) {
   }
   out << YAML::EndSeq;
   out << YAML::EndMap;
+  // Checkpoints (RelaxOptions::checkpoint_seconds): whether this result
+  // continued one, from which iteration, and how many this session wrote.
+  out << YAML::Key << "checkpoints" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "resumed" << YAML::Value << relax.resumed;
+  out << YAML::Key << "resumed_at_iteration" << YAML::Value
+      << relax.resumed_at_iteration;
+  out << YAML::Key << "written" << YAML::Value << relax.checkpoints;
   out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
+  out << YAML::EndMap;
+  const std::string body = std::string(out.c_str()) + "\n";
+  // Last: the checksum of everything above it (ParseSummaryYaml checks it).
+  return body + kChecksumKey + TextChecksum(body) + "\n";
 }
 
 RealizationResult ParseSummaryYaml(const std::string& text,
                                    const std::string& source) {
+  // The checksum line, where there is one (summaries written before it
+  // existed have none), must match the text above it.
+  const size_t checksum_at = text.rfind(std::string("\n") + kChecksumKey);
+  if (checksum_at != std::string::npos) {
+    const std::string body = text.substr(0, checksum_at + 1);
+    std::string recorded = text.substr(checksum_at + 1 + strlen(kChecksumKey));
+    while (!recorded.empty() &&
+           (recorded.back() == '\n' || recorded.back() == '\r')) {
+      recorded.pop_back();
+    }
+    if (recorded != TextChecksum(body)) {
+      throw CorruptFileError(source +
+                             ": checksum mismatch (the file is damaged, "
+                             "truncated or was edited)");
+    }
+  } else if (text.find("\ncheckpoints:") != std::string::npos) {
+    // Written with a checksum (the checkpoints map came with it): the last
+    // line is gone, so the file was cut short.
+    throw CorruptFileError(source +
+                           ": no checksum line (the file is truncated)");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -185,6 +219,16 @@ RealizationResult ParseSummaryYaml(const std::string& text,
       Field<double>(timing, "minimizer_other_seconds", source);
   relax.postprocessor_seconds =
       Field<double>(timing, "postprocessor_seconds", source);
+  const YAML::Node checkpoints = root["checkpoints"];
+  if (checkpoints) {
+    if (!checkpoints.IsMap()) {
+      throw std::runtime_error(source + ": 'checkpoints' is not a map");
+    }
+    relax.resumed = Field<bool>(checkpoints, "resumed", source);
+    relax.resumed_at_iteration =
+        Field<int64_t>(checkpoints, "resumed_at_iteration", source);
+    relax.checkpoints = Field<int>(checkpoints, "written", source);
+  }
   // Summaries written before the map existed have none: zeros.
   const YAML::Node work = root["preconditioner"];
   if (work) {
