@@ -282,6 +282,7 @@ TEST(CheckpointFile, IdentityNamesTheSeedAndTheConfigurationButNotTheDisplay) {
   EXPECT_NE(CheckpointIdentity(config, 6), base);
   config.relax.display.quiet = !config.relax.display.quiet;
   config.relax.display.progress_interval_seconds = 123.0;
+  config.relax.checkpoint_seconds = 60.0;
   EXPECT_EQ(CheckpointIdentity(config, 5), base);
   config.relax.force_tolerance *= 2.0;
   EXPECT_NE(CheckpointIdentity(config, 5), base);
@@ -372,6 +373,9 @@ TEST(Runner, RefusesAnOutputDirectoryOfAnotherConfiguration) {
   RunOptions options;
   options.out_dir = FreshDirectory("runner_other");
   RunExperiment(config, options);
+  // How often checkpoints are written may change between runs.
+  config.relax.checkpoint_seconds = 30.0;
+  EXPECT_NO_THROW(RunExperiment(config, options));
   config.seed += 1;
   EXPECT_THROW(RunExperiment(config, options), RunSetupError);
   options.overwrite = true;

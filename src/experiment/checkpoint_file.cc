@@ -86,6 +86,7 @@ class Reader {
 uint64_t CheckpointIdentity(const ExperimentConfig& config, uint64_t seed) {
   ExperimentConfig comparable = config;
   comparable.relax.display = DisplayOptions();
+  comparable.relax.checkpoint_seconds = 0.0;
   const std::string resolved = ResolvedConfigYaml(comparable);
   return Fnv1a64(&seed, sizeof(seed),
                  Fnv1a64(resolved.data(), resolved.size()));

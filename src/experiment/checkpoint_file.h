@@ -21,7 +21,8 @@
 namespace gelnet {
 
 // What a checkpoint must belong to: the realisation seed and the resolved
-// configuration (display settings aside, which may change between runs).
+// configuration (the display settings and relax.checkpoint_seconds aside,
+// which may change between runs).
 uint64_t CheckpointIdentity(const ExperimentConfig& config, uint64_t seed);
 
 void WriteCheckpointFile(const std::string& path, uint64_t identity,

@@ -85,6 +85,8 @@ RunReport RunExperiment(const ExperimentConfig& config,
     comparable.relax.display.quiet = config.relax.display.quiet;
     comparable.relax.display.progress_interval_seconds =
         config.relax.display.progress_interval_seconds;
+    // So may how often checkpoints are written: it changes no result.
+    comparable.relax.checkpoint_seconds = config.relax.checkpoint_seconds;
     if (ResolvedConfigYaml(comparable) != resolved) {
       throw RunSetupError(
           options.out_dir +

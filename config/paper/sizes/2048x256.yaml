@@ -13,6 +13,7 @@ relax:
   minimizer: paper_lbfgs
   paper_lbfgs_memory: 5
   paper_max_evaluations: 30000
+  checkpoint_seconds: 300  # a killed run continues from its last checkpoint
   force_tolerance: 1.0e-6
   threads: 2
 output:
