@@ -276,6 +276,19 @@ wait $pid
   && [ -f "$work/shared/c0.000/r000/summary.yaml" ] \
   && pass "a task locked by another process is skipped with the holder named" || { fail "a task locked by another process is skipped with the holder named ($status)"; cat "$work/second.log"; }
 
+# --- run --jobs: tasks in parallel processes, one display, collected -----------------
+"$gelnet" run "$work/small.yaml" --out "$work/jobs" --jobs 2 > "$work/jobs.log" 2>&1
+status=$?
+[ $status -eq 0 ] && cmp -s "$work/out/hurst_table.csv" "$work/jobs/hurst_table.csv" \
+  && cmp -s "$work/out/c0.300/ensemble/correlation.csv" "$work/jobs/c0.300/ensemble/correlation.csv" \
+  && grep -q "4 tasks run in .*0 failed; 4 of 4 tasks of the experiment done" "$work/jobs.log" \
+  && grep -q "converged after" "$work/jobs/c0.300/r001/run.log" \
+  && pass "run --jobs 2 gives the full run's tables, each task's output in its run.log" \
+  || { fail "run --jobs 2 gives the full run's tables, each task's output in its run.log ($status)"; cat "$work/jobs.log"; }
+"$gelnet" run "$work/small.yaml" --out "$work/jobs" --jobs 2 > "$work/jobs.log" 2>&1
+[ $? -eq 0 ] && grep -q "0 of 4 tasks to run (4 done earlier)" "$work/jobs.log" \
+  && pass "run --jobs resumes: finished tasks are not started again" || { fail "run --jobs resumes"; cat "$work/jobs.log"; }
+
 # --- checkpoints: kill -9 mid-relaxation, then the same command ---------------------
 # The paper's protocol (capped, path-dependent) must continue bit for bit.
 cat > "$work/ck.yaml" <<'YAML'

@@ -3,12 +3,14 @@
 // 2 bad input (command line or configuration), with nothing written, 3 from
 // `gelnet collect` when tasks are missing.
 #include <sys/stat.h>
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <thread>
 
 #include <iostream>
 #include <string>
@@ -18,6 +20,7 @@
 #include "experiment/collect.h"
 #include "experiment/compare.h"
 #include "experiment/config.h"
+#include "experiment/jobs.h"
 #include "experiment/runner.h"
 #include "experiment/synthetic_study.h"
 #include "experiment/tasks.h"
@@ -44,9 +47,45 @@ int Compare(gelnet::ExperimentConfig config,
 
 constexpr int kExitIncomplete = 3;
 
+// gelnet run --jobs N: the tasks in N processes of this executable.
+int RunInProcesses(const gelnet::ExperimentConfig& config,
+                   const std::string& config_path, const std::string& out_dir,
+                   const std::vector<std::string>& overrides, int jobs,
+                   const std::vector<int>& selected) {
+  char executable[4096];
+  const ssize_t length =
+      ::readlink("/proc/self/exe", executable, sizeof(executable) - 1);
+  if (length <= 0) {
+    throw std::runtime_error(
+        "--jobs: cannot find this executable (/proc/self/exe)");
+  }
+  executable[length] = '\0';
+  const unsigned cores = std::thread::hardware_concurrency();
+  if (cores > 0 && jobs * config.relax.threads > static_cast<int>(cores)) {
+    std::cout << "note: --jobs " << jobs << " x relax.threads "
+              << config.relax.threads << " > " << cores
+              << " cores; --set relax.threads="
+              << std::max(1u, cores / static_cast<unsigned>(jobs))
+              << " avoids oversubscription" << std::endl;
+  }
+  gelnet::JobsOptions options;
+  options.executable = executable;
+  options.config_path = config_path;
+  options.overrides = overrides;
+  options.out_dir = out_dir;
+  options.jobs = jobs;
+  options.tasks = selected;
+  options.status_interval_seconds =
+      std::max(1.0, config.relax.display.progress_interval_seconds);
+  options.log = &std::cout;
+  const gelnet::JobsReport report = gelnet::RunJobs(config, options);
+  if (report.failed > 0) return kExitRuntimeError;
+  return 0;
+}
+
 int Run(const std::string& config_path, std::string out_dir,
         const std::vector<std::string>& overrides, bool quiet, bool overwrite,
-        const std::string& task_list) {
+        const std::string& task_list, int jobs) {
   gelnet::ExperimentConfig config =
       gelnet::LoadExperimentConfig(config_path, overrides);
   std::vector<int> selected;
@@ -67,6 +106,15 @@ int Run(const std::string& config_path, std::string out_dir,
   }
   if (quiet) config.relax.display.quiet = true;
   if (out_dir.empty()) out_dir = "results/" + config.name;
+  if (jobs > 0) {
+    if (overwrite) {
+      throw gelnet::TaskSelectionError(
+          "--jobs and --overwrite together are not supported; remove the "
+          "output directory instead");
+    }
+    return RunInProcesses(config, config_path, out_dir, overrides, jobs,
+                          selected);
+  }
   gelnet::RunOptions options;
   options.out_dir = out_dir;
   options.overwrite = overwrite;
@@ -280,6 +328,11 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet,-q", quiet, "no progress lines during relaxation");
   run->add_flag("--overwrite", overwrite,
                 "recompute tasks already done in the output directory");
+  int jobs = 0;
+  run->add_option("--jobs,-j", jobs,
+                  "run N tasks at once, each in its own process (threads "
+                  "per task: relax.threads), with one progress display")
+      ->check(CLI::PositiveNumber);
   std::string task_list;
   run->add_option("--tasks,--task", task_list,
                   "run only these task indices (0-based, as `gelnet tasks` "
@@ -403,7 +456,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (run->parsed()) {
-      return Run(config_path, out_dir, overrides, quiet, overwrite, task_list);
+      return Run(config_path, out_dir, overrides, quiet, overwrite, task_list,
+                 jobs);
     }
     if (tasks->parsed()) {
       return Tasks(tasks_config, tasks_overrides, tasks_out, tasks_csv);

@@ -16,6 +16,7 @@ add_library(gelnet_experiment
   compare.cc
   config.cc
   files.cc
+  jobs.cc
   network_file.cc
   runner.cc
   summary_file.cc

@@ -43,8 +43,8 @@ std::vector<double> RelaxedPositions(const Network& network,
   return position;
 }
 
-RunReport RunExperiment(const ExperimentConfig& config,
-                        const RunOptions& options) {
+void PrepareRunDirectory(const ExperimentConfig& config,
+                         const std::string& out_dir, bool overwrite) {
   for (size_t i = 0; i < config.vacancy_concentrations.size(); ++i) {
     for (size_t k = 0; k < i; ++k) {
       if (ConcentrationDirectory(config.vacancy_concentrations[i]) ==
@@ -59,6 +59,40 @@ RunReport RunExperiment(const ExperimentConfig& config,
       }
     }
   }
+  const std::string resolved = ResolvedConfigYaml(config);
+  const std::string config_path = JoinPath(out_dir, "config.yaml");
+  auto check_previous_config = [&] {
+    if (!PathExists(config_path) || overwrite) return;
+    const ExperimentConfig previous =
+        ParseExperimentConfig(ReadFile(config_path), config_path);
+    // Settings that only affect printing may change between resumed runs.
+    ExperimentConfig comparable = previous;
+    comparable.relax.display.quiet = config.relax.display.quiet;
+    comparable.relax.display.progress_interval_seconds =
+        config.relax.display.progress_interval_seconds;
+    // So may how often checkpoints are written: it changes no result.
+    comparable.relax.checkpoint_seconds = config.relax.checkpoint_seconds;
+    if (ResolvedConfigYaml(comparable) != resolved) {
+      throw RunSetupError(
+          out_dir +
+          " already holds results of a different configuration (see " +
+          config_path +
+          "); choose another --out, or pass --overwrite to recompute");
+    }
+  };
+  // Refuse before creating anything, then again under the lock (another
+  // process may have written config.yaml in between).
+  check_previous_config();
+  MakeDirectories(out_dir);
+  {
+    const FileLock lock = FileLock::Acquire(SharedFilesLockPath(out_dir));
+    check_previous_config();
+    WriteFileAtomically(config_path, resolved);
+  }
+}
+
+RunReport RunExperiment(const ExperimentConfig& config,
+                        const RunOptions& options) {
   const std::vector<ExperimentTask> tasks = ExperimentTasks(config);
   const int num_tasks = static_cast<int>(tasks.size());
   std::vector<int> selected = options.tasks;
@@ -74,37 +108,7 @@ RunReport RunExperiment(const ExperimentConfig& config,
     }
   }
 
-  const std::string resolved = ResolvedConfigYaml(config);
-  const std::string config_path = JoinPath(options.out_dir, "config.yaml");
-  auto check_previous_config = [&] {
-    if (!PathExists(config_path) || options.overwrite) return;
-    const ExperimentConfig previous =
-        ParseExperimentConfig(ReadFile(config_path), config_path);
-    // Settings that only affect printing may change between resumed runs.
-    ExperimentConfig comparable = previous;
-    comparable.relax.display.quiet = config.relax.display.quiet;
-    comparable.relax.display.progress_interval_seconds =
-        config.relax.display.progress_interval_seconds;
-    // So may how often checkpoints are written: it changes no result.
-    comparable.relax.checkpoint_seconds = config.relax.checkpoint_seconds;
-    if (ResolvedConfigYaml(comparable) != resolved) {
-      throw RunSetupError(
-          options.out_dir +
-          " already holds results of a different configuration (see " +
-          config_path +
-          "); choose another --out, or pass --overwrite to recompute");
-    }
-  };
-  // Refuse before creating anything, then again under the lock (another
-  // process may have written config.yaml in between).
-  check_previous_config();
-  MakeDirectories(options.out_dir);
-  {
-    const FileLock lock =
-        FileLock::Acquire(SharedFilesLockPath(options.out_dir));
-    check_previous_config();
-    WriteFileAtomically(config_path, resolved);
-  }
+  PrepareRunDirectory(config, options.out_dir, options.overwrite);
 
   RunReport report;
   const ProgressSink progress = [&options](const std::string& line) {

@@ -48,6 +48,14 @@ struct RunReport {
 std::vector<double> RelaxedPositions(const Network& network,
                                      const std::vector<double>& u);
 
+// Checks that the concentrations have distinct directories and that OUT
+// holds no other experiment (OUT/config.yaml, compared with the display
+// settings and relax.checkpoint_seconds aside, unless overwrite), then
+// creates OUT and writes OUT/config.yaml, under OUT's lock. Throws
+// RunSetupError, before writing anything, if a check fails.
+void PrepareRunDirectory(const ExperimentConfig& config,
+                         const std::string& out_dir, bool overwrite);
+
 // Writes OUT/config.yaml (the resolved configuration), then for each
 // selected task OUT/cC/rRRR/network.h5 (if config.output.network), the
 // analysis CSVs (if config.analysis.enabled) and summary.yaml, and after each
