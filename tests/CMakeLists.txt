@@ -51,6 +51,16 @@ add_test(NAME cli.end_to_end
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES LABELS "cli" TIMEOUT 600)
 
+# The Slurm job scripts (scripts/slurm/) on a real one-node Slurm started on
+# localhost (installed from Debian when missing; needs root): an array sweep
+# plus collect equals a local run bit for bit, and an element cancelled and
+# requeued mid-relaxation finishes from its checkpoint. About a minute.
+add_test(NAME slurm.job_array
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:gelnet>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm.job_array PROPERTIES LABELS "slurm" TIMEOUT 900
+                     RUN_SERIAL TRUE)
+
 # Regression against stored results: the fixed experiment config/regression.yaml
 # (32 x 24, seed 2002, c = 0 and 0.3, 2 realisations, 1 thread), once with the
 # reference minimiser lbfgs, once with the default preconditioned_lbfgs and once

@@ -153,12 +153,26 @@ int Run(const std::string& config_path, std::string out_dir,
 // gelnet tasks: the task list of a config, as a table or CSV.
 int Tasks(const std::string& config_path,
           const std::vector<std::string>& overrides, std::string out_dir,
-          bool csv) {
+          bool csv, bool shell) {
   const gelnet::ExperimentConfig config =
       gelnet::LoadExperimentConfig(config_path, overrides);
   if (out_dir.empty()) out_dir = "results/" + config.name;
   const std::vector<gelnet::ExperimentTask> tasks =
       gelnet::ExperimentTasks(config);
+  if (shell) {
+    // For job scripts: eval "$(gelnet tasks CONFIG --shell)".
+    auto quoted = [](const std::string& text) {
+      std::string result = "'";
+      for (const char ch : text)
+        result += ch == '\'' ? "'\\''" : std::string(1, ch);
+      return result + "'";
+    };
+    std::cout << "GELNET_TASKS=" << tasks.size()
+              << " GELNET_THREADS=" << config.relax.threads
+              << " GELNET_OUT=" << quoted(out_dir)
+              << " GELNET_NAME=" << quoted(config.name) << "\n";
+    return 0;
+  }
   const std::string table = gelnet::TasksCsv(tasks, out_dir);
   if (csv) {
     std::cout << table;
@@ -351,6 +365,10 @@ int main(int argc, char** argv) {
                     "output directory (default results/<name>)");
   tasks->add_option("--set", tasks_overrides, "override a key")->take_all();
   tasks->add_flag("--csv", tasks_csv, "as CSV (for scripts)");
+  bool tasks_shell = false;
+  tasks->add_flag("--shell", tasks_shell,
+                  "one line of shell assignments for job scripts: "
+                  "GELNET_TASKS, GELNET_THREADS, GELNET_OUT, GELNET_NAME");
 
   CLI::App* collect = app.add_subcommand(
       "collect",
@@ -460,7 +478,8 @@ int main(int argc, char** argv) {
                  jobs);
     }
     if (tasks->parsed()) {
-      return Tasks(tasks_config, tasks_overrides, tasks_out, tasks_csv);
+      return Tasks(tasks_config, tasks_overrides, tasks_out, tasks_csv,
+                   tasks_shell);
     }
     if (collect->parsed()) return Collect(collect_out);
     if (compare->parsed()) {
