@@ -336,6 +336,36 @@ status=$?
   && pass "a summary.yaml with a wrong checksum counts as missing and its task is redone" \
   || { fail "a summary.yaml with a wrong checksum counts as missing and its task is redone ($status)"; cat "$work/ck_collect.log" "$work/ck_bad.log"; }
 
+# --- a full disk and a read-only output directory (root: small tmpfs mounts) -----
+mnt=$work/small_fs
+mkdir -p "$mnt"
+cat > "$work/fs.yaml" <<'YAML'
+network: {lx: 64, ly: 48, vacancy_concentrations: [0.0], realizations: 2}
+YAML
+if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=200k tmpfs "$mnt" 2> /dev/null; then
+  "$gelnet" run "$work/fs.yaml" --out "$work/fs_ref" -q > /dev/null 2>&1
+  "$gelnet" run "$work/fs.yaml" --out "$mnt/out" -q > "$work/full.log" 2>&1
+  status=$?
+  [ $status -eq 1 ] && grep -q "cannot write $mnt/out/c0.000/r000/network.h5" "$work/full.log" \
+    && [ -z "$(find "$mnt/out" -name summary.yaml -o -name network.h5 -o -name '*.tmp')" ] \
+    && pass "a full disk: exit 1 naming the file, no result and no temporary file left" \
+    || { fail "a full disk: exit 1 naming the file, no result and no temporary file left ($status)"; cat "$work/full.log"; find "$mnt/out"; }
+  mount -o remount,size=64m "$mnt"
+  "$gelnet" run "$work/fs.yaml" --out "$mnt/out" -q > "$work/full.log" 2>&1
+  status=$?
+  [ $status -eq 0 ] && cmp -s "$work/fs_ref/hurst_table.csv" "$mnt/out/hurst_table.csv" \
+    && pass "after space is freed the same command completes with the full run's results" \
+    || { fail "after space is freed the same command completes ($status)"; cat "$work/full.log"; }
+  mount -o remount,ro "$mnt"
+  "$gelnet" run "$work/fs.yaml" --out "$mnt/readonly" -q > "$work/ro.log" 2>&1
+  status=$?
+  [ $status -eq 1 ] && grep -q "cannot create directory $mnt/readonly: Read-only file system" "$work/ro.log" \
+    && pass "an unwritable output directory: exit 1 naming it" || { fail "an unwritable output directory: exit 1 naming it ($status)"; cat "$work/ro.log"; }
+  umount "$mnt"
+else
+  echo "skip a full disk and a read-only output directory (needs root and tmpfs mounts)"
+fi
+
 # --- bad input: exit 2, a message naming file, line and key, nothing written ---
 bad_case() {  # name expected-regex yaml-text [extra args...]
   local name=$1 expect=$2 text=$3; shift 3

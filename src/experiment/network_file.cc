@@ -1,6 +1,7 @@
 #include "experiment/network_file.h"
 
 #include <H5Cpp.h>
+#include <sys/statvfs.h>
 
 #include <cstdio>
 #include <stdexcept>
@@ -141,8 +142,22 @@ void WriteNetworkFile(const std::string& path, const Network& network,
     WriteDataset(springs, "stiffness", network.stiffness, 1);
   } catch (const H5::Exception& e) {
     std::remove(temporary.c_str());
+    // HDF5 does not say why a write failed; a full disk is the usual cause.
+    std::string hint;
+    const std::string directory = path.find('/') == std::string::npos
+                                      ? "."
+                                      : path.substr(0, path.rfind('/'));
+    struct statvfs fs;
+    if (::statvfs(directory.c_str(), &fs) == 0) {
+      const unsigned long long free_bytes =
+          static_cast<unsigned long long>(fs.f_bavail) * fs.f_frsize;
+      if (free_bytes < (64ull << 20)) {
+        hint = " (the file system holding it has " +
+               std::to_string(free_bytes) + " bytes free)";
+      }
+    }
     throw std::runtime_error("cannot write " + path + ": HDF5 " +
-                             e.getFuncName() + ": " + e.getDetailMsg());
+                             e.getFuncName() + ": " + e.getDetailMsg() + hint);
   }
   RenameIntoPlace(temporary, path);
 }
