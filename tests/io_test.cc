@@ -25,19 +25,13 @@
 #include "gtest/gtest.h"
 #include "network/network.h"
 #include "network/random.h"
+#include "test_files.h"
 
 namespace gelnet {
 namespace {
 
-bool Exists(const std::string& path) {
-  struct stat info;
-  return ::stat(path.c_str(), &info) == 0;
-}
-
 std::string FreshDirectory(const std::string& name) {
-  const std::string path = ::testing::TempDir() + "gelnet_io_test_" + name;
-  std::system(("rm -rf '" + path + "'").c_str());
-  return path;
+  return gelnet::FreshDirectory("io_test", name);
 }
 
 TEST(NetworkFile, RoundTripsEveryArrayExactly) {

@@ -17,19 +17,13 @@
 #include "experiment/files.h"
 #include "experiment/runner.h"
 #include "gtest/gtest.h"
+#include "test_files.h"
 
 namespace gelnet {
 namespace {
 
-bool Exists(const std::string& path) {
-  struct stat info;
-  return ::stat(path.c_str(), &info) == 0;
-}
-
 std::string FreshDirectory(const std::string& name) {
-  const std::string path = ::testing::TempDir() + "gelnet_tasks_test_" + name;
-  std::system(("rm -rf '" + path + "'").c_str());
-  return path;
+  return gelnet::FreshDirectory("tasks_test", name);
 }
 
 // Two concentrations with 2 and 3 realisations: 5 tasks.
