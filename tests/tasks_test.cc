@@ -15,6 +15,7 @@
 #include "experiment/collect.h"
 #include "experiment/config.h"
 #include "experiment/files.h"
+#include "experiment/network_file.h"
 #include "experiment/runner.h"
 #include "gtest/gtest.h"
 #include "test_files.h"
@@ -136,8 +137,10 @@ std::vector<std::string> ResultFiles(const ExperimentConfig& config) {
     }
   }
   for (const ExperimentTask& task : ExperimentTasks(config)) {
-    for (const char* name : {"surface.csv", "correlation.csv", "hurst.csv",
-                             "width.csv", "network.h5"}) {
+    // (network.h5 is compared by content below: HDF5 stamps its object
+    // headers with the time of writing.)
+    for (const char* name :
+         {"surface.csv", "correlation.csv", "hurst.csv", "width.csv"}) {
       files.push_back(task.directory + "/" + name);
     }
   }
@@ -187,6 +190,17 @@ TEST(Runner, SelectedTasksThenCollectEqualAFullRunBitForBit) {
     EXPECT_EQ(ReadFile(part.out_dir + "/" + file),
               ReadFile(full.out_dir + "/" + file))
         << file;
+  }
+  for (const ExperimentTask& task : ExperimentTasks(config)) {
+    Network full_network, part_network;
+    std::vector<double> full_u, part_u;
+    ReadNetworkFile(full.out_dir + "/" + task.directory + "/network.h5",
+                    &full_network, &full_u);
+    ReadNetworkFile(part.out_dir + "/" + task.directory + "/network.h5",
+                    &part_network, &part_u);
+    EXPECT_EQ(part_u, full_u) << task.directory;
+    EXPECT_EQ(part_network.rest_length, full_network.rest_length);
+    EXPECT_EQ(part_network.node_site, full_network.node_site);
   }
   // runs.csv: the same rows in the same order, but for the wall time.
   EXPECT_EQ(RunsRowsButWallTime(part.out_dir),

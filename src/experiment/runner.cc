@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 
 #include "analysis/analysis.h"
 #include "experiment/analysis_files.h"
@@ -31,6 +32,82 @@ int QIndex(const ExperimentConfig& config, double q) {
   }
   return -1;
 }
+
+// The checkpoint of one task: the one a killed run left, if it can be
+// used, and the sink that writes new ones.
+class TaskCheckpoint {
+ public:
+  TaskCheckpoint(std::string path, uint64_t identity, std::string header,
+                 std::ostream* log)
+      : path_(std::move(path)),
+        identity_(identity),
+        header_(std::move(header)),
+        log_(log) {}
+
+  // The checkpoint to continue, or nullptr: none, or one that is damaged,
+  // of another task, minimiser or size (reported and deleted), or any with
+  // overwrite.
+  const RelaxCheckpoint* Resume(MinimizerType minimizer, size_t displacements,
+                                bool overwrite) {
+    if (!PathExists(path_)) return nullptr;
+    if (overwrite) {
+      Remove();
+      return nullptr;
+    }
+    try {
+      resume_ = ReadCheckpointFile(path_, identity_);
+      if (resume_.minimizer != minimizer ||
+          resume_.displacement.size() != displacements) {
+        throw std::runtime_error(path_ +
+                                 ": checkpoint of another minimiser or "
+                                 "network");
+      }
+    } catch (const std::exception& e) {
+      Log(log_, header_ + ": checkpoint not used (" + e.what() +
+                    "); the relaxation starts again");
+      Remove();
+      return nullptr;
+    }
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "%s: resuming from %s (iteration %lld, %.1f s of "
+                  "relaxation before)",
+                  header_.c_str(), path_.c_str(),
+                  static_cast<long long>(resume_.iterations),
+                  resume_.wall_seconds);
+    Log(log_, line);
+    return &resume_;
+  }
+
+  // Writes each checkpoint; a failure is reported once and does not end
+  // the relaxation.
+  CheckpointSink Sink() {
+    return [this](const RelaxCheckpoint& checkpoint) {
+      try {
+        WriteCheckpointFile(path_, identity_, checkpoint);
+      } catch (const std::exception& e) {
+        if (!failed_) {
+          Log(log_, header_ + ": checkpoint not written (" + e.what() +
+                        "); the relaxation goes on");
+        }
+        failed_ = true;
+      }
+    };
+  }
+
+  void Remove() const {
+    std::remove(path_.c_str());
+    std::remove(TemporaryPath(path_).c_str());
+  }
+
+ private:
+  std::string path_;
+  uint64_t identity_;
+  std::string header_;
+  std::ostream* log_;
+  RelaxCheckpoint resume_;
+  bool failed_ = false;
+};
 
 }  // namespace
 
@@ -216,60 +293,17 @@ RunReport RunExperiment(const ExperimentConfig& config,
                   static_cast<long long>(result.springs));
     Log(options.log, counts);
 
-    // Checkpoints: continue one left by a killed run of this task, and
-    // write new ones every relax.checkpoint_seconds.
-    const std::string checkpoint_path = JoinPath(task_dir, "checkpoint.bin");
-    const uint64_t identity = CheckpointIdentity(config, task.seed);
-    RelaxCheckpoint resume;
-    bool resuming = false;
-    if (PathExists(checkpoint_path)) {
-      if (options.overwrite) {
-        std::remove(checkpoint_path.c_str());
-      } else {
-        try {
-          resume = ReadCheckpointFile(checkpoint_path, identity);
-          if (resume.minimizer != config.relax.minimizer ||
-              resume.displacement.size() !=
-                  2 * static_cast<size_t>(network.num_nodes())) {
-            throw std::runtime_error(checkpoint_path +
-                                     ": checkpoint of another minimiser or "
-                                     "network");
-          }
-          resuming = true;
-          char line[256];
-          std::snprintf(line, sizeof(line),
-                        "%s: resuming from %s (iteration %lld, %.1f s of "
-                        "relaxation before)",
-                        header, checkpoint_path.c_str(),
-                        static_cast<long long>(resume.iterations),
-                        resume.wall_seconds);
-          Log(options.log, line);
-        } catch (const std::exception& e) {
-          Log(options.log, std::string(header) + ": checkpoint not used (" +
-                               e.what() + "); the relaxation starts again");
-          std::remove(checkpoint_path.c_str());
-        }
-      }
-    }
-    bool checkpoint_failed = false;
-    const CheckpointSink write_checkpoint = [&](const RelaxCheckpoint& c) {
-      try {
-        WriteCheckpointFile(checkpoint_path, identity, c);
-      } catch (const std::exception& e) {
-        // A failed checkpoint must not end a long relaxation: say so once.
-        if (!checkpoint_failed) {
-          Log(options.log, std::string(header) + ": checkpoint not written (" +
-                               e.what() + "); the relaxation goes on");
-        }
-        checkpoint_failed = true;
-      }
-    };
+    TaskCheckpoint checkpoint(JoinPath(task_dir, "checkpoint.bin"),
+                              CheckpointIdentity(config, task.seed), header,
+                              options.log);
+    const RelaxCheckpoint* resume = checkpoint.Resume(
+        config.relax.minimizer, 2 * static_cast<size_t>(network.num_nodes()),
+        options.overwrite);
 
     std::vector<double> displacement;
     result.relax =
-        Relax(network, config.relax, &displacement, progress,
-              resuming ? &resume : nullptr,
-              config.relax.checkpoint_seconds > 0.0 ? write_checkpoint
+        Relax(network, config.relax, &displacement, progress, resume,
+              config.relax.checkpoint_seconds > 0.0 ? checkpoint.Sink()
                                                     : CheckpointSink());
     Log(options.log, std::string(header) + ": " + result.relax.BriefReport());
 
@@ -293,9 +327,7 @@ RunReport RunExperiment(const ExperimentConfig& config,
     }
     // summary.yaml last: its presence marks the task complete.
     WriteFileAtomically(summary_path, SummaryYaml(result));
-    // The task is complete: its checkpoint is no longer needed.
-    std::remove(checkpoint_path.c_str());
-    std::remove(TemporaryPath(checkpoint_path).c_str());
+    checkpoint.Remove();  // the task is complete
     report.converged += result.relax.converged ? 1 : 0;
     report.results.push_back(result);
     task_lock.Release();
