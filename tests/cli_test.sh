@@ -289,6 +289,26 @@ status=$?
 [ $? -eq 0 ] && grep -q "0 of 4 tasks to run (4 done earlier)" "$work/jobs.log" \
   && pass "run --jobs resumes: finished tasks are not started again" || { fail "run --jobs resumes"; cat "$work/jobs.log"; }
 
+# Ctrl-C of run --jobs stops the task processes; the same command continues.
+cat > "$work/jobs_ck.yaml" <<'YAML'
+network: {lx: 128, ly: 96, vacancy_concentrations: [0.0], realizations: 2}
+relax: {minimizer: paper_lbfgs, paper_max_evaluations: 8000, threads: 1, checkpoint_seconds: 0.3}
+YAML
+"$gelnet" run "$work/jobs_ck.yaml" --out "$work/jobs_ck" --jobs 1 > "$work/jobs_ck.log" 2>&1 &
+pid=$!
+for i in $(seq 1 400); do [ -f "$work/jobs_ck/c0.000/r000/checkpoint.bin" ] && break; sleep 0.05; done
+kill -INT $pid
+wait $pid
+status=$?
+sleep 0.2
+[ $status -eq 130 ] && grep -q "task 0 (c=0.000 r=000): stopped after" "$work/jobs_ck.log" \
+  && [ -z "$(pgrep -f "tasks 0.*$work/jobs_ck|$work/jobs_ck.*--tasks 0")" ] && [ -f "$work/jobs_ck/c0.000/r000/checkpoint.bin" ] \
+  && pass "Ctrl-C of run --jobs stops its task processes (exit 130), leaving the checkpoint" \
+  || { fail "Ctrl-C of run --jobs stops its task processes (exit 130) ($status)"; cat "$work/jobs_ck.log"; }
+"$gelnet" run "$work/jobs_ck.yaml" --out "$work/jobs_ck" --jobs 1 > "$work/jobs_ck.log" 2>&1
+[ $? -eq 0 ] && grep -q "resuming from" "$work/jobs_ck/c0.000/r000/run.log" && grep -q "2 of 2 tasks of the experiment done" "$work/jobs_ck.log" \
+  && pass "the same command continues the stopped task from its checkpoint" || { fail "the same command continues the stopped task"; cat "$work/jobs_ck.log"; }
+
 # --- checkpoints: kill -9 mid-relaxation, then the same command ---------------------
 # The paper's protocol (capped, path-dependent) must continue bit for bit.
 cat > "$work/ck.yaml" <<'YAML'

@@ -2,6 +2,7 @@
 // layer, maps errors to exit statuses: 0 success, 1 a failure while running,
 // 2 bad input (command line or configuration), with nothing written, 3 from
 // `gelnet collect` when tasks are missing.
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
@@ -79,6 +80,7 @@ int RunInProcesses(const gelnet::ExperimentConfig& config,
       std::max(1.0, config.relax.display.progress_interval_seconds);
   options.log = &std::cout;
   const gelnet::JobsReport report = gelnet::RunJobs(config, options);
+  if (report.interrupted) return 128 + SIGINT;
   if (report.failed > 0) return kExitRuntimeError;
   return 0;
 }

@@ -213,7 +213,7 @@ JobsReport RunJobs(const ExperimentConfig& config, const JobsOptions& options) {
     say(text);
   };
 
-  while (next < pending.size() || !running.empty()) {
+  while ((!stopping && next < pending.size()) || !running.empty()) {
     if (g_stop_signal != 0 && !stopping) {
       stopping = true;
       say("gelnet run --jobs: signal " + std::to_string(g_stop_signal) +
@@ -266,6 +266,11 @@ JobsReport RunJobs(const ExperimentConfig& config, const JobsOptions& options) {
         std::snprintf(line, sizeof(line), "task %d (c=%.3f r=%03d): done in %s",
                       job.task.index, job.task.vacancy_concentration,
                       job.task.realization, Duration(seconds).c_str());
+      } else if (stopping) {
+        std::snprintf(line, sizeof(line),
+                      "task %d (c=%.3f r=%03d): stopped after %s",
+                      job.task.index, job.task.vacancy_concentration,
+                      job.task.realization, Duration(seconds).c_str());
       } else {
         ++report.failed;
         std::snprintf(
@@ -291,6 +296,7 @@ JobsReport RunJobs(const ExperimentConfig& config, const JobsOptions& options) {
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);
 
+  report.interrupted = stopping;
   const CollectReport collected =
       CollectExperiment(config, options.out_dir, CollectScope::kEverything);
   report.complete = collected.IsComplete();

@@ -31,12 +31,13 @@ struct JobsOptions {
 };
 
 struct JobsReport {
-  int tasks = 0;          // selected
-  int skipped = 0;        // done before this run
-  int busy = 0;           // held by another process when their turn came
-  int completed = 0;      // run here, exit status 0
-  int failed = 0;         // run here, non-zero exit status
-  bool complete = false;  // every task of the experiment done (collect)
+  int tasks = 0;             // selected
+  int skipped = 0;           // done before this run
+  int busy = 0;              // held by another process when their turn came
+  int completed = 0;         // run here, exit status 0
+  int failed = 0;            // run here, non-zero exit status
+  bool complete = false;     // every task of the experiment done (collect)
+  bool interrupted = false;  // stopped by SIGINT or SIGTERM
 };
 
 // Runs the selected tasks that are not done, `jobs` at a time. Each process
