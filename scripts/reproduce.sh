@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the paper's studies (docs/reproduction.md) and draws their figures.
 #
-#   bash scripts/reproduce.sh [--reduced] [--out DIR] [--store] [--no-run] STUDY ...
+#   bash scripts/reproduce.sh [--reduced] [--out DIR] [--store] [--no-run] [--jobs N] STUDY ...
 #
 # STUDY is one or more of
 #   table1     Table I and Figs. 1, 5, 6, 7, 9, 10: config/paper/table1.yaml
@@ -18,8 +18,9 @@
 #              (the fast path), for paired comparison with the paper's protocol
 #              (into table1_converged/; not part of all)
 #   all        all of the above but converged, in this order
-# --reduced takes the *_reduced configs (256 x 192 instead of 1024 x 768,
-# the sizes divided by 8: about 1.5 hours on 2 cores in all) and writes to
+# --reduced takes the *_reduced configs (Table I at 256 x 192 instead of
+# 1024 x 768, the sizes divided by 4, the bulk at 512 x 384: about 2.5 hours
+# on 2 cores in all) and writes to
 # results/paper_reduced/ (default: results/paper/). Every study resumes: a
 # network with a summary.yaml is not relaxed again, so rerun the same command
 # after an interruption. Then scripts/figures.py draws every figure the
@@ -39,12 +40,18 @@
 # --no-run skips the relaxations: with --store, it stores a study as far as
 # an earlier (perhaps interrupted) run got.
 #
+# --jobs N runs each study's networks N at a time (`gelnet run --jobs N`,
+# relax.threads = cores / N each; docs/campaigns.md). The paper-size configs
+# write checkpoints every 300 s, so an interrupted network continues where
+# it stopped when the same command is run again.
+#
 # Env: GELNET (build/gelnet), PYTHON (/usr/bin/python3).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 gelnet=${GELNET:-$root/build/gelnet}
 python=${PYTHON:-/usr/bin/python3}
 reduced=0
+jobs=0
 store=0
 run=1
 out=""
@@ -55,10 +62,11 @@ while [ $# -gt 0 ]; do
     --store) store=1 ;;
     --no-run) run=0 ;;
     --out) out=$2; shift ;;
+    --jobs) jobs=$2; shift ;;
     -h|--help) sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; exit 0 ;;
     table1|sizes|bulk|synthetic|nojumps|layers|converged) studies+=("$1") ;;
     all) studies+=(table1 sizes bulk synthetic nojumps layers) ;;
-    *) echo "reproduce.sh: unknown argument '$1' (studies: table1 sizes bulk synthetic nojumps layers converged all; options: --reduced --out DIR --store --no-run)" >&2; exit 2 ;;
+    *) echo "reproduce.sh: unknown argument '$1' (studies: table1 sizes bulk synthetic nojumps layers converged all; options: --reduced --out DIR --store --no-run --jobs N)" >&2; exit 2 ;;
   esac
   shift
 done
@@ -76,17 +84,22 @@ mkdir -p "$out"
 nojumps_threshold=0.05
 
 log() { echo "reproduce.sh: $*"; }
+# The options of every `gelnet run`: --jobs N with cores / N threads each.
+parallel=()
+if [ "$jobs" -gt 0 ] 2> /dev/null; then
+  parallel=(--jobs "$jobs" --set relax.threads=$(( $(nproc) / jobs > 0 ? $(nproc) / jobs : 1 )))
+fi
 
 run_table1() {
-  "$gelnet" run "$configs/table1$suffix.yaml" --out "$out/table1"
+  "$gelnet" run "$configs/table1$suffix.yaml" --out "$out/table1" "${parallel[@]+"${parallel[@]}"}"
 }
 run_bulk() {
-  "$gelnet" run "$configs/bulk$suffix.yaml" --out "$out/bulk"
+  "$gelnet" run "$configs/bulk$suffix.yaml" --out "$out/bulk" "${parallel[@]+"${parallel[@]}"}"
 }
 run_sizes() {
   local config
   for config in "$configs/sizes$suffix"/*.yaml; do
-    "$gelnet" run "$config" --out "$out/sizes/$(basename "$config" .yaml)" -q
+    "$gelnet" run "$config" --out "$out/sizes/$(basename "$config" .yaml)" -q "${parallel[@]+"${parallel[@]}"}"
   done
 }
 run_synthetic() {
@@ -110,12 +123,12 @@ run_nojumps() {
 
 run_converged() {
   "$gelnet" run "$configs/table1$suffix.yaml" --out "$out/table1_converged" \
-    --set relax.minimizer=preconditioned_lbfgs
+    --set relax.minimizer=preconditioned_lbfgs "${parallel[@]+"${parallel[@]}"}"
 }
 run_layers() {
-  "$gelnet" run "$configs/layers.yaml" --out "$out/layers/paper"
+  "$gelnet" run "$configs/layers.yaml" --out "$out/layers/paper" "${parallel[@]+"${parallel[@]}"}"
   "$gelnet" run "$configs/layers.yaml" --out "$out/layers/converged" \
-    --set relax.minimizer=preconditioned_lbfgs
+    --set relax.minimizer=preconditioned_lbfgs "${parallel[@]+"${parallel[@]}"}"
 }
 
 # Copies the compact results of one study into data/reproduction/.
@@ -130,15 +143,15 @@ store_study() {
   rm -rf "$to.tmp"
   mkdir -p "$to.tmp"
   (cd "$from" && find . \( -name network.h5 -o -name trace.csv -o -name surface.csv \
-      -o -name '*.tmp' \) -prune -o -type f -print) |
+      -o -name '*.tmp' -o -name .lock -o -name run.log -o -name checkpoint.bin \
+      -o -name '*.corrupt' \) -prune -o -type f -print) |
     while IFS= read -r file; do
       mkdir -p "$to.tmp/$(dirname "$file")"
       cp "$from/$file" "$to.tmp/$file"
     done
   if [ $reduced = 1 ] && [ "$study" = table1 ]; then
     # The networks of Figs. 1 and 2: r000 at the concentrations nearest 0,
-    # 0.4 and 0.495 (the bulk study's r000 is table1's c = 0 r000: same seed
-    # and config).
+    # 0.4 and 0.495.
     local c
     for c in $("$python" - "$from" <<'EOF'
 import os, sys

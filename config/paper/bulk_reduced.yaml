@@ -1,12 +1,12 @@
 # The paper's Fig. 4 (bulk density ratio R(L)) and Fig. 2 (a bulk detail):
-# 256 x 192 (the paper: 1024 x 768) without vacancies, 8 realisations, the paper's protocol. The
-# seed is Table I's, so these are Table I's first eight c = 0 networks.
-# About 6 minutes on 2 cores. Run: bash scripts/reproduce.sh --reduced bulk
+# 512 x 384 (the paper: 1024 x 768; the sides halved) without vacancies, 8
+# realisations, the paper's protocol, seed 2002 (Table I's). About 35
+# minutes on 2 cores. Run: bash scripts/reproduce.sh --reduced bulk
 name: paper_bulk_reduced
 seed: 2002
 network:
-  lx: 256
-  ly: 192
+  lx: 512
+  ly: 384
   vacancy_concentrations: [0.0]
   realizations: 8
 relax:

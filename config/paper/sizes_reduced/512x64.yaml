@@ -1,12 +1,12 @@
-# Fig. 3 reduced (w_L for several system sizes), size 64 x 94: the
+# Fig. 3 reduced (w_L for several system sizes), size 512 x 64: the
 # paper's 15 sizes (Lx = 512, 1024, 2048 x Ly = 256, 384, 512, 640, 748)
-# divided by 8; no vacancies, 4 realisations, the paper's protocol.
+# divided by 4; no vacancies, 4 realisations, the paper's protocol.
 # Run all: bash scripts/reproduce.sh --reduced sizes
-name: paper_sizes_reduced_64x94
+name: paper_sizes_reduced_512x64
 seed: 2003
 network:
-  lx: 64
-  ly: 94
+  lx: 512
+  ly: 64
   vacancy_concentrations: [0.0]
   realizations: 4
 relax:
