@@ -1,8 +1,8 @@
 name: paper_bulk_reduced
 seed: 2002
 network:
-  lx: 256
-  ly: 192
+  lx: 512
+  ly: 384
   gamma: 0.3183098861837907
   vacancy_concentrations: [0]
   realizations: 8

@@ -1,37 +1,37 @@
 seed: 9122158650438653794
 experiment_seed: 2002
-gelnet_commit: 4e2e0f9fa037d8309530f7188bd1bcfc662075b4
+gelnet_commit: 68c9cb0fc1628df28407c8c3a30aaefb209329b3
 vacancy_concentration: 0
 realization: 0
-lx: 256
-ly: 192
+lx: 512
+ly: 384
 vacancies: 0
 discarded_nodes: 0
-nodes: 49152
-free_nodes: 48896
-springs: 146944
+nodes: 196608
+free_nodes: 196096
+springs: 588800
 minimizer: paper_lbfgs
 threads: 2
 lbfgs_rank: 20
-iterations: 28708
+iterations: 28980
 restarts: 0
 evaluations: 30000
 gradient_evaluations: 30000
-initial_energy: 41588.34874602007
-energy: 5930.138185580894
-energy_per_spring: 0.04035644997809298
-max_force: 0.29458877492838764
+initial_energy: 167960.17623088017
+energy: 24375.349913267237
+energy_per_spring: 0.04139835243421745
+max_force: 0.6972411931597814
 force_tolerance: 1e-06
 converged: false
 termination: max_evaluations
-termination_message: "paper_lbfgs reached the evaluation limit of 30000 with max force 2.946e-01."
-wall_seconds: 62.398930351
+termination_message: "paper_lbfgs reached the evaluation limit of 30000 with max force 6.972e-01."
+wall_seconds: 269.703438461
 timing:
-  network_build_seconds: 0.016125027
-  preprocessor_seconds: 0.047302709
-  evaluation_seconds: 23.804432057999826
+  network_build_seconds: 0.084399122
+  preprocessor_seconds: 0.295683995
+  evaluation_seconds: 74.37803067799983
   line_search_seconds: 0
-  minimizer_other_seconds: 38.54334089500018
+  minimizer_other_seconds: 195.00750318600018
   postprocessor_seconds: 0
 preconditioner:
   warmup_iterations: 0

@@ -1,37 +1,37 @@
 seed: 8935270633676808458
 experiment_seed: 2002
-gelnet_commit: 4e2e0f9fa037d8309530f7188bd1bcfc662075b4
+gelnet_commit: 68c9cb0fc1628df28407c8c3a30aaefb209329b3
 vacancy_concentration: 0
 realization: 7
-lx: 256
-ly: 192
+lx: 512
+ly: 384
 vacancies: 0
 discarded_nodes: 0
-nodes: 49152
-free_nodes: 48896
-springs: 146944
+nodes: 196608
+free_nodes: 196096
+springs: 588800
 minimizer: paper_lbfgs
 threads: 2
 lbfgs_rank: 20
-iterations: 27904
+iterations: 28539
 restarts: 0
 evaluations: 30000
 gradient_evaluations: 30000
-initial_energy: 42122.15584929256
-energy: 6023.648017382665
-energy_per_spring: 0.04099281370714466
-max_force: 0.6081792616726558
+initial_energy: 168301.26155777083
+energy: 24539.52146058176
+energy_per_spring: 0.04167717639365109
+max_force: 3.7596902449589282
 force_tolerance: 1e-06
 converged: false
 termination: max_evaluations
-termination_message: "paper_lbfgs reached the evaluation limit of 30000 with max force 6.082e-01."
-wall_seconds: 50.688534842
+termination_message: "paper_lbfgs reached the evaluation limit of 30000 with max force 3.760e+00."
+wall_seconds: 271.531512577
 timing:
-  network_build_seconds: 0.003705829
-  preprocessor_seconds: 0.004507028
-  evaluation_seconds: 16.55850010900003
+  network_build_seconds: 0.02233622
+  preprocessor_seconds: 0.015056382
+  evaluation_seconds: 74.99486050799948
   line_search_seconds: 0
-  minimizer_other_seconds: 34.12299747199997
+  minimizer_other_seconds: 196.49260181200054
   postprocessor_seconds: 0
 preconditioner:
   warmup_iterations: 0

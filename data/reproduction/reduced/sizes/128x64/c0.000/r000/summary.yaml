@@ -1,6 +1,6 @@
 seed: 7240815663944716155
 experiment_seed: 2003
-gelnet_commit: 4e2e0f9fa037d8309530f7188bd1bcfc662075b4
+gelnet_commit: 68c9cb0fc1628df28407c8c3a30aaefb209329b3
 vacancy_concentration: 0
 realization: 0
 lx: 128
@@ -25,13 +25,13 @@ force_tolerance: 1e-06
 converged: true
 termination: force_tolerance
 termination_message: "paper_lbfgs met the force tolerance: max force 8.305e-07 < 1.0e-06."
-wall_seconds: 6.844356921
+wall_seconds: 4.403403922
 timing:
-  network_build_seconds: 0.002639457
-  preprocessor_seconds: 0.008318907
-  evaluation_seconds: 3.4679834480000022
+  network_build_seconds: 0.00243939
+  preprocessor_seconds: 0.008141973
+  evaluation_seconds: 1.6116827709999952
   line_search_seconds: 0
-  minimizer_other_seconds: 3.367364404999998
+  minimizer_other_seconds: 2.7827559440000043
   postprocessor_seconds: 0
 preconditioner:
   warmup_iterations: 0

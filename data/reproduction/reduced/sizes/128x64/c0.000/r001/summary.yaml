@@ -1,6 +1,6 @@
 seed: 12380339738159738901
 experiment_seed: 2003
-gelnet_commit: 4e2e0f9fa037d8309530f7188bd1bcfc662075b4
+gelnet_commit: 68c9cb0fc1628df28407c8c3a30aaefb209329b3
 vacancy_concentration: 0
 realization: 1
 lx: 128
@@ -25,13 +25,13 @@ force_tolerance: 1e-06
 converged: true
 termination: force_tolerance
 termination_message: "paper_lbfgs met the force tolerance: max force 6.796e-07 < 1.0e-06."
-wall_seconds: 5.292549907
+wall_seconds: 3.489035304
 timing:
-  network_build_seconds: 0.000929383
-  preprocessor_seconds: 0.001734731
-  evaluation_seconds: 2.6476657480000125
+  network_build_seconds: 0.000658631
+  preprocessor_seconds: 0.001119631
+  evaluation_seconds: 1.252785762
   line_search_seconds: 0
-  minimizer_other_seconds: 2.642723974999987
+  minimizer_other_seconds: 2.234844101
   postprocessor_seconds: 0
 preconditioner:
   warmup_iterations: 0

@@ -1,6 +1,6 @@
 seed: 14360793830803321245
 experiment_seed: 2003
-gelnet_commit: 4e2e0f9fa037d8309530f7188bd1bcfc662075b4
+gelnet_commit: 68c9cb0fc1628df28407c8c3a30aaefb209329b3
 vacancy_concentration: 0
 realization: 2
 lx: 128
@@ -25,13 +25,13 @@ force_tolerance: 1e-06
 converged: true
 termination: force_tolerance
 termination_message: "paper_lbfgs met the force tolerance: max force 8.466e-07 < 1.0e-06."
-wall_seconds: 9.019995714
+wall_seconds: 6.122865363
 timing:
-  network_build_seconds: 0.00081133
-  preprocessor_seconds: 0.000617916
-  evaluation_seconds: 4.607983070000007
+  network_build_seconds: 0.000619459
+  preprocessor_seconds: 0.00055618
+  evaluation_seconds: 2.2634579900000076
   line_search_seconds: 0
-  minimizer_other_seconds: 4.410904654999994
+  minimizer_other_seconds: 3.8585131269999926
   postprocessor_seconds: 0
 preconditioner:
   warmup_iterations: 0

@@ -1,6 +1,6 @@
 seed: 5098026761986996538
 experiment_seed: 2003
-gelnet_commit: 4e2e0f9fa037d8309530f7188bd1bcfc662075b4
+gelnet_commit: 68c9cb0fc1628df28407c8c3a30aaefb209329b3
 vacancy_concentration: 0
 realization: 3
 lx: 128
@@ -25,13 +25,13 @@ force_tolerance: 1e-06
 converged: true
 termination: force_tolerance
 termination_message: "paper_lbfgs met the force tolerance: max force 9.603e-07 < 1.0e-06."
-wall_seconds: 5.027753577
+wall_seconds: 3.093426609
 timing:
-  network_build_seconds: 0.000848039
-  preprocessor_seconds: 0.001742876
-  evaluation_seconds: 2.73944060700001
+  network_build_seconds: 0.000791823
+  preprocessor_seconds: 0.00110335
+  evaluation_seconds: 1.1903302010000012
   line_search_seconds: 0
-  minimizer_other_seconds: 2.2860634979999905
+  minimizer_other_seconds: 1.9016593579999987
   postprocessor_seconds: 0
 preconditioner:
   warmup_iterations: 0

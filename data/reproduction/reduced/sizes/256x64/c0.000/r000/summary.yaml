@@ -1,6 +1,6 @@
 seed: 7240815663944716155
 experiment_seed: 2003
-gelnet_commit: 4e2e0f9fa037d8309530f7188bd1bcfc662075b4
+gelnet_commit: 68c9cb0fc1628df28407c8c3a30aaefb209329b3
 vacancy_concentration: 0
 realization: 0
 lx: 256
@@ -25,13 +25,13 @@ force_tolerance: 1e-06
 converged: true
 termination: force_tolerance
 termination_message: "paper_lbfgs met the force tolerance: max force 7.230e-07 < 1.0e-06."
-wall_seconds: 12.089316287
+wall_seconds: 20.360235926
 timing:
-  network_build_seconds: 0.006124199
-  preprocessor_seconds: 0.017816397
-  evaluation_seconds: 4.213213749999986
+  network_build_seconds: 0.010246402
+  preprocessor_seconds: 0.036181858
+  evaluation_seconds: 12.20318754700003
   line_search_seconds: 0
-  minimizer_other_seconds: 7.857189231000015
+  minimizer_other_seconds: 8.117429319999967
   postprocessor_seconds: 0
 preconditioner:
   warmup_iterations: 0

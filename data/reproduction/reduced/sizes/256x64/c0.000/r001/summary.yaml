@@ -1,6 +1,6 @@
 seed: 12380339738159738901
 experiment_seed: 2003
-gelnet_commit: 4e2e0f9fa037d8309530f7188bd1bcfc662075b4
+gelnet_commit: 68c9cb0fc1628df28407c8c3a30aaefb209329b3
 vacancy_concentration: 0
 realization: 1
 lx: 256
@@ -25,13 +25,13 @@ force_tolerance: 1e-06
 converged: true
 termination: force_tolerance
 termination_message: "paper_lbfgs met the force tolerance: max force 9.778e-07 < 1.0e-06."
-wall_seconds: 10.125737137
+wall_seconds: 12.228128866
 timing:
-  network_build_seconds: 0.001847264
-  preprocessor_seconds: 0.002347767
-  evaluation_seconds: 3.720121342999993
+  network_build_seconds: 0.001879314
+  preprocessor_seconds: 0.002468706
+  evaluation_seconds: 6.2788973289999905
   line_search_seconds: 0
-  minimizer_other_seconds: 6.402547027000006
+  minimizer_other_seconds: 5.94606702100001
   postprocessor_seconds: 0
 preconditioner:
   warmup_iterations: 0

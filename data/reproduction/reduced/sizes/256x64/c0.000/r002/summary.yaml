@@ -1,6 +1,6 @@
 seed: 14360793830803321245
 experiment_seed: 2003
-gelnet_commit: 4e2e0f9fa037d8309530f7188bd1bcfc662075b4
+gelnet_commit: 68c9cb0fc1628df28407c8c3a30aaefb209329b3
 vacancy_concentration: 0
 realization: 2
 lx: 256
@@ -25,13 +25,13 @@ force_tolerance: 1e-06
 converged: false
 termination: max_evaluations
 termination_message: "paper_lbfgs reached the evaluation limit of 30000 with max force 1.803e-05."
-wall_seconds: 21.657581911
+wall_seconds: 16.933726901
 timing:
-  network_build_seconds: 0.001724481
-  preprocessor_seconds: 0.001986086
-  evaluation_seconds: 10.513070573000011
+  network_build_seconds: 0.001235801
+  preprocessor_seconds: 0.001450024
+  evaluation_seconds: 7.3714634049999965
   line_search_seconds: 0
-  minimizer_other_seconds: 11.141481934999987
+  minimizer_other_seconds: 9.559981863000004
   postprocessor_seconds: 0
 preconditioner:
   warmup_iterations: 0

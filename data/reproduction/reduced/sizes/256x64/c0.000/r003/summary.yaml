@@ -1,6 +1,6 @@
 seed: 5098026761986996538
 experiment_seed: 2003
-gelnet_commit: 4e2e0f9fa037d8309530f7188bd1bcfc662075b4
+gelnet_commit: 68c9cb0fc1628df28407c8c3a30aaefb209329b3
 vacancy_concentration: 0
 realization: 3
 lx: 256
@@ -25,13 +25,13 @@ force_tolerance: 1e-06
 converged: true
 termination: force_tolerance
 termination_message: "paper_lbfgs met the force tolerance: max force 9.032e-07 < 1.0e-06."
-wall_seconds: 12.290346541
+wall_seconds: 9.114403912
 timing:
-  network_build_seconds: 0.001717169
-  preprocessor_seconds: 0.000825337
-  evaluation_seconds: 5.918203639999951
+  network_build_seconds: 0.001623702
+  preprocessor_seconds: 0.000809336
+  evaluation_seconds: 3.4567590530000016
   line_search_seconds: 0
-  minimizer_other_seconds: 6.370482481000049
+  minimizer_other_seconds: 5.656043848999999
   postprocessor_seconds: 0
 preconditioner:
   warmup_iterations: 0

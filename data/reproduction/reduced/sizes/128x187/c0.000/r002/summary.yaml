@@ -1,0 +1,46 @@
+seed: 14360793830803321245
+experiment_seed: 2003
+gelnet_commit: 68c9cb0fc1628df28407c8c3a30aaefb209329b3
+vacancy_concentration: 0
+realization: 2
+lx: 128
+ly: 187
+vacancies: 0
+discarded_nodes: 0
+nodes: 23936
+free_nodes: 23808
+springs: 71552
+minimizer: paper_lbfgs
+threads: 2
+lbfgs_rank: 20
+iterations: 28359
+restarts: 0
+evaluations: 30000
+gradient_evaluations: 30000
+initial_energy: 20448.0059446429
+energy: 2891.103937827622
+energy_per_spring: 0.04040563419369999
+max_force: 0.07564933120249157
+force_tolerance: 1e-06
+converged: false
+termination: max_evaluations
+termination_message: "paper_lbfgs reached the evaluation limit of 30000 with max force 7.565e-02."
+wall_seconds: 24.836234721
+timing:
+  network_build_seconds: 0.00264043
+  preprocessor_seconds: 0.002250413
+  evaluation_seconds: 9.06262707699995
+  line_search_seconds: 0
+  minimizer_other_seconds: 15.77009145300005
+  postprocessor_seconds: 0
+preconditioner:
+  warmup_iterations: 0
+  factorizations: 0
+  full_factorizations: 0
+  factor_nonzeros: 0
+  factorization_seconds: 0
+  solve_seconds: 0
+  floppy_nodes: -1
+  rigidity_seconds: 0
+  refreshes:
+    []
