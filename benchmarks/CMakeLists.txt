@@ -32,3 +32,8 @@ if(OpenMP_CXX_FOUND)
   target_compile_definitions(fused_energy_openmp_benchmark PRIVATE GELNET_POOL_NAME="openmp")
   target_link_libraries(fused_energy_openmp_benchmark PRIVATE gelnet_network benchmark::benchmark OpenMP::OpenMP_CXX)
 endif()
+
+# Writing and reading a checkpoint.bin of a given network size
+# (docs/campaigns.md).
+add_executable(checkpoint_benchmark checkpoint_benchmark.cc)
+target_link_libraries(checkpoint_benchmark PRIVATE gelnet_experiment)

@@ -19,6 +19,7 @@ constexpr uint32_t kVersion = 1;
 
 class Writer {
  public:
+  explicit Writer(size_t capacity) { data_.reserve(capacity); }
   template <typename T>
   void Put(const T& value) {
     const char* bytes = reinterpret_cast<const char*>(&value);
@@ -94,7 +95,13 @@ uint64_t CheckpointIdentity(const ExperimentConfig& config, uint64_t seed) {
 
 void WriteCheckpointFile(const std::string& path, uint64_t identity,
                          const RelaxCheckpoint& checkpoint) {
-  Writer out;
+  // The size, so that the buffer is allocated once.
+  const size_t capacity =
+      256 +
+      8 * (checkpoint.displacement.size() + checkpoint.state.size() +
+           checkpoint.state_integers.size()) +
+      32 * checkpoint.trace.size();
+  Writer out(capacity);
   out.PutBytes(kMagic, sizeof(kMagic));
   out.Put<uint32_t>(kVersion);
   out.Put<uint64_t>(identity);
@@ -152,8 +159,26 @@ void WriteCheckpointFile(const std::string& path, uint64_t identity,
 }
 
 RelaxCheckpoint ReadCheckpointFile(const std::string& path, uint64_t identity) {
-  const std::string text = ReadFile(path);
-  const std::vector<char> data(text.begin(), text.end());
+  std::vector<char> data;
+  {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+      throw std::runtime_error("cannot read " + path + ": " +
+                               std::strerror(errno));
+    }
+    const off_t size = ::lseek(fd, 0, SEEK_END);
+    data.resize(size > 0 ? static_cast<size_t>(size) : 0);
+    size_t got = 0;
+    while (got < data.size()) {
+      const ssize_t n = ::pread(fd, data.data() + got, data.size() - got,
+                                static_cast<off_t>(got));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      got += static_cast<size_t>(n);
+    }
+    ::close(fd);
+    data.resize(got);
+  }
   if (data.size() < sizeof(kMagic) + sizeof(uint64_t) ||
       std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0) {
     throw CorruptFileError(path + ": not a gelnet checkpoint (or truncated)");
