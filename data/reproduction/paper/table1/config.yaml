@@ -12,6 +12,7 @@ relax:
   force_tolerance: 1e-06
   max_iterations: 200000
   max_wall_seconds: 1e+09
+  checkpoint_seconds: 300
   lbfgs_rank: 20
   approximate_eigenvalue_scaling: true
   line_search: wolfe
