@@ -574,12 +574,23 @@ def fig03_width(studies, out, written):
             curves.append((run, c, read_table(run.ensemble_file(c, "width.csv"), required=("L", "w"))))
     require(curves, "no c*/ensemble/width.csv in sizes/ (or in the run directory)")
     fig, ax = plt.subplots(figsize=(7, 5))
-    for run, c, table in curves:
-        size = run.size()
+    # One colour per Ly and one marker and line style per Lx, so that 15
+    # sizes stay apart (the default cycle repeats after ten).
+    sizes = [run.size() for run, _, _ in curves]
+    lxs = sorted(set(size[0] for size in sizes if size))
+    lys = sorted(set(size[1] for size in sizes if size))
+    colors = plt.get_cmap("tab10").colors
+    for (run, c, table), size in zip(curves, sizes):
         label = (f"{size[0]} x {size[1]}" if size else run.path.name) + f", c = {c:g}"
         n = run.realizations(c)
         label += f", {n} realisations" if n else ""
-        errorbar(ax, *positive(table["L"], table["w"], error_column(table, "w")), label=label)
+        style = {}
+        if size:
+            i, j = lxs.index(size[0]), lys.index(size[1])
+            style = {"color": colors[j % len(colors)], "marker": "os^Dv"[i % 5],
+                     "linestyle": ["-", "--", ":", "-."][i % 4]}
+        errorbar(ax, *positive(table["L"], table["w"], error_column(table, "w")), label=label,
+                 **style)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("L")
