@@ -21,6 +21,7 @@
 #include "experiment/collect.h"
 #include "experiment/compare.h"
 #include "experiment/config.h"
+#include "experiment/files.h"
 #include "experiment/jobs.h"
 #include "experiment/runner.h"
 #include "experiment/synthetic_study.h"
@@ -175,28 +176,23 @@ int Tasks(const std::string& config_path,
               << " GELNET_NAME=" << quoted(config.name) << "\n";
     return 0;
   }
-  const std::string table = gelnet::TasksCsv(tasks, out_dir);
   if (csv) {
-    std::cout << table;
+    std::cout << gelnet::TasksCsv(tasks, out_dir);
     return 0;
   }
   std::cout << tasks.size() << " tasks in " << config_path << " -> " << out_dir
             << "\n";
   std::printf("%6s %8s %5s %22s  %-8s %s\n", "index", "c", "r", "seed", "state",
               "directory");
-  std::fflush(stdout);
-  std::istringstream rows(table);
-  std::string row;
-  std::getline(rows, row);  // header
-  while (std::getline(rows, row)) {
-    std::vector<std::string> field;
-    std::istringstream cells(row);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) field.push_back(cell);
-    if (field.size() != 6) continue;
-    std::printf("%6s %8.3f %5s %22s  %-8s %s\n", field[0].c_str(),
-                std::strtod(field[1].c_str(), nullptr), field[2].c_str(),
-                field[3].c_str(), field[5].c_str(), field[4].c_str());
+  const bool exists = ::access(out_dir.c_str(), F_OK) == 0;
+  for (const gelnet::ExperimentTask& task : tasks) {
+    const gelnet::TaskState state = exists ? gelnet::TaskStateIn(out_dir, task)
+                                           : gelnet::TaskState::kPending;
+    std::printf("%6d %8.3f %5d %22llu  %-8s %s\n", task.index,
+                task.vacancy_concentration, task.realization,
+                static_cast<unsigned long long>(task.seed),
+                gelnet::TaskStateToString(state),
+                gelnet::JoinPath(out_dir, task.directory).c_str());
   }
   std::fflush(stdout);
   return 0;

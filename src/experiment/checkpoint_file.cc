@@ -85,10 +85,7 @@ class Reader {
 }  // namespace
 
 uint64_t CheckpointIdentity(const ExperimentConfig& config, uint64_t seed) {
-  ExperimentConfig comparable = config;
-  comparable.relax.display = DisplayOptions();
-  comparable.relax.checkpoint_seconds = 0.0;
-  const std::string resolved = ResolvedConfigYaml(comparable);
+  const std::string resolved = ResolvedConfigYaml(ResultDefiningConfig(config));
   return Fnv1a64(&seed, sizeof(seed),
                  Fnv1a64(resolved.data(), resolved.size()));
 }

@@ -966,6 +966,13 @@ std::string ResolvedConfigYaml(const ExperimentConfig& config) {
   return std::string(out.c_str()) + "\n";
 }
 
+ExperimentConfig ResultDefiningConfig(const ExperimentConfig& config) {
+  ExperimentConfig result = config;
+  result.relax.display = DisplayOptions();
+  result.relax.checkpoint_seconds = RelaxOptions().checkpoint_seconds;
+  return result;
+}
+
 int64_t ConcentrationKey(double vacancy_concentration) {
   return std::llround(vacancy_concentration * 1e6);
 }

@@ -115,6 +115,11 @@ std::string OptionsMarkdownTable();
 // back to an equal configuration.
 std::string ResolvedConfigYaml(const ExperimentConfig& config);
 
+// `config` with the settings that change no result (the display settings
+// and relax.checkpoint_seconds) set to their defaults: what a resumed run
+// and a checkpoint must agree on.
+ExperimentConfig ResultDefiningConfig(const ExperimentConfig& config);
+
 // The integer that identifies concentration c in derived seeds and directory
 // names: round(c * 1e6).
 int64_t ConcentrationKey(double vacancy_concentration);

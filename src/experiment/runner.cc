@@ -142,14 +142,9 @@ void PrepareRunDirectory(const ExperimentConfig& config,
     if (!PathExists(config_path) || overwrite) return;
     const ExperimentConfig previous =
         ParseExperimentConfig(ReadFile(config_path), config_path);
-    // Settings that only affect printing may change between resumed runs.
-    ExperimentConfig comparable = previous;
-    comparable.relax.display.quiet = config.relax.display.quiet;
-    comparable.relax.display.progress_interval_seconds =
-        config.relax.display.progress_interval_seconds;
-    // So may how often checkpoints are written: it changes no result.
-    comparable.relax.checkpoint_seconds = config.relax.checkpoint_seconds;
-    if (ResolvedConfigYaml(comparable) != resolved) {
+    // Settings that change no result may differ between resumed runs.
+    if (ResolvedConfigYaml(ResultDefiningConfig(previous)) !=
+        ResolvedConfigYaml(ResultDefiningConfig(config))) {
       throw RunSetupError(
           out_dir +
           " already holds results of a different configuration (see " +

@@ -51,11 +51,7 @@ std::string SyntheticStudyYaml(const SyntheticStudyOptions& options,
                                int jumps_inserted) {
   // The keys are the `gelnet synthetic` options, so that this file can be
   // read back as a config of the study (config/paper/synthetic.yaml).
-  auto number = [](double value) {
-    char text[32];
-    std::snprintf(text, sizeof(text), "%.17g", value);
-    return std::string(text);
-  };
+  const auto number = ShortestRoundTrip;
   std::string q;
   for (const double order : options.scaling.q) {
     q += (q.empty() ? "" : ",") + number(order);

@@ -264,10 +264,6 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
         std::max<int64_t>(0, requested.max_iterations - resume->iterations));
     options.max_restarts =
         std::max(0, requested.max_restarts - resume->restarts);
-    if (requested.paper.max_evaluations > 0) {
-      options.paper.max_evaluations = static_cast<int>(std::max<int64_t>(
-          1, requested.paper.max_evaluations - resume->evaluations));
-    }
   }
   if (displacement->empty()) displacement->assign(size, 0.0);
   if (displacement->size() != size) {
@@ -306,15 +302,7 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
   if (options.checkpoint_seconds > 0.0 && checkpoint) {
     monitor.EnableCheckpoints(options.checkpoint_seconds, checkpoint, base);
   }
-  const bool out_of_evaluations =
-      resume != nullptr && requested.paper.max_evaluations > 0 &&
-      options.minimizer == MinimizerType::kPaperLbfgs &&
-      resume->evaluations >= requested.paper.max_evaluations;
-  if (out_of_evaluations) {
-    summary.termination = Termination::kMaxEvaluations;
-    summary.termination_message =
-        "paper_lbfgs had used up its evaluations before the checkpoint.";
-  } else if (network.num_free_nodes() == 0) {
+  if (network.num_free_nodes() == 0) {
     summary.termination = Termination::kForceTolerance;
     summary.termination_message = "no free nodes";
   } else {

@@ -104,9 +104,10 @@ void SetLineSearchOptions(const RelaxOptions& options,
           ? ceres::HESTENES_STIEFEL
           : ceres::FLETCHER_REEVES;
   ceres_options->max_lbfgs_rank = options.line_search.lbfgs_rank;
-  // The parameters are current in the iteration callbacks, for checkpoints
-  // (a copy per iteration; no change in arithmetic).
-  ceres_options->update_state_every_iteration = true;
+  // With checkpoints the parameters must be current in the iteration
+  // callbacks (a copy per iteration; no change in arithmetic).
+  ceres_options->update_state_every_iteration =
+      options.checkpoint_seconds > 0.0;
   ceres_options->use_approximate_eigenvalue_bfgs_scaling =
       options.line_search.approximate_eigenvalue_scaling;
   // Ceres requires WOLFE for (L-)BFGS; other directions may use either.

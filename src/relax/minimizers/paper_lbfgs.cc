@@ -91,8 +91,13 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
     ++evaluations;
     return e;
   };
+  // The cap counts the evaluations of earlier sessions of a resumed run.
+  const int64_t evaluations_before = monitor->resumed_from() != nullptr
+                                         ? monitor->resumed_from()->evaluations
+                                         : 0;
   const auto budget_left = [&]() {
-    return max_evaluations <= 0 || evaluations < max_evaluations;
+    return max_evaluations <= 0 ||
+           evaluations_before + evaluations < max_evaluations;
   };
 
   double max_force = 0.0;
