@@ -2,7 +2,10 @@
 add_library(gelnet_analysis
   analysis.cc
   bulk.cc
+  image.cc
   scaling.cc
   surface.cc
-  synthetic.cc)
+  synthetic.cc
+  tip.cc
+  tip_morphology.cc)
 target_link_libraries(gelnet_analysis PUBLIC gelnet_network)

@@ -112,6 +112,10 @@ const std::vector<OptionDescriptor<AnalysisOptions>>& AnalysisOptionTable() {
             AtLeast(0),
             "if > 0, splice out surface steps larger than this between "
             "neighbouring samples before the scaling analysis (Fig. 8b)"));
+    append(NestOptions<O>("tip.", TipOptionTable(),
+                          [](O& o) -> TipOptions& { return o.tip; }));
+    append(NestOptions<O>("image.", ImageOptionTable(),
+                          [](O& o) -> ImageOptions& { return o.image; }));
     return table;
   }();
   return *kTable;
@@ -128,7 +132,7 @@ const std::vector<OptionOrder<AnalysisOptions>>& AnalysisOptionOrders() {
 bool AnalysisOptions::IsValid(std::string* error) const {
   return ValidateOptions(*this, AnalysisOptionTable(), AnalysisOptionOrders(),
                          error) &&
-         scaling.IsValid(error);
+         scaling.IsValid(error) && tip.IsValid(error) && image.IsValid(error);
 }
 
 ProfileAnalysis AnalyzeProfile(const HeightProfile& profile,

@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "analysis/bulk.h"
+#include "analysis/image.h"
 #include "analysis/profile.h"
 #include "analysis/scaling.h"
 #include "analysis/surface.h"
+#include "analysis/tip.h"
 #include "network/network.h"
 
 namespace gelnet {
@@ -30,6 +32,12 @@ struct AnalysisOptions {
   // spliced out (RemoveJumps) before the scaling analysis: paper Fig. 8(b).
   // 0 keeps the surface as extracted. Requires >= 0.
   double remove_jumps_threshold = 0.0;
+  // What the surface is seen through (analysis.tip.*): applied to the
+  // extracted surface (or a profile read from a file) before the scaling
+  // analysis; see analysis/tip.h.
+  TipOptions tip;
+  // Corrections of measured images (analysis.image.*).
+  ImageOptions image;
 
   // Every key within its bounds (AnalysisOptionTable()) and the
   // sub-options' own rules; otherwise false with a message naming the key.

@@ -4,6 +4,7 @@
 #ifndef GELNET_ANALYSIS_PROFILE_H_
 #define GELNET_ANALYSIS_PROFILE_H_
 
+#include <cstddef>
 #include <vector>
 
 namespace gelnet {
@@ -15,6 +16,19 @@ struct HeightProfile {
 
   int size() const { return static_cast<int>(h.size()); }
   double period() const { return dx * static_cast<double>(h.size()); }
+};
+
+// A height image: z[iy * nx + ix] at x = ix dx (the fast scan axis, along a
+// row) and y = iy dy. Not periodic.
+struct HeightImage {
+  int nx = 0;
+  int ny = 0;
+  double dx = 1.0;
+  double dy = 1.0;
+  std::vector<double> z;
+
+  double at(int ix, int iy) const { return z[static_cast<size_t>(iy) * nx + ix]; }
+  double& at(int ix, int iy) { return z[static_cast<size_t>(iy) * nx + ix]; }
 };
 
 }  // namespace gelnet

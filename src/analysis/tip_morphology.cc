@@ -1,0 +1,2 @@
+// Placeholder: the morphology of analysis/tip.h is being written.
+#include "analysis/tip.h"
