@@ -50,8 +50,30 @@ find_package(HDF5 REQUIRED COMPONENTS CXX)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 
+# Gwyddion's libraries (.gwy files and its tip morphology, seen only by
+# src/experiment/gwyddion.cc), found directly: gwyddion.pc would pull in GTK.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GELNET_GLIB glib-2.0 gobject-2.0)
+if(NOT GELNET_GLIB_FOUND)
+  message(FATAL_ERROR "GLib and GObject (glib-2.0, gobject-2.0) not found: "
+                      "install the Debian package libglib2.0-dev")
+endif()
+find_path(GWYDDION_INCLUDE_DIR libprocess/gwyprocess.h PATH_SUFFIXES gwyddion)
+find_path(GWYDDION_CONFIG_INCLUDE_DIR gwyconfig.h
+          PATH_SUFFIXES gwyddion lib/gwyddion/include)
+find_library(GWYPROCESS_LIBRARY gwyprocess2)
+find_library(GWYDDION_LIBRARY gwyddion2)
+if(NOT GWYDDION_INCLUDE_DIR OR NOT GWYDDION_CONFIG_INCLUDE_DIR
+   OR NOT GWYPROCESS_LIBRARY OR NOT GWYDDION_LIBRARY)
+  message(FATAL_ERROR "Gwyddion's libraries not found (headers "
+                      "gwyddion/libprocess/gwyprocess.h and gwyconfig.h, "
+                      "libgwyprocess2, libgwyddion2): install the Debian "
+                      "package libgwyddion20-dev")
+endif()
+
 # Libraries in dependency order: util -> network -> relax -> experiment (config/io) -> cli.
-# Only gelnet_relax sees Ceres, only gelnet_experiment sees yaml-cpp and HDF5.
+# Only gelnet_relax sees Ceres, only gelnet_experiment sees yaml-cpp, HDF5 and
+# Gwyddion.
 add_subdirectory(src/util)
 add_subdirectory(src/network)
 add_subdirectory(src/relax)

@@ -41,9 +41,11 @@ gelnet_add_test(scaling_test LIBS gelnet_analysis LABELS unit)
 gelnet_add_test(synthetic_test LIBS gelnet_analysis LABELS unit)
 gelnet_add_test(analysis_test LIBS gelnet_analysis LABELS unit)
 gelnet_add_test(tip_test LIBS gelnet_analysis LABELS unit)
+gelnet_add_test(image_test LIBS gelnet_analysis LABELS unit)
 gelnet_add_test(config_test LIBS gelnet_experiment LABELS unit)
 gelnet_add_test(io_test LIBS gelnet_experiment LABELS unit)
 gelnet_add_test(tasks_test LIBS gelnet_experiment LABELS unit)
+gelnet_add_test(image_file_test LIBS gelnet_experiment LABELS unit)
 
 # The command line end to end: exit codes, nothing written on bad input,
 # outputs that load in Python.

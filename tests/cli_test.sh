@@ -530,5 +530,47 @@ rm -rf "$work/bad_out"
 [ $? -eq 2 ] && grep -q "hurst must be in (0, 1)" "$work/bad.log" && [ ! -e "$work/bad_out" ] \
   && pass "synthetic --hurst 1.5 -> exit 2" || { fail "synthetic --hurst 1.5 -> exit 2"; cat "$work/bad.log"; }
 
+# --- analyze IMAGE.npy: a height image, its rows an ensemble ------------------
+# Random-walk rows (H = 1/2), written by Debian's NumPy.
+$py - "$work" <<'PY'
+import sys, numpy as np
+rng = np.random.default_rng(5)
+np.save(sys.argv[1] + "/scan.npy", np.cumsum(rng.standard_normal((32, 256)), axis=1))
+PY
+"$gelnet" analyze "$work/scan.npy" --pixel-size 0.5 --out "$work/scan" > "$work/scan.log" 2>&1
+status=$?
+if [ $status -eq 0 ] && $py - "$work/scan" <<'PY'
+import sys, numpy as np
+d = sys.argv[1]
+hurst = np.genfromtxt(d + "/hurst.csv", delimiter=",", names=True, deletechars="")
+assert hurst.dtype.names[:2] == ("L", "H_0.5") and "err_H_2" in hurst.dtype.names, hurst.dtype.names
+mid = (hurst["L"] > 2) & (hurst["L"] < 32)    # lags of 4..64 pixels
+assert abs(np.mean(hurst["H_2"][mid]) - 0.5) < 0.1, hurst["H_2"][mid]
+assert np.all(hurst["err_H_2"][mid] > 0), hurst["err_H_2"]
+g = np.genfromtxt(d + "/correlation_2d.csv", delimiter=",", names=True)
+assert g.dtype.names == ("lag", "L_x", "G_x", "L_y", "G_y"), g.dtype.names
+assert np.all(np.isfinite(g["G_x"])) and np.isnan(g["G_y"][-1]) and g["lag"][-1] == 128
+z = np.load(d + "/levelled.npy")
+assert z.shape == (32, 256)
+for lag, gx, gy in zip(g["lag"].astype(int), g["G_x"], g["G_y"]):
+    assert abs(gx - np.mean((z[:, lag:] - z[:, :-lag]) ** 2)) <= 1e-12 * gx, lag
+    if lag <= 16:
+        assert abs(gy - np.mean((z[lag:, :] - z[:-lag, :]) ** 2)) <= 1e-12 * gy, lag
+table = np.genfromtxt(d + "/hurst_table.csv", delimiter=",", names=True, deletechars="")
+assert table["realizations"] == 32
+for name in ("width", "correlation", "saturation", "crossover", "surface"):
+    np.genfromtxt("%s/%s.csv" % (d, name), delimiter=",", names=True)
+PY
+then pass "analyze IMAGE.npy --pixel-size: H_2 near 1/2, hurst.csv and correlation_2d.csv load in NumPy"
+else fail "analyze IMAGE.npy --pixel-size ($status)"; cat "$work/scan.log"; fi
+grep -q '^nx: 256$' "$work/scan/image.yaml" && grep -q '^pixel_size_from: "--pixel-size"$' "$work/scan/image.yaml" \
+  && pass "analyze IMAGE.npy records the image in image.yaml" || { fail "analyze IMAGE.npy records the image in image.yaml"; cat "$work/scan/image.yaml"; }
+rm -rf "$work/scan_bad"
+"$gelnet" analyze "$work/scan.npy" --out "$work/scan_bad" > "$work/scan_bad.log" 2>&1
+status=$?
+[ $status -eq 2 ] && grep -q "scan.npy: .*--pixel-size" "$work/scan_bad.log" && [ ! -e "$work/scan_bad" ] \
+  && pass "analyze IMAGE.npy without --pixel-size -> exit 2, nothing written: $(head -1 "$work/scan_bad.log")" \
+  || { fail "analyze IMAGE.npy without --pixel-size ($status)"; cat "$work/scan_bad.log"; }
+
 echo "$passes passed, $failures failed"
 [ $failures -eq 0 ]

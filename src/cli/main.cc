@@ -8,8 +8,10 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -22,6 +24,7 @@
 #include "experiment/compare.h"
 #include "experiment/config.h"
 #include "experiment/files.h"
+#include "experiment/image_file.h"
 #include "experiment/jobs.h"
 #include "experiment/runner.h"
 #include "experiment/synthetic_study.h"
@@ -260,9 +263,25 @@ std::vector<double> ParseOrders(const std::string& text) {
   return orders;
 }
 
+// gelnet analyze INPUT: a run directory, a profile (.csv) or a height image
+// (.gwy, .npy, .txt, .asc, .dat).
 int Analyze(const std::string& input, const std::string& out_dir,
-            const std::string& orders, std::vector<std::string> overrides) {
-  if (IsDirectory(input)) {
+            const std::string& orders, std::vector<std::string> overrides,
+            std::optional<double> pixel_size, int channel) {
+  const bool directory = IsDirectory(input);
+  const gelnet::ImageFormat image_format =
+      directory ? gelnet::ImageFormat::kNone : gelnet::ImageFormatOfPath(input);
+  if (pixel_size && image_format == gelnet::ImageFormat::kNone) {
+    throw gelnet::AnalyzeInputError(
+        "--pixel-size applies to height images (.gwy, .npy, .txt, .asc, "
+        ".dat), not to " +
+        input);
+  }
+  if (channel >= 0 && image_format != gelnet::ImageFormat::kGwyddion) {
+    throw gelnet::AnalyzeInputError(
+        "--channel applies to Gwyddion .gwy files, not to " + input);
+  }
+  if (directory) {
     if (!orders.empty()) {
       std::string list;
       for (double q : ParseOrders(orders)) {
@@ -276,21 +295,47 @@ int Analyze(const std::string& input, const std::string& out_dir,
               << (out_dir.empty() ? input : out_dir) << std::endl;
     return 0;
   }
+  const bool profile =
+      input.size() >= 4 && input.compare(input.size() - 4, 4, ".csv") == 0;
+  if (!profile && image_format == gelnet::ImageFormat::kNone) {
+    throw gelnet::AnalyzeInputError(
+        input +
+        ": expected a run directory, a profile (.csv) or a height image "
+        "(.gwy, .npy, .txt, .asc, .dat)" +
+        (gelnet::PathExists(input) ? "" : "; it does not exist"));
+  }
   if (out_dir.empty()) {
-    throw gelnet::AnalyzeInputError(
-        "analyze PROFILE.csv needs --out DIR for its results");
+    throw gelnet::AnalyzeInputError("analyze " + input +
+                                    " needs --out DIR for its results");
   }
-  if (!overrides.empty()) {
-    throw gelnet::AnalyzeInputError(
-        "--set applies to run directories; for a profile use --q");
+  gelnet::AnalysisOptions options = gelnet::FileAnalysisOptions(overrides);
+  if (!orders.empty()) options.scaling.q = ParseOrders(orders);
+  std::string error;
+  if (!options.scaling.IsValid(&error)) {
+    throw gelnet::AnalyzeInputError("--q: " + error);
   }
-  gelnet::ScalingOptions options;
-  if (!orders.empty()) options.q = ParseOrders(orders);
-  const gelnet::ProfileAnalysis analysis =
-      gelnet::AnalyzeProfileFile(input, out_dir, options);
-  std::cout << "analysed " << analysis.profile.size() << " points (dx "
-            << analysis.profile.dx << ", period " << analysis.profile.period()
-            << "); results in " << out_dir << std::endl;
+  if (profile) {
+    const gelnet::ProfileAnalysis analysis =
+        gelnet::AnalyzeProfileFile(input, out_dir, options);
+    std::cout << "analysed " << analysis.profile.size() << " points (dx "
+              << analysis.profile.dx << ", period " << analysis.profile.period()
+              << "); results in " << out_dir << std::endl;
+    return 0;
+  }
+  const gelnet::ImageFileAnalysis result = gelnet::AnalyzeImageFile(
+      input, out_dir, options, pixel_size, channel, overrides);
+  const gelnet::HeightImage& image = result.file.image;
+  std::cout << "analysed " << image.nx << " x " << image.ny << " pixels (dx "
+            << image.dx << ", dy " << image.dy
+            << (result.file.xy_unit.empty() ? "" : " " + result.file.xy_unit)
+            << ", " << gelnet::ImageFormatName(result.file.format);
+  if (result.file.channel >= 0) std::cout << " channel " << result.file.channel;
+  std::cout << ")";
+  if (!std::isnan(result.analysis.certain_fraction)) {
+    std::cout << ", " << 100.0 * result.analysis.certain_fraction
+              << "% of the reconstruction certain";
+  }
+  std::cout << "; results in " << out_dir << std::endl;
   return 0;
 }
 
@@ -386,23 +431,41 @@ int main(int argc, char** argv) {
 
   CLI::App* analyze = app.add_subcommand(
       "analyze",
-      "surface and bulk analysis without relaxing: of a height profile "
-      "(CSV with columns x,h) or of the network.h5 files of a run directory");
+      "surface and bulk analysis without relaxing: of the network.h5 files of "
+      "a run directory, of a height profile (CSV with columns x,h) or of a "
+      "measured height image (.gwy, .npy, .txt/.asc/.dat), whose rows are "
+      "analysed as an ensemble");
   std::string analyze_input;
   std::string analyze_out;
   std::string orders;
   std::vector<std::string> analyze_overrides;
-  analyze->add_option("input", analyze_input, "PROFILE.csv or RUN_DIR")
+  std::optional<double> pixel_size;
+  int channel = -1;
+  analyze
+      ->add_option("input", analyze_input,
+                   "RUN_DIR, PROFILE.csv or IMAGE.gwy/.npy/.txt/.asc/.dat")
       ->required();
   analyze->add_option("--out", analyze_out,
-                      "output directory (required for a profile; default: "
+                      "output directory (required for a file; default: "
                       "RUN_DIR itself)");
   analyze->add_option("--q", orders, "orders q of C_q, e.g. --q 0.5,1,2");
   analyze
       ->add_option("--set", analyze_overrides,
-                   "override an analysis key of the run's config, e.g. "
-                   "--set analysis.samples_per_unit=128")
+                   "override an analysis key, e.g. --set "
+                   "analysis.samples_per_unit=128 (run directories), --set "
+                   "analysis.tip.shape=paraboloid or --set "
+                   "analysis.image.row_level_order=2 (files)")
       ->take_all();
+  analyze->add_option(
+      "--pixel-size", pixel_size,
+      "images: the pixel size DX (= dy), in the file's length unit (metres "
+      "for .gwy and for text with a '# Width:' header); overrides the "
+      "file's, required for .npy and text without a Width header");
+  analyze
+      ->add_option("--channel", channel,
+                   "Gwyddion .gwy files: the channel N (/N/data) to "
+                   "analyse (default: the lowest)")
+      ->check(CLI::NonNegativeNumber);
 
   CLI::App* synthetic = app.add_subcommand(
       "synthetic",
@@ -530,7 +593,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (analyze->parsed()) {
-      return Analyze(analyze_input, analyze_out, orders, analyze_overrides);
+      return Analyze(analyze_input, analyze_out, orders, analyze_overrides,
+                     pixel_size, channel);
     }
   } catch (const gelnet::ConfigError& e) {
     std::cerr << "gelnet: configuration error: " << e.what() << std::endl;

@@ -16,6 +16,8 @@ add_library(gelnet_experiment
   compare.cc
   config.cc
   files.cc
+  gwyddion.cc
+  image_file.cc
   jobs.cc
   network_file.cc
   runner.cc
@@ -29,3 +31,17 @@ target_link_libraries(gelnet_experiment
   PRIVATE yaml-cpp ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
 target_include_directories(gelnet_experiment PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(gelnet_experiment PRIVATE ${HDF5_DEFINITIONS})
+
+# Gwyddion and GLib: only gwyddion.cc sees their headers (as system headers,
+# so that their warnings are not ours).
+set(GELNET_GWYDDION_INCLUDES ${GWYDDION_INCLUDE_DIR} ${GWYDDION_CONFIG_INCLUDE_DIR}
+    ${GELNET_GLIB_INCLUDE_DIRS})
+list(REMOVE_DUPLICATES GELNET_GWYDDION_INCLUDES)
+set(GELNET_GWYDDION_FLAGS "")
+foreach(directory ${GELNET_GWYDDION_INCLUDES})
+  list(APPEND GELNET_GWYDDION_FLAGS -isystem ${directory})
+endforeach()
+set_source_files_properties(gwyddion.cc PROPERTIES
+  COMPILE_OPTIONS "${GELNET_GWYDDION_FLAGS};${GELNET_GLIB_CFLAGS_OTHER}")
+target_link_libraries(gelnet_experiment PRIVATE
+  ${GWYPROCESS_LIBRARY} ${GWYDDION_LIBRARY} ${GELNET_GLIB_LINK_LIBRARIES})

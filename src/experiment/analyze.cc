@@ -11,6 +11,8 @@
 #include "experiment/analysis_files.h"
 #include "experiment/config.h"
 #include "experiment/files.h"
+#include "experiment/gwyddion.h"
+#include "experiment/image_file.h"
 #include "experiment/network_file.h"
 #include "experiment/runner.h"
 #include "experiment/version.h"
@@ -37,6 +39,16 @@ std::string Quoted(const std::string& text) {
     }
   }
   return quoted + "\"";
+}
+
+// A number of a CSV file: 17 significant digits (reads back exactly), nan
+// and inf as NumPy reads them.
+std::string CsvNumber(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
 }
 
 bool SameDirectory(const std::string& a, const std::string& b) {
@@ -124,13 +136,31 @@ HeightProfile ReadProfileCsv(const std::string& path) {
   return profile;
 }
 
+AnalysisOptions FileAnalysisOptions(const std::vector<std::string>& overrides) {
+  for (const std::string& assignment : overrides) {
+    if (assignment.rfind("analysis.", 0) != 0) {
+      throw AnalyzeInputError(
+          "--set " + assignment +
+          ": for a profile or image file only analysis.* keys apply (e.g. "
+          "--set analysis.tip.shape=paraboloid)");
+    }
+  }
+  return ParseExperimentConfig("", "--set", overrides).analysis;
+}
+
 ProfileAnalysis AnalyzeProfileFile(const std::string& path,
                                    const std::string& out_dir,
-                                   const ScalingOptions& options) {
+                                   const AnalysisOptions& options) {
   std::string error;
-  if (!options.IsValid(&error)) throw AnalyzeInputError("--q: " + error);
+  if (!options.IsValid(&error)) throw AnalyzeInputError("--q/--set: " + error);
   const HeightProfile profile = ReadProfileCsv(path);
-  const ProfileAnalysis analysis = AnalyzeProfile(profile, options);
+  ProfileAnalysis analysis;
+  try {
+    analysis = AnalyzeSurface(profile, options);
+  } catch (const std::invalid_argument& e) {
+    // E.g. a running-average window wider than the profile.
+    throw AnalyzeInputError(path + ": " + e.what());
+  }
   MakeDirectories(out_dir);
   WriteProfileAnalysis(out_dir, analysis);
   ConcentrationSummary row;
@@ -140,8 +170,143 @@ ProfileAnalysis AnalyzeProfileFile(const std::string& path,
   row.ensemble.saturation = analysis.saturation;
   row.ensemble.crossover = analysis.crossover;
   row.ensemble.width_saturation = analysis.width_saturation;
-  WriteTopLevelTables(out_dir, options.q, {row});
+  WriteTopLevelTables(out_dir, options.scaling.q, {row});
   return analysis;
+}
+
+std::string HeightCorrelation2DCsv(const HeightCorrelation2D& correlation) {
+  std::vector<int> lags = correlation.lag_x;
+  lags.insert(lags.end(), correlation.lag_y.begin(), correlation.lag_y.end());
+  std::sort(lags.begin(), lags.end());
+  lags.erase(std::unique(lags.begin(), lags.end()), lags.end());
+  // The entry of `lag` on one axis as "L,G", or "nan,nan".
+  auto entry = [](const std::vector<int>& axis_lags,
+                  const std::vector<double>& lengths,
+                  const std::vector<double>& values, int lag) {
+    const auto found = std::find(axis_lags.begin(), axis_lags.end(), lag);
+    if (found == axis_lags.end()) return std::string("nan,nan");
+    const size_t i = static_cast<size_t>(found - axis_lags.begin());
+    return CsvNumber(lengths[i]) + "," + CsvNumber(values[i]);
+  };
+  std::string csv = "lag,L_x,G_x,L_y,G_y\n";
+  for (const int lag : lags) {
+    csv +=
+        std::to_string(lag) + "," +
+        entry(correlation.lag_x, correlation.length_x, correlation.g_x, lag) +
+        "," +
+        entry(correlation.lag_y, correlation.length_y, correlation.g_y, lag) +
+        "\n";
+  }
+  return csv;
+}
+
+std::string ImageRecordYaml(const std::string& path, const ImageFile& file,
+                            const AnalysisOptions& options,
+                            const ImageAnalysis& analysis,
+                            const std::vector<std::string>& overrides) {
+  const HeightImage& image = file.image;
+  std::string yaml =
+      "# gelnet analyze: a height image and how it was analysed\n";
+  yaml += "source: " + Quoted(path) + "\n";
+  yaml += std::string("format: ") + ImageFormatName(file.format) + "\n";
+  if (file.channel >= 0) {
+    yaml += "channel: " + std::to_string(file.channel) + "\n";
+  }
+  yaml += "title: " + Quoted(file.title) + "\n";
+  yaml += "nx: " + std::to_string(image.nx) + "\n";
+  yaml += "ny: " + std::to_string(image.ny) + "\n";
+  yaml += "dx: " + ShortestRoundTrip(image.dx) + "\n";
+  yaml += "dy: " + ShortestRoundTrip(image.dy) + "\n";
+  yaml += "pixel_size_from: " + Quoted(file.pixel_size_source) + "\n";
+  if (!file.xy_unit.empty()) yaml += "xy_unit: " + Quoted(file.xy_unit) + "\n";
+  if (!file.z_unit.empty()) yaml += "z_unit: " + Quoted(file.z_unit) + "\n";
+  // One block per table: every key with the value applied.
+  auto block = [&yaml](const char* name, const auto& table,
+                       const auto& values) {
+    yaml += std::string(name) + ":\n";
+    for (const auto& descriptor : table) {
+      const std::string text = OptionValueText(descriptor, values);
+      yaml += "  " + descriptor.key + ": " +
+              (descriptor.is_path || text.empty() ? Quoted(text) : text) + "\n";
+    }
+  };
+  block("levelling", ImageOptionTable(), options.image);
+  block("tip", TipOptionTable(), options.tip);
+  block("scaling", ScalingOptionTable(), options.scaling);
+  yaml += "rows_analysed: " + std::to_string(analysis.rows) + "\n";
+  yaml += "certain_fraction: " +
+          (std::isnan(analysis.certain_fraction)
+               ? std::string(".nan")
+               : ShortestRoundTrip(analysis.certain_fraction)) +
+          "\n";
+  yaml += "overrides: [";
+  for (size_t i = 0; i < overrides.size(); ++i) {
+    yaml += (i ? ", " : "") + Quoted(overrides[i]);
+  }
+  yaml += "]\n";
+  yaml += std::string("gelnet_version: ") + GelnetVersion() + "\n";
+  yaml += std::string("gelnet_commit: ") + GelnetCommit() + "\n";
+  yaml += "gwyddion_version: " + Quoted(GwyddionVersion()) + "\n";
+  return yaml;
+}
+
+ImageFileAnalysis AnalyzeImageFile(const std::string& path,
+                                   const std::string& out_dir,
+                                   const AnalysisOptions& options,
+                                   std::optional<double> pixel_size,
+                                   int channel,
+                                   const std::vector<std::string>& overrides) {
+  std::string error;
+  if (!options.IsValid(&error)) throw AnalyzeInputError("--q/--set: " + error);
+  if (options.remove_jumps_threshold > 0.0) {
+    throw AnalyzeInputError(
+        "--set analysis.remove_jumps_threshold: splices out the overhangs of "
+        "model surfaces; it does not apply to height images");
+  }
+  ImageFileAnalysis result;
+  result.file = ReadHeightImage(path, pixel_size, channel);
+  try {
+    result.analysis = AnalyzeImage(result.file.image, options);
+  } catch (const std::invalid_argument& e) {
+    // E.g. a running-average window wider than a row.
+    throw AnalyzeInputError(path + ": " + e.what());
+  }
+  const ImageAnalysis& analysis = result.analysis;
+
+  // Everything is known: only now the directory and the files.
+  MakeDirectories(out_dir);
+  ConcentrationSummary row;
+  row.vacancy_concentration = std::numeric_limits<double>::quiet_NaN();
+  EnsembleAnalysis& ensemble = row.ensemble;
+  ensemble.realizations = analysis.rows;
+  ensemble.correlations = analysis.correlations;
+  ensemble.hurst = analysis.hurst;
+  ensemble.width = analysis.width;
+  ensemble.saturation = analysis.saturation;
+  ensemble.crossover = analysis.crossover;
+  ensemble.width_saturation = analysis.width_saturation;
+  ensemble.width_saturation_error = analysis.width_saturation_error;
+  ensemble.saturation_error = analysis.saturation_error;
+  ensemble.crossover_error = analysis.crossover_error;
+  WriteEnsembleAnalysis(out_dir, ensemble);
+  WriteTopLevelTables(out_dir, options.scaling.q, {row});
+  WriteFileAtomically(JoinPath(out_dir, "correlation_2d.csv"),
+                      HeightCorrelation2DCsv(analysis.height_correlation));
+  const HeightImage& seen = analysis.analysed;
+  std::string surface = "x,h\n";
+  for (int ix = 0; ix < seen.nx; ++ix) {
+    surface += CsvNumber(ix * seen.dx) + "," + CsvNumber(seen.at(ix, 0)) + "\n";
+  }
+  WriteFileAtomically(JoinPath(out_dir, "surface.csv"), surface);
+  WriteNpy(JoinPath(out_dir, "levelled.npy"), seen);
+  if (!analysis.certainty.empty()) {
+    WriteNpyMask(JoinPath(out_dir, "certainty.npy"), seen.nx, seen.ny,
+                 analysis.certainty);
+  }
+  WriteFileAtomically(
+      JoinPath(out_dir, "image.yaml"),
+      ImageRecordYaml(path, result.file, options, analysis, overrides));
+  return result;
 }
 
 int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,

@@ -1,14 +1,18 @@
 // `gelnet analyze`: the analysis without relaxation, for a user's height
-// profile or for the stored networks of an earlier run.
+// profile, a measured height image (AFM scan), or the stored networks of an
+// earlier run.
 #ifndef GELNET_EXPERIMENT_ANALYZE_H_
 #define GELNET_EXPERIMENT_ANALYZE_H_
 
+#include <optional>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "analysis/analysis.h"
 #include "analysis/profile.h"
+#include "experiment/image_file.h"
 
 namespace gelnet {
 
@@ -24,12 +28,73 @@ class AnalyzeInputError : public std::runtime_error {
 // profile is taken as periodic with period M dx. Throws AnalyzeInputError.
 HeightProfile ReadProfileCsv(const std::string& path);
 
-// Analyses the profile in `path` and writes surface.csv, width.csv,
+// The analysis options of `gelnet analyze FILE` (a profile or an image):
+// the defaults with `overrides` applied, each "analysis.KEY=VALUE" parsed as
+// in a config file (ParseExperimentConfig("", "--set", overrides); a tip
+// file is read then). Throws ConfigError for an unknown key or a bad value,
+// AnalyzeInputError for a key outside analysis.* (those configure runs).
+AnalysisOptions FileAnalysisOptions(const std::vector<std::string>& overrides);
+
+// Analyses the profile in `path` (AnalyzeSurface: the tip, then jump
+// removal, then the scaling) and writes surface.csv, width.csv,
 // correlation.csv, hurst.csv, hurst_table.csv, saturation.csv and
-// crossover.csv into out_dir (vacancy_concentration is NaN there).
+// crossover.csv into out_dir (vacancy_concentration is NaN there); with a
+// tip (analysis.tip.shape not none) surface.csv is the profile the tip
+// records and surface_raw.csv the one read. Reads and analyses everything
+// before it creates out_dir. Throws AnalyzeInputError for invalid options
+// or a bad file.
 ProfileAnalysis AnalyzeProfileFile(const std::string& path,
                                    const std::string& out_dir,
-                                   const ScalingOptions& options);
+                                   const AnalysisOptions& options);
+
+// A measured height image read and analysed (AnalyzeImageFile).
+struct ImageFileAnalysis {
+  ImageFile file;
+  ImageAnalysis analysis;
+};
+
+// Reads the image in `path` (ReadHeightImage: .gwy, .npy, .txt/.asc/.dat;
+// `pixel_size` from --pixel-size, `channel` from --channel), analyses it
+// (AnalyzeImage: levelling, tip, the rows as an ensemble, G_x and G_y) and
+// only then writes into out_dir, each file atomically:
+//   width.csv, correlation.csv, hurst.csv   the row ensemble
+//                                            (WriteEnsembleAnalysis; err_
+//                                            columns: row-to-row standard
+//                                            error of C_q, jackknife of H_q)
+//   hurst_table.csv, saturation.csv,        one row, vacancy_concentration
+//   crossover.csv                           nan, realizations = rows
+//   correlation_2d.csv                      lag,L_x,G_x,L_y,G_y (nan where
+//                                            an axis has no such lag)
+//   surface.csv                             x,h of the first row analysed
+//   levelled.npy                            the image as analysed (levelled,
+//                                            then seen through the tip)
+//   certainty.npy                           uint8, 1 = certain (only for a
+//                                            paraboloid, cone or file tip)
+//   image.yaml                              ImageRecordYaml
+// `overrides` are recorded in image.yaml. Throws AnalyzeInputError for a bad
+// file or options that do not apply to images
+// (remove_jumps_threshold > 0, a row_level_order the rows cannot carry).
+ImageFileAnalysis AnalyzeImageFile(const std::string& path,
+                                   const std::string& out_dir,
+                                   const AnalysisOptions& options,
+                                   std::optional<double> pixel_size,
+                                   int channel,
+                                   const std::vector<std::string>& overrides);
+
+// image.yaml: the source file, its format, channel and title, nx, ny, dx,
+// dy, where the pixel size came from, the units when known, the levelling,
+// tip and scaling settings, the fraction of certain pixels (nan without a
+// morphological tip), the overrides, and the gelnet version and commit
+// (and Gwyddion's version).
+std::string ImageRecordYaml(const std::string& path, const ImageFile& file,
+                            const AnalysisOptions& options,
+                            const ImageAnalysis& analysis,
+                            const std::vector<std::string>& overrides);
+
+// The CSV of the 2-D height-height correlation: one row per lag of either
+// axis (ascending), columns lag,L_x,G_x,L_y,G_y, nan where an axis has no
+// such lag.
+std::string HeightCorrelation2DCsv(const HeightCorrelation2D& correlation);
 
 // Re-analyses every OUT/cC/rRRR/network.h5 of the run in run_dir (its
 // config.yaml gives the concentrations and analysis options; `overrides` are
