@@ -608,6 +608,110 @@ TEST(Config, RejectsBadMinimizerList) {
               "element 0: expected one of");
 }
 
+TEST(Config, ReadsATipSweep) {
+  const ExperimentConfig config = ParseExperimentConfig(
+      "analysis:\n"
+      "  tip:\n"
+      "    shape: paraboloid\n"
+      "    radius: 3\n"
+      "  tips:\n"
+      "    - {shape: none}\n"
+      "    - {shape: running_average, width: 0.5}\n"
+      "    - shape: cone\n"
+      "      radius: 0.25\n"
+      "      half_angle: 35\n",
+      kSource);
+  EXPECT_EQ(config.analysis.tip.shape, TipShape::kParaboloid);
+  EXPECT_EQ(config.analysis.tip.radius, 3.0);
+  ASSERT_EQ(config.tips.size(), 3u);
+  EXPECT_EQ(config.tips[0].shape, TipShape::kNone);
+  EXPECT_EQ(config.tips[1].shape, TipShape::kRunningAverage);
+  EXPECT_EQ(config.tips[1].width, 0.5);
+  EXPECT_EQ(config.tips[2].shape, TipShape::kCone);
+  EXPECT_EQ(config.tips[2].radius, 0.25);
+  EXPECT_EQ(config.tips[2].half_angle, 35.0);
+  // Keys an element does not give keep analysis.tip's defaults, not the
+  // main tip's values.
+  EXPECT_EQ(config.tips[1].radius, TipOptions().radius);
+  // The list round-trips through config.yaml, and --set replaces it.
+  const ExperimentConfig again =
+      ParseExperimentConfig(ResolvedConfigYaml(config), "resolved");
+  ASSERT_EQ(again.tips.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(again.tips[i].shape, config.tips[i].shape);
+    EXPECT_EQ(again.tips[i].radius, config.tips[i].radius);
+    EXPECT_EQ(again.tips[i].half_angle, config.tips[i].half_angle);
+    EXPECT_EQ(again.tips[i].width, config.tips[i].width);
+  }
+  EXPECT_EQ(ResolvedConfigYaml(again), ResolvedConfigYaml(config));
+  const ExperimentConfig replaced = ParseExperimentConfig(
+      "", kSource, {"analysis.tips=[{shape: paraboloid, radius: 8}]"});
+  ASSERT_EQ(replaced.tips.size(), 1u);
+  EXPECT_EQ(replaced.tips[0].radius, 8.0);
+}
+
+TEST(Config, RejectsBadTipSweeps) {
+  ExpectError(ErrorOf("analysis:\n  tips:\n    - {shape: none}\n"
+                      "    - {shape: paraboloid, radus: 2}\n"),
+              4, "analysis.tips[1].radus", "unknown tip key; allowed: shape");
+  ExpectError(ErrorOf("analysis:\n  tips:\n    - {shape: paraboloid, "
+                      "radius: -1}\n"),
+              3, "analysis.tips[0].radius", "must be > 0");
+  ExpectError(ErrorOf("analysis:\n  tips:\n    - {shape: needle}\n"), 3,
+              "analysis.tips[0].shape", "unknown value 'needle'");
+  ExpectError(ErrorOf("analysis:\n  tips: paraboloid\n"), 2, "analysis.tips",
+              "expected a list of tips");
+  ExpectError(ErrorOf("analysis:\n  tips: [2]\n"), 2, "analysis.tips[0]",
+              "expected a map of tip keys");
+}
+
+TEST(Config, ReadsATipFileRelativeToTheConfig) {
+  const std::string directory = ::testing::TempDir() + "/config_test_tip";
+  std::filesystem::create_directories(directory);
+  {
+    std::ofstream tip(directory + "/tip.csv");
+    tip << "r,p\n0,0\n1,0.5\n2,2\n";
+  }
+  {
+    std::ofstream config(directory + "/config.yaml");
+    config << "analysis:\n  tip:\n    shape: file\n    file: tip.csv\n"
+           << "  tips:\n    - {shape: file, file: tip.csv}\n";
+  }
+  const ExperimentConfig config =
+      LoadExperimentConfig(directory + "/config.yaml");
+  for (const TipOptions& tip : {config.analysis.tip, config.tips.at(0)}) {
+    EXPECT_EQ(tip.profile_radius, (std::vector<double>{0, 1, 2}));
+    EXPECT_EQ(tip.profile_height, (std::vector<double>{0, 0.5, 2}));
+    // Stored absolute, so that a run's config.yaml finds it from anywhere.
+    EXPECT_TRUE(std::filesystem::path(tip.file).is_absolute()) << tip.file;
+    EXPECT_DOUBLE_EQ(TipHeight(tip, 1.5), 1.25);
+    EXPECT_DOUBLE_EQ(TipHeight(tip, 3.0), 3.5);  // the last slope, 1.5
+  }
+  // A tip that narrows upwards is refused, naming the file and the row.
+  {
+    std::ofstream tip(directory + "/bad_tip.csv");
+    tip << "r,p\n0,0\n1,0.5\n2,0.4\n";
+  }
+  try {
+    ParseExperimentConfig("analysis:\n  tip:\n    shape: file\n    file: " +
+                              directory + "/bad_tip.csv\n",
+                          kSource);
+    ADD_FAILURE() << "no error for a narrowing tip";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.line(), 4) << error.what();
+    EXPECT_EQ(error.key(), "analysis.tip.file");
+    EXPECT_TRUE(Contains(error.what(), "bad_tip.csv")) << error.what();
+    EXPECT_TRUE(Contains(error.what(), "row 3: p must not decrease"))
+        << error.what();
+  }
+  // A missing file names itself.
+  ExpectError(ErrorOf("analysis:\n  tip:\n    shape: file\n    file: " +
+                      directory + "/missing.csv\n"),
+              4, "analysis.tip.file", "missing.csv");
+  ExpectError(ErrorOf("analysis:\n  tip:\n    shape: file\n"), 3,
+              "analysis.tip.file", "needs a tip file");
+}
+
 TEST(Config, RejectsUnknownEnumListingAllowed) {
   const ConfigError error = ErrorOf("relax:\n  minimizer: bfgs_typo\n");
   ExpectError(error, 2, "relax.minimizer", "unknown value 'bfgs_typo'");
@@ -1046,7 +1150,8 @@ TEST(ConfigOptions, ResolvedYamlRoundTripsEveryKeyAtANonDefaultValue) {
   // Each key's line in the YAML carries the descriptor's text of the value
   // (lists as flow sequences, like OptionValueText).
   for (const Descriptor& descriptor : ExperimentOptionTable()) {
-    const std::string line = ModuleKey(descriptor.key) + ": ";
+    const std::string line =
+        descriptor.key.substr(descriptor.key.rfind('.') + 1) + ": ";
     const std::string text = OptionValueText(descriptor, c);
     EXPECT_TRUE(yaml.find(line + text + "\n") != std::string::npos ||
                 yaml.find(line + "\"" + text + "\"\n") != std::string::npos)
@@ -1272,8 +1377,11 @@ TEST(ConfigOptions, EveryShippedConfigParses) {
 TEST(ConfigOptions, MarkdownTableHasOneRowPerKey) {
   const std::string table = OptionsMarkdownTable();
   EXPECT_EQ(table.rfind("| key | default | allowed | meaning |\n", 0), 0u);
+  // Header, separator, one row per key and the row of analysis.tips (a key
+  // without a descriptor).
   EXPECT_EQ(static_cast<size_t>(std::count(table.begin(), table.end(), '\n')),
-            ExperimentOptionTable().size() + 2);
+            ExperimentOptionTable().size() + 3);
+  EXPECT_TRUE(Contains(table, "| `analysis.tips` | `[]` |"));
   EXPECT_TRUE(Contains(table, "| `relax.fire_dt_start` | `0.002` | > 0 |"));
   EXPECT_TRUE(Contains(
       table,

@@ -336,5 +336,147 @@ TEST(Synthetic, RemoveJumpsRejectsBadInput) {
   EXPECT_THROW(RemoveJumps(&profile, 1.0), std::invalid_argument);
 }
 
+// <(z(x + l, y) - z(x, y))^2> over the periodic image, along x (axis 0) or y.
+double PeriodicStructureFunction(const HeightImage& image, int lag, int axis) {
+  double sum = 0.0;
+  for (int iy = 0; iy < image.ny; ++iy) {
+    for (int ix = 0; ix < image.nx; ++ix) {
+      const double other = axis == 0 ? image.at((ix + lag) % image.nx, iy)
+                                     : image.at(ix, (iy + lag) % image.ny);
+      const double increment = other - image.at(ix, iy);
+      sum += increment * increment;
+    }
+  }
+  return sum / (static_cast<double>(image.nx) * image.ny);
+}
+
+// The Fourier-filtered surfaces scale as the generator's exact expectation
+// says (FractionalBrownianStructureFunction), in both directions: the
+// log-slope of the structure function between lags 2 and 8, averaged over
+// eight 256 x 256 surfaces, agrees with the exact one to 0.06 (about three
+// standard errors of the average at H = 0.8), and that exact slope is 2H to
+// 0.12 (the generator's own bias at these lags: 0.105 at H = 0.8, where the
+// periodic 256-pixel box lacks the longer waves).
+TEST(SyntheticStatistical, FractionalBrownianSurfaceScalesAsItsSpectrumSays) {
+  for (const double hurst : {0.3, 0.5, 0.8}) {
+    Xoshiro256StarStar rng(2026);
+    double slope_x = 0.0, slope_y = 0.0;
+    constexpr int kSurfaces = 8;
+    for (int s = 0; s < kSurfaces; ++s) {
+      const HeightImage image =
+          FractionalBrownianSurface(256, 256, hurst, &rng);
+      slope_x += std::log(PeriodicStructureFunction(image, 8, 0) /
+                          PeriodicStructureFunction(image, 2, 0)) /
+                 std::log(4.0) / kSurfaces;
+      slope_y += std::log(PeriodicStructureFunction(image, 8, 1) /
+                          PeriodicStructureFunction(image, 2, 1)) /
+                 std::log(4.0) / kSurfaces;
+    }
+    const double exact =
+        std::log(FractionalBrownianStructureFunction(256, 256, hurst, 8) /
+                 FractionalBrownianStructureFunction(256, 256, hurst, 2)) /
+        std::log(4.0);
+    EXPECT_NEAR(slope_x, exact, 0.06) << "H = " << hurst;
+    EXPECT_NEAR(slope_y, exact, 0.06) << "H = " << hurst;
+    EXPECT_NEAR(exact, 2 * hurst, 0.12) << "H = " << hurst;
+  }
+}
+
+// The exact structure function by hand for the smallest surface, 2 x 2: the
+// frequencies (m, n) in {0, 1} x {0, 1} (1 is the Nyquist frequency pi), the
+// lag-1 factor 1 - cos(pi m) = 2 for m = 1 and 0 for m = 0, so
+// G(1) = 2 [S(pi, 0) + S(pi, pi)], each S folded over its aliases.
+TEST(Synthetic, FractionalBrownianStructureFunctionByHand) {
+  const double hurst = 0.5;
+  const double pi = 3.14159265358979323846;
+  auto folded = [&](double kx, double ky) {
+    double sum = 0.0;
+    for (int a = -4; a <= 4; ++a) {
+      for (int b = -4; b <= 4; ++b) {
+        const double qx = kx + 2 * pi * a, qy = ky + 2 * pi * b;
+        sum += std::pow(qx * qx + qy * qy, -(hurst + 1.0));
+      }
+    }
+    return sum;
+  };
+  EXPECT_NEAR(FractionalBrownianStructureFunction(2, 2, hurst, 1),
+              2 * (folded(pi, 0) + folded(pi, pi)), 1e-12);
+  EXPECT_NEAR(FractionalBrownianStructureFunction(2, 2, hurst, 2), 0.0, 1e-12);
+}
+
+TEST(Synthetic, FractionalBrownianSurfaceIsNormalisedAndReproducible) {
+  Xoshiro256StarStar a(7), b(7);
+  const HeightImage first = FractionalBrownianSurface(32, 16, 0.5, &a);
+  const HeightImage second = FractionalBrownianSurface(32, 16, 0.5, &b);
+  ASSERT_EQ(first.nx, 32);
+  ASSERT_EQ(first.ny, 16);
+  ASSERT_EQ(first.z.size(), 32u * 16u);
+  EXPECT_EQ(first.z, second.z);
+  double sum = 0.0, sum_squares = 0.0;
+  for (const double z : first.z) {
+    sum += z;
+    sum_squares += z * z;
+  }
+  EXPECT_NEAR(sum / first.z.size(), 0.0, 1e-12);
+  EXPECT_NEAR(sum_squares / first.z.size(), 1.0, 1e-12);
+  // A rougher surface (lower H) has relatively more short-range variation.
+  Xoshiro256StarStar c(7), d(7);
+  const HeightImage rough = FractionalBrownianSurface(64, 64, 0.2, &c);
+  const HeightImage smooth = FractionalBrownianSurface(64, 64, 0.9, &d);
+  EXPECT_GT(PeriodicStructureFunction(rough, 1, 0),
+            2 * PeriodicStructureFunction(smooth, 1, 0));
+}
+
+TEST(Synthetic, FractionalBrownianSurfaceRejectsBadInput) {
+  Xoshiro256StarStar rng(1);
+  EXPECT_THROW(FractionalBrownianSurface(48, 32, 0.5, &rng),
+               std::invalid_argument);
+  EXPECT_THROW(FractionalBrownianSurface(32, 1, 0.5, &rng),
+               std::invalid_argument);
+  EXPECT_THROW(FractionalBrownianSurface(32, 32, 1.0, &rng),
+               std::invalid_argument);
+  EXPECT_THROW(FractionalBrownianSurface(32, 32, 0.5, nullptr),
+               std::invalid_argument);
+}
+
+// One step on a flat image: every row is flat but for one jump, all of the
+// same height, and the jump moves along x by the edge's slope from row to
+// row (never by more than one pixel per row, |slope| <= 1).
+TEST(Synthetic, InsertStepsMakesStraightTerraces) {
+  Xoshiro256StarStar rng(3);
+  HeightImage image;
+  image.nx = 40;
+  image.ny = 30;
+  image.z.assign(40 * 30, 0.0);
+  InsertSteps(&image, 1, 2.0, &rng);
+  double rise = std::nan("");
+  int previous_edge = -1;
+  int rows_with_a_jump = 0;
+  for (int iy = 0; iy < image.ny; ++iy) {
+    int jumps = 0, edge = -1;
+    for (int ix = 1; ix < image.nx; ++ix) {
+      const double increment = image.at(ix, iy) - image.at(ix - 1, iy);
+      if (increment == 0.0) continue;
+      ++jumps;
+      edge = ix;
+      if (std::isnan(rise)) rise = increment;
+      EXPECT_EQ(increment, rise);
+    }
+    EXPECT_LE(jumps, 1);
+    if (jumps == 1) {
+      ++rows_with_a_jump;
+      if (previous_edge >= 0) {
+        EXPECT_LE(std::abs(edge - previous_edge), 1);
+      }
+      previous_edge = edge;
+    }
+  }
+  EXPECT_GT(rows_with_a_jump, 0);
+  HeightImage wrong = image;
+  wrong.z.pop_back();
+  EXPECT_THROW(InsertSteps(&wrong, 1, 1.0, &rng), std::invalid_argument);
+  EXPECT_THROW(InsertSteps(&image, -1, 1.0, &rng), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace gelnet

@@ -152,6 +152,23 @@ ProfileAnalysis AnalyzeProfile(const HeightProfile& profile,
   return analysis;
 }
 
+ProfileAnalysis AnalyzeSurface(const HeightProfile& surface,
+                               const AnalysisOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  const bool tip_applied = options.tip.shape != TipShape::kNone;
+  HeightProfile seen = tip_applied ? ApplyTip(surface, options.tip) : surface;
+  int jumps_removed = 0;
+  if (options.remove_jumps_threshold > 0.0) {
+    jumps_removed = RemoveJumps(&seen, options.remove_jumps_threshold);
+  }
+  ProfileAnalysis analysis = AnalyzeProfile(seen, options.scaling);
+  analysis.jumps_removed = jumps_removed;
+  analysis.tip_applied = tip_applied;
+  if (tip_applied) analysis.raw_profile = surface;
+  return analysis;
+}
+
 NetworkAnalysis AnalyzeNetwork(const Network& network,
                                const std::vector<double>& position,
                                const AnalysisOptions& options) {
@@ -159,13 +176,9 @@ NetworkAnalysis AnalyzeNetwork(const Network& network,
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   const auto start = std::chrono::steady_clock::now();
   NetworkAnalysis analysis;
-  HeightProfile surface = ExtractSurface(network, position, options.surface);
-  int jumps_removed = 0;
-  if (options.remove_jumps_threshold > 0.0) {
-    jumps_removed = RemoveJumps(&surface, options.remove_jumps_threshold);
-  }
-  analysis.surface = AnalyzeProfile(surface, options.scaling);
-  analysis.surface.jumps_removed = jumps_removed;
+  analysis.extracted_surface =
+      ExtractSurface(network, position, options.surface);
+  analysis.surface = AnalyzeSurface(analysis.extracted_surface, options);
   analysis.bulk = DensityFluctuations(network, position, options.bulk);
   analysis.layers = LayerProfile(network, position);
   analysis.seconds =

@@ -52,7 +52,12 @@ const std::vector<OptionOrder<AnalysisOptions>>& AnalysisOptionOrders();
 
 // The scaling analysis of one height profile.
 struct ProfileAnalysis {
+  // The profile analysed: after the tip (AnalysisOptions::tip) and the jump
+  // removal, when they apply.
   HeightProfile profile;
+  // Whether a tip was applied (then `raw_profile` is the profile before it).
+  bool tip_applied = false;
+  HeightProfile raw_profile;
   // Jumps spliced out before the analysis (remove_jumps_threshold > 0).
   int jumps_removed = 0;
   WidthCurve width;
@@ -68,8 +73,18 @@ struct ProfileAnalysis {
 ProfileAnalysis AnalyzeProfile(const HeightProfile& profile,
                                const ScalingOptions& options);
 
+// A surface as a tip sees it, analysed: ApplyTip(surface, options.tip), then
+// RemoveJumps when options.remove_jumps_threshold > 0, then AnalyzeProfile.
+// raw_profile keeps `surface` when a tip applies. Throws
+// std::invalid_argument for invalid options.
+ProfileAnalysis AnalyzeSurface(const HeightProfile& surface,
+                               const AnalysisOptions& options);
+
 // One relaxed network: its surface, the surface's scaling, the bulk.
 struct NetworkAnalysis {
+  // The surface as extracted (ExtractSurface), before any tip or jump
+  // removal: what a tip sweep starts from.
+  HeightProfile extracted_surface;
   ProfileAnalysis surface;
   std::vector<DensityFluctuation> bulk;
   std::vector<LayerProfileRow> layers;

@@ -1,6 +1,7 @@
 #include "analysis/synthetic.h"
 
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -35,7 +36,157 @@ void ValidateProfile(const HeightProfile* profile, const char* caller) {
   }
 }
 
+// Aliased copies of the spectrum summed per direction (|a|, |b| <= this).
+constexpr int kAliases = 4;
+
+// The power spectrum |k|^-(2H + 2) of the continuous surface folded onto
+// the lattice's frequencies (aliasing: the sum over k + 2 pi (a, b)), so that
+// the sampled surface has the increments of the continuous one down to one
+// pixel; 0 at k = 0.
+double FoldedSpectrum(double kx, double ky, bool zero, double hurst) {
+  if (zero) return 0.0;
+  double spectrum = 0.0;
+  for (int a = -kAliases; a <= kAliases; ++a) {
+    for (int b = -kAliases; b <= kAliases; ++b) {
+      const double qx = kx + kTwoPi * a;
+      const double qy = ky + kTwoPi * b;
+      spectrum += std::pow(qx * qx + qy * qy, -(hurst + 1.0));
+    }
+  }
+  return spectrum;
+}
+
+bool IsPowerOfTwo(int n) { return n >= 2 && (n & (n - 1)) == 0; }
+
+// In-place radix-2 FFT of data[0], data[stride], ..., data[(n-1) stride]:
+// X_k = sum_j x_j exp(sign 2 pi i j k / n).
+void FourierTransform(std::complex<double>* data, int n, int stride, int sign) {
+  for (int i = 1, j = 0; i < n; ++i) {
+    int bit = n >> 1;
+    for (; j & bit; bit >>= 1) j ^= bit;
+    j ^= bit;
+    if (i < j) std::swap(data[i * stride], data[j * stride]);
+  }
+  for (int length = 2; length <= n; length <<= 1) {
+    const double angle = sign * kTwoPi / length;
+    const std::complex<double> unit(std::cos(angle), std::sin(angle));
+    for (int start = 0; start < n; start += length) {
+      std::complex<double> twiddle(1.0, 0.0);
+      for (int k = 0; k < length / 2; ++k) {
+        std::complex<double>& a = data[(start + k) * stride];
+        std::complex<double>& b = data[(start + k + length / 2) * stride];
+        const std::complex<double> t = twiddle * b;
+        b = a - t;
+        a += t;
+        twiddle *= unit;
+      }
+    }
+  }
+}
+
+// The 2-D transform, rows then columns.
+void FourierTransform2d(std::vector<std::complex<double>>* data, int nx, int ny,
+                        int sign) {
+  for (int iy = 0; iy < ny; ++iy) {
+    FourierTransform(data->data() + static_cast<size_t>(iy) * nx, nx, 1, sign);
+  }
+  for (int ix = 0; ix < nx; ++ix) {
+    FourierTransform(data->data() + ix, ny, nx, sign);
+  }
+}
+
 }  // namespace
+
+HeightImage FractionalBrownianSurface(int nx, int ny, double hurst,
+                                      Xoshiro256StarStar* rng) {
+  if (!IsPowerOfTwo(nx) || !IsPowerOfTwo(ny)) {
+    throw std::invalid_argument(
+        "FractionalBrownianSurface: nx and ny must be powers of two >= 2, "
+        "got " +
+        std::to_string(nx) + " x " + std::to_string(ny));
+  }
+  if (!(hurst > 0.0 && hurst < 1.0)) {
+    throw std::invalid_argument(
+        "FractionalBrownianSurface: hurst must be in (0, 1), got " +
+        std::to_string(hurst));
+  }
+  if (rng == nullptr) {
+    throw std::invalid_argument("FractionalBrownianSurface: rng is null");
+  }
+  const size_t pixels = static_cast<size_t>(nx) * ny;
+  std::vector<std::complex<double>> field(pixels);
+  for (std::complex<double>& value : field) value = StandardNormal(rng);
+  FourierTransform2d(&field, nx, ny, -1);
+  for (int iy = 0; iy < ny; ++iy) {
+    const int n = iy <= ny / 2 ? iy : iy - ny;
+    const double ky = kTwoPi * n / ny;
+    for (int ix = 0; ix < nx; ++ix) {
+      const int m = ix <= nx / 2 ? ix : ix - nx;
+      const double kx = kTwoPi * m / nx;
+      field[static_cast<size_t>(iy) * nx + ix] *=
+          std::sqrt(FoldedSpectrum(kx, ky, m == 0 && n == 0, hurst));
+    }
+  }
+  FourierTransform2d(&field, nx, ny, +1);
+  HeightImage image;
+  image.nx = nx;
+  image.ny = ny;
+  image.z.resize(pixels);
+  double sum = 0.0, sum_squares = 0.0;
+  for (size_t i = 0; i < pixels; ++i) {
+    image.z[i] = field[i].real();
+    sum += image.z[i];
+    sum_squares += image.z[i] * image.z[i];
+  }
+  const double mean = sum / pixels;
+  const double deviation =
+      std::sqrt(std::max(sum_squares / pixels - mean * mean, 0.0));
+  for (double& z : image.z) z = (z - mean) / deviation;
+  return image;
+}
+
+double FractionalBrownianStructureFunction(int nx, int ny, double hurst,
+                                           int lag) {
+  if (!IsPowerOfTwo(nx) || !IsPowerOfTwo(ny) || !(hurst > 0.0 && hurst < 1.0)) {
+    throw std::invalid_argument(
+        "FractionalBrownianStructureFunction: nx, ny powers of two >= 2 and "
+        "0 < H < 1 required");
+  }
+  double sum = 0.0;
+  for (int iy = 0; iy < ny; ++iy) {
+    const int n = iy <= ny / 2 ? iy : iy - ny;
+    for (int ix = 0; ix < nx; ++ix) {
+      const int m = ix <= nx / 2 ? ix : ix - nx;
+      sum += FoldedSpectrum(kTwoPi * m / nx, kTwoPi * n / ny, m == 0 && n == 0,
+                            hurst) *
+             (1.0 - std::cos(kTwoPi * m * lag / nx));
+    }
+  }
+  return sum;
+}
+
+void InsertSteps(HeightImage* image, int steps, double step_height,
+                 Xoshiro256StarStar* rng) {
+  if (image == nullptr || rng == nullptr || steps < 0 ||
+      !(step_height >= 0.0) ||
+      image->z.size() != static_cast<size_t>(image->nx) * image->ny) {
+    throw std::invalid_argument(
+        "InsertSteps: needs an image, a generator, steps >= 0 and "
+        "step_height >= 0");
+  }
+  for (int s = 0; s < steps; ++s) {
+    const double x0 = rng->UniformDoubleOpen() * image->nx;
+    const double y0 = rng->UniformDoubleOpen() * image->ny;
+    const double slope = 2.0 * rng->UniformDoubleOpen() - 1.0;
+    const double rise = step_height * StandardNormal(rng);
+    for (int iy = 0; iy < image->ny; ++iy) {
+      const double edge = x0 + slope * (iy - y0);
+      for (int ix = 0; ix < image->nx; ++ix) {
+        if (ix > edge) image->at(ix, iy) += rise;
+      }
+    }
+  }
+}
 
 // z = sqrt(-2 ln u1) cos(2 pi u2), u1, u2 uniform in (0, 1) (Box and Muller,
 // Ann. Math. Stat. 29, 610 (1958)); the sine partner is discarded so that

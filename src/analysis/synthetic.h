@@ -45,6 +45,35 @@ int InsertJumps(HeightProfile* profile, double density, double jump_size,
 // left untouched. Returns the number of jumps removed.
 int RemoveJumps(HeightProfile* profile, double threshold);
 
+// A periodic fractional Brownian surface of nx x ny pixels (each a power of
+// two, >= 2) at unit spacing by Fourier filtering (e.g. R. F. Voss, op.
+// cit.): Gaussian white noise w, its discrete Fourier transform multiplied by
+// |k|^-(H + 1) (k = 2 pi (m/nx, n/ny), the aliased frequencies taken
+// symmetric, k = 0 set to 0), transformed back. The power spectrum is then
+// |k|^-(2H + 2), the spectrum of a 2-D surface whose height increments scale
+// as <(z(r + l) - z(r))^2> ~ l^(2H) in every direction for 1 << l << the
+// size. Normalised to unit standard deviation. Throws std::invalid_argument
+// for sizes that are not powers of two or H outside (0, 1).
+HeightImage FractionalBrownianSurface(int nx, int ny, double hurst,
+                                      Xoshiro256StarStar* rng);
+
+// The exact expected height-height correlation of FractionalBrownianSurface
+// (before its normalisation) along x at `lag` pixels, up to a constant
+// factor: G(l) = sum_k S(k) (1 - cos(2 pi m l / nx)), S the folded spectrum
+// the generator multiplies by. The effective exponent of the generated
+// surfaces, log(G(2l) / G(l)) / (2 log 2), tends to H for 1 << l << nx; for
+// H near 1 the finite periodic box lowers it well inside that range. For
+// Gaussian surfaces C_q(l) ~ G(l)^(q/2) for every q, so the same exponent
+// holds for every q.
+double FractionalBrownianStructureFunction(int nx, int ny, double hurst,
+                                           int lag);
+
+// Adds straight terraces to an image: `steps` step edges, each the line
+// x = x0 + slope (y - y0) (x0 uniform over the image, slope uniform in
+// [-1, 1]) beyond which the height rises by a N(0, step_height^2) amount.
+void InsertSteps(HeightImage* image, int steps, double step_height,
+                 Xoshiro256StarStar* rng);
+
 }  // namespace gelnet
 
 #endif  // GELNET_ANALYSIS_SYNTHETIC_H_

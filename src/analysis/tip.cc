@@ -51,29 +51,34 @@ std::vector<std::string> TipShapeNames() {
 
 const std::vector<OptionDescriptor<TipOptions>>& TipOptionTable() {
   using O = TipOptions;
-  static const auto* const kTable = new std::vector<OptionDescriptor<O>>{
-      Option<O>(
-          "shape", [](auto& o) -> auto& { return o.shape; },
-          "what the surface is seen through before the scaling analysis: "
-          "none, a running average, or a tip (paraboloid, cone, file) that "
-          "dilates a model surface and reconstructs (erodes) an image"),
-      Option<O>(
-          "radius", [](auto& o) -> auto& { return o.radius; }, GreaterThan(0),
-          "paraboloid: apex radius of curvature; cone: radius of its "
-          "spherical apex (lattice units, or the image's units)"),
-      Option<O>(
-          "half_angle", [](auto& o) -> auto& { return o.half_angle; },
-          Open(0, 90), "cone: half-angle from the axis, degrees"),
-      Option<O>(
-          "width", [](auto& o) -> auto& { return o.width; }, GreaterThan(0),
-          "running_average: window length (odd number of samples nearest "
-          "width / dx)"),
-      Option<O>(
-          "file", [](auto& o) -> auto& { return o.file; },
-          "file: CSV with columns r,p: the tip's height p above its apex at "
-          "distance r from its axis (r from 0 ascending, p(0) = 0, p "
-          "non-decreasing)"),
-  };
+  static const auto* const kTable = [] {
+    auto* table = new std::vector<OptionDescriptor<O>>{
+        Option<O>(
+            "shape", [](auto& o) -> auto& { return o.shape; },
+            "what the surface is seen through before the scaling analysis: "
+            "none, a running average, or a tip (paraboloid, cone, file) that "
+            "dilates a model surface and reconstructs (erodes) an image"),
+        Option<O>(
+            "radius", [](auto& o) -> auto& { return o.radius; }, GreaterThan(0),
+            "paraboloid: apex radius of curvature; cone: radius of its "
+            "spherical apex (lattice units, or the image's units)"),
+        Option<O>(
+            "half_angle", [](auto& o) -> auto& { return o.half_angle; },
+            Open(0, 90), "cone: half-angle from the axis, degrees"),
+        Option<O>(
+            "width", [](auto& o) -> auto& { return o.width; }, GreaterThan(0),
+            "running_average: window length (odd number of samples nearest "
+            "width / dx)"),
+        Option<O>(
+            "file", [](auto& o) -> auto& { return o.file; }, Unbounded(),
+            "file: CSV with columns r,p: the tip's height p above its apex at "
+            "distance r from its axis (r from 0 ascending, p(0) = 0, p "
+            "non-decreasing)",
+            "a path (relative to the config file), or empty"),
+    };
+    table->back().is_path = true;
+    return table;
+  }();
   return *kTable;
 }
 
@@ -98,7 +103,8 @@ bool TipOptions::IsValid(std::string* error) const {
     return fail("the tip table must start at r = 0 with p = 0 (the apex)");
   }
   for (size_t i = 1; i < profile_radius.size(); ++i) {
-    if (!std::isfinite(profile_radius[i]) || !std::isfinite(profile_height[i])) {
+    if (!std::isfinite(profile_radius[i]) ||
+        !std::isfinite(profile_height[i])) {
       return fail("row " + std::to_string(i + 1) + ": r and p must be finite");
     }
     if (!(profile_radius[i] > profile_radius[i - 1])) {
@@ -127,7 +133,8 @@ double TipHeight(const TipOptions& tip, double r) {
       const double angle = tip.half_angle * kPi / 180.0;
       const double tangent_radius = tip.radius * std::cos(angle);
       if (r <= tangent_radius) {
-        return tip.radius - std::sqrt(std::max(0.0, tip.radius * tip.radius - r * r));
+        return tip.radius -
+               std::sqrt(std::max(0.0, tip.radius * tip.radius - r * r));
       }
       return tip.radius * (1.0 - std::sin(angle)) +
              (r - tangent_radius) / std::tan(angle);
@@ -138,8 +145,8 @@ double TipHeight(const TipOptions& tip, double r) {
       if (rs.size() < 2 || rs.size() != ps.size()) {
         throw std::invalid_argument("TipHeight: the file tip has no table");
       }
-      size_t i = static_cast<size_t>(
-          std::upper_bound(rs.begin(), rs.end(), r) - rs.begin());
+      size_t i = static_cast<size_t>(std::upper_bound(rs.begin(), rs.end(), r) -
+                                     rs.begin());
       i = std::clamp<size_t>(i, 1, rs.size() - 1);
       const double t = (r - rs[i - 1]) / (rs[i] - rs[i - 1]);
       return ps[i - 1] + t * (ps[i] - ps[i - 1]);

@@ -85,21 +85,24 @@ struct TipOptions {
 // bounds and meaning (the table itself is not a key).
 const std::vector<OptionDescriptor<TipOptions>>& TipOptionTable();
 
-// p(r) of a paraboloid, cone or file tip (r >= 0). Throws
-// std::invalid_argument for kNone and kRunningAverage, or invalid options.
+// p(|r|) of a paraboloid, cone or file tip. The options must be valid
+// (TipOptions::IsValid; not checked here, where it is called per offset).
+// Throws std::invalid_argument for kNone and kRunningAverage and for a file
+// tip without its table.
 double TipHeight(const TipOptions& tip, double r);
 
 // The running average of width w of a periodic profile: h_w[m] = mean of
-// h[m - k .. m + k], n = 2k + 1 = the odd number of samples nearest w / dx
-// (k = 0 leaves the profile unchanged), indices mod M. Throws
+// h[m - k .. m + k], n = 2k + 1 samples with k = floor(w / (2 dx)) (the odd
+// count nearest w / dx, the larger one when w / dx is even; k = 0 leaves the
+// profile unchanged), indices mod M. Throws
 // std::invalid_argument if n > M.
 HeightProfile RunningAverage(const HeightProfile& profile, double width);
 
 // The image I of a periodic profile s recorded by `tip` (paraboloid, cone or
 // file): I[m] = max over |k| <= M/2 of s[m + k] - p(|k| dx), indices mod M.
 // Only offsets with p(|k| dx) <= max s - min s can win, so the cost is
-// O(M x that many offsets). A tip with p = 0 everywhere would give the
-// running maximum; any valid tip gives I >= s.
+// O(M x that many offsets). A tip flat out to r0 gives the running maximum
+// over |k| dx <= r0; any valid tip gives I >= s.
 HeightProfile DilateProfile(const HeightProfile& profile,
                             const TipOptions& tip);
 

@@ -24,6 +24,7 @@ add_library(gelnet_experiment
   summary_file.cc
   synthetic_study.cc
   tasks.cc
+  tip_sweep.cc
   ${GELNET_VERSION_SOURCE})
 add_dependencies(gelnet_experiment gelnet_version_source)
 target_link_libraries(gelnet_experiment

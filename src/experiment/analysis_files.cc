@@ -174,6 +174,14 @@ void WriteProfileAnalysis(const std::string& directory,
   for (size_t m = 0; m < x.size(); ++m) x[m] = m * analysis.profile.dx;
   WriteFileAtomically(JoinPath(directory, "surface.csv"),
                       Table({"x", "h"}, {&x, &analysis.profile.h}));
+  if (analysis.tip_applied) {
+    std::vector<double> raw_x(analysis.raw_profile.h.size());
+    for (size_t m = 0; m < raw_x.size(); ++m) {
+      raw_x[m] = m * analysis.raw_profile.dx;
+    }
+    WriteFileAtomically(JoinPath(directory, "surface_raw.csv"),
+                        Table({"x", "h"}, {&raw_x, &analysis.raw_profile.h}));
+  }
   WriteFileAtomically(JoinPath(directory, "width.csv"),
                       WidthCsv(analysis.width));
   WriteFileAtomically(JoinPath(directory, "correlation.csv"),
@@ -196,31 +204,31 @@ void WriteNetworkAnalysis(const std::string& directory,
                       LayersCsv(analysis.layers));
 }
 
-NetworkAnalysis ReadNetworkAnalysis(const std::string& directory) {
-  NetworkAnalysis analysis;
+ProfileAnalysis ReadProfileAnalysis(const std::string& directory) {
+  ProfileAnalysis analysis;
   const std::string surface_path = JoinPath(directory, "surface.csv");
   const CsvTable surface = ReadCsv(surface_path);
   const std::vector<double> x = Column(surface, "x", surface_path);
-  analysis.surface.profile.h = Column(surface, "h", surface_path);
-  analysis.surface.profile.dx = x.size() > 1 ? x[1] - x[0] : 1.0;
+  analysis.profile.h = Column(surface, "h", surface_path);
+  analysis.profile.dx = x.size() > 1 ? x[1] - x[0] : 1.0;
 
   const std::string width_path = JoinPath(directory, "width.csv");
   const CsvTable width = ReadCsv(width_path);
-  analysis.surface.width.length = Column(width, "L", width_path);
-  analysis.surface.width.width = Column(width, "w", width_path);
-  analysis.surface.width.width_error = Column(width, "w_err", width_path);
-  for (double length : analysis.surface.width.length) {
-    analysis.surface.width.segments.push_back(static_cast<int>(
-        std::lround(analysis.surface.profile.period() / length)));
+  analysis.width.length = Column(width, "L", width_path);
+  analysis.width.width = Column(width, "w", width_path);
+  analysis.width.width_error = Column(width, "w_err", width_path);
+  for (double length : analysis.width.length) {
+    analysis.width.segments.push_back(
+        static_cast<int>(std::lround(analysis.profile.period() / length)));
   }
 
   const std::string correlation_path = JoinPath(directory, "correlation.csv");
   const CsvTable correlation = ReadCsv(correlation_path);
-  CorrelationCurve& curve = analysis.surface.correlations;
+  CorrelationCurve& curve = analysis.correlations;
   curve.length = Column(correlation, "L", correlation_path);
   for (double length : curve.length) {
     curve.lag.push_back(
-        static_cast<int>(std::lround(length / analysis.surface.profile.dx)));
+        static_cast<int>(std::lround(length / analysis.profile.dx)));
   }
   for (size_t c = 1; c < correlation.columns.size(); ++c) {
     const std::string& name = correlation.columns[c];
@@ -228,6 +236,12 @@ NetworkAnalysis ReadNetworkAnalysis(const std::string& directory) {
     curve.q.push_back(std::strtod(name.c_str() + 2, nullptr));
     curve.value.push_back(Column(correlation, name, correlation_path));
   }
+  return analysis;
+}
+
+NetworkAnalysis ReadNetworkAnalysis(const std::string& directory) {
+  NetworkAnalysis analysis;
+  analysis.surface = ReadProfileAnalysis(directory);
 
   const std::string bulk_path = JoinPath(directory, "bulk.csv");
   const CsvTable bulk = ReadCsv(bulk_path);

@@ -2,7 +2,8 @@
 // loads with numpy.genfromtxt(path, delimiter=",", names=True); numbers are
 // written with 17 significant digits so they read back exactly.
 //
-//   surface.csv      x,h
+//   surface.csv      x,h  (the surface analysed: after the tip, if any)
+//   surface_raw.csv  x,h  (only with a tip: the surface before it)
 //   width.csv        L,w,w_err
 //   correlation.csv  L,C_0.5,C_1,...          (ensemble: + err_C_0.5, ...)
 //   hurst.csv        L,H_0.5,H_1,...          (L the midpoint; ensemble: +
@@ -46,9 +47,14 @@ CsvTable ReadCsv(const std::string& path);
 void WriteNetworkAnalysis(const std::string& directory,
                           const NetworkAnalysis& analysis);
 
-// Writes surface, width, correlation and hurst for one profile.
+// Writes surface, width, correlation and hurst for one profile (and
+// surface_raw when a tip was applied).
 void WriteProfileAnalysis(const std::string& directory,
                           const ProfileAnalysis& analysis);
+
+// Reads back what WriteProfileAnalysis wrote: the surface (for its period),
+// width and correlations, enough for AnalyzeEnsemble.
+ProfileAnalysis ReadProfileAnalysis(const std::string& directory);
 
 // Reads back what WriteNetworkAnalysis wrote (width, correlation, bulk,
 // profile, and the surface for its period), enough for AnalyzeEnsemble.

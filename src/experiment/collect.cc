@@ -6,6 +6,7 @@
 #include "experiment/analysis_files.h"
 #include "experiment/files.h"
 #include "experiment/summary_file.h"
+#include "experiment/tip_sweep.h"
 
 namespace gelnet {
 
@@ -69,6 +70,7 @@ CollectReport CollectExperiment(const ExperimentConfig& config,
   if (!rows.empty()) {
     WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
   }
+  CollectTipSweep(config, out_dir, out_dir, tasks, complete_by_concentration);
   return report;
 }
 

@@ -30,6 +30,7 @@
 #include <utility>
 #include <vector>
 
+#include "experiment/analysis_files.h"
 #include "network/random.h"
 
 namespace gelnet {
@@ -293,6 +294,20 @@ struct Codec<std::string> {
   }
 };
 
+// A file path: any string, empty for none.
+struct PathCodec {
+  static std::string Parse(const YAML::Node& node, const Site& site) {
+    if (node.IsNull()) return "";
+    if (!node.IsScalar()) {
+      site.Fail("expected a file path, got " + DescribeNode(node));
+    }
+    return node.Scalar();
+  }
+  static void Emit(const std::string& value, YAML::Emitter* out) {
+    *out << YAML::DoubleQuoted << value;
+  }
+};
+
 // A list of numbers (concentrations, orders q, refresh forces): a sequence
 // of numbers (or one number) within the bounds, no two within 1e-6 of each
 // other relative to the larger magnitude (so that no two q print to the same
@@ -351,6 +366,9 @@ struct Codec<std::vector<double>> {
 
 // relax.minimizer given as a list (ExperimentConfig::minimizers).
 constexpr char kMinimizerKey[] = "relax.minimizer";
+// The tip sweep (ExperimentConfig::tips): a key of the key tree without a
+// descriptor (its value is a list of maps); OptionsMarkdownTable adds its row.
+constexpr char kTipsKey[] = "analysis.tips";
 
 // clang-format off
 // The keys of ExperimentConfig itself, in the order they are emitted around
@@ -439,9 +457,22 @@ const std::vector<OptionOrder<ExperimentConfig>>& ExperimentOptionOrders() {
 }
 
 std::string OptionsMarkdownTable() {
+  std::string rows = OptionMarkdownRows(ExperimentOptionTable());
+  // analysis.tips after the last analysis key.
+  const std::string tips_row =
+      "| `analysis.tips` | `[]` | list of maps with the keys of "
+      "`analysis.tip` | tips applied in turn to the same surfaces (a tip "
+      "sweep): per tip `OUT/tips/NN_LABEL/` and `OUT/tip_sweep.csv` |\n";
+  size_t insert_at = std::string::npos;
+  for (size_t at = rows.find("| `analysis."); at != std::string::npos;
+       at = rows.find("| `analysis.", at + 1)) {
+    insert_at = rows.find('\n', at) + 1;
+  }
+  if (insert_at == std::string::npos) insert_at = rows.size();
+  rows.insert(insert_at, tips_row);
   return "| key | default | allowed | meaning |\n"
          "| --- | --- | --- | --- |\n" +
-         OptionMarkdownRows(ExperimentOptionTable());
+         rows;
 }
 
 namespace {
@@ -463,8 +494,9 @@ KeySpec KeyOf(const OptionDescriptor<ExperimentConfig>& descriptor) {
   KeySpec spec;
   spec.path = descriptor.key;
   const Bounds bounds = descriptor.bounds;
+  const bool is_path = descriptor.is_path;
   std::visit(
-      [&spec, bounds](const auto& ref) {
+      [&spec, bounds, is_path](const auto& ref) {
         using Ref = std::decay_t<decltype(ref)>;
         if constexpr (std::is_same_v<Ref, OptionEnumRef<C>>) {
           spec.parse = [ref](const YAML::Node& node, const Site& site,
@@ -482,6 +514,24 @@ KeySpec KeyOf(const OptionDescriptor<ExperimentConfig>& descriptor) {
           spec.emit = [ref](const C& config, YAML::Emitter* out) {
             *out << ref.get(config);
           };
+        } else if constexpr (std::is_same_v<Ref, OptionRef<C, std::string>>) {
+          if (is_path) {
+            spec.parse = [ref](const YAML::Node& node, const Site& site,
+                               C* config) {
+              ref(*config) = PathCodec::Parse(node, site);
+            };
+            spec.emit = [ref](const C& config, YAML::Emitter* out) {
+              PathCodec::Emit(ref(const_cast<C&>(config)), out);
+            };
+          } else {
+            spec.parse = [ref, bounds](const YAML::Node& node, const Site& site,
+                                       C* config) {
+              ref(*config) = Codec<std::string>::Parse(node, site, bounds);
+            };
+            spec.emit = [ref](const C& config, YAML::Emitter* out) {
+              Codec<std::string>::Emit(ref(const_cast<C&>(config)), out);
+            };
+          }
         } else {
           using T = std::decay_t<decltype(ref(std::declval<C&>()))>;
           spec.parse = [ref, bounds](const YAML::Node& node, const Site& site,
@@ -558,6 +608,136 @@ KeySpec MinimizerKey() {
   return spec;
 }
 
+const std::vector<KeySpec>& KeyTable();
+
+// The directory relative paths in `source` are taken from: the config file's
+// own directory, or the working directory for --set and text.
+std::filesystem::path SourceDirectory(const std::string& source) {
+  std::error_code error;
+  if (source != kOverrideSource &&
+      std::filesystem::is_regular_file(source, error)) {
+    return std::filesystem::absolute(source, error).parent_path();
+  }
+  return std::filesystem::current_path(error);
+}
+
+// Reads the table of a file tip (analysis.tip.file, or a file in
+// analysis.tips) into tip->profile_radius / profile_height, and replaces
+// tip->file by its absolute path, so that the config.yaml of a run still
+// finds it. Errors name `site` (the key that gave the file) and the file.
+void LoadTipTable(const Site& site, TipOptions* tip) {
+  if (tip->shape != TipShape::kFile) return;
+  if (tip->file.empty()) site.Fail("shape file needs a tip file (key 'file')");
+  std::error_code error;
+  std::filesystem::path path(tip->file);
+  if (path.is_relative()) path = SourceDirectory(site.source) / path;
+  path = std::filesystem::absolute(path, error).lexically_normal();
+  CsvTable table;
+  try {
+    table = ReadCsv(path.string());
+  } catch (const std::runtime_error& e) {
+    site.Fail(std::string("tip file: ") + e.what());
+  }
+  const int r = table.Column("r");
+  const int p = table.Column("p");
+  if (r < 0 || p < 0) {
+    site.Fail("tip file " + path.string() +
+              ":1: the header must name columns 'r' and 'p'");
+  }
+  tip->file = path.string();
+  tip->profile_radius.clear();
+  tip->profile_height.clear();
+  for (const std::vector<double>& row : table.rows) {
+    tip->profile_radius.push_back(row[r]);
+    tip->profile_height.push_back(row[p]);
+  }
+  std::string problem;
+  if (!tip->IsValid(&problem)) {
+    site.Fail("tip file " + path.string() + ": " + problem);
+  }
+}
+
+// analysis.tips: a list of tips (maps with the keys of analysis.tip), each
+// applied in turn to the same relaxed surfaces (ExperimentConfig::tips).
+KeySpec TipsKey() {
+  KeySpec spec;
+  spec.path = kTipsKey;
+  spec.parse = [](const YAML::Node& node, const Site& site,
+                  ExperimentConfig* config) {
+    if (node.IsNull()) {
+      config->tips.clear();
+      return;
+    }
+    if (!node.IsSequence()) {
+      site.Fail(
+          "expected a list of tips (maps such as {shape: paraboloid, "
+          "radius: 2}), got " +
+          DescribeNode(node));
+    }
+    std::vector<TipOptions> tips;
+    for (size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node& element = node[i];
+      Site element_site{
+          site.source,
+          site.line > 0 && LineOf(element) > 0 ? LineOf(element) : site.line,
+          site.key + "[" + std::to_string(i) + "]"};
+      if (!element.IsMap()) {
+        element_site.Fail("expected a map of tip keys, got " +
+                          DescribeNode(element));
+      }
+      ExperimentConfig scratch;
+      std::vector<std::string> names;
+      for (const auto& descriptor : TipOptionTable()) {
+        names.push_back(descriptor.key);
+      }
+      for (const auto& entry : element) {
+        const std::string name =
+            entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+        Site key_site{element_site.source,
+                      site.line > 0 && LineOf(entry.first) > 0
+                          ? LineOf(entry.first)
+                          : element_site.line,
+                      element_site.key + "." + name};
+        if (std::find(names.begin(), names.end(), name) == names.end()) {
+          key_site.Fail("unknown tip key; allowed: " + JoinNames(names));
+        }
+        const KeySpec* key = nullptr;
+        for (const KeySpec& candidate : KeyTable()) {
+          if (candidate.path == "analysis.tip." + name) key = &candidate;
+        }
+        key->parse(entry.second, key_site, &scratch);
+      }
+      TipOptions& tip = scratch.analysis.tip;
+      std::string problem;
+      if (tip.shape != TipShape::kFile && !tip.IsValid(&problem)) {
+        element_site.Fail(problem);
+      }
+      LoadTipTable(element_site, &tip);
+      tips.push_back(tip);
+    }
+    config->tips = tips;
+  };
+  spec.emit = [](const ExperimentConfig& config, YAML::Emitter* out) {
+    *out << YAML::BeginSeq;
+    for (const TipOptions& tip : config.tips) {
+      *out << YAML::Flow << YAML::BeginMap;
+      for (const auto& descriptor : TipOptionTable()) {
+        *out << YAML::Key << descriptor.key << YAML::Value;
+        const std::string text = OptionValueText(descriptor, tip);
+        if (std::holds_alternative<OptionRef<TipOptions, std::string>>(
+                descriptor.ref)) {
+          *out << YAML::DoubleQuoted << text;
+        } else {
+          *out << text;
+        }
+      }
+      *out << YAML::EndMap;
+    }
+    *out << YAML::EndSeq;
+  };
+  return spec;
+}
+
 const std::vector<KeySpec>& KeyTable() {
   static const auto* const kTable = [] {
     auto* table = new std::vector<KeySpec>;
@@ -565,6 +745,12 @@ const std::vector<KeySpec>& KeyTable() {
       table->push_back(descriptor.key == kMinimizerKey ? MinimizerKey()
                                                        : KeyOf(descriptor));
     }
+    // After the analysis keys: the section stays contiguous.
+    auto last_analysis = table->begin();
+    for (auto it = table->begin(); it != table->end(); ++it) {
+      if (it->path.rfind("analysis.", 0) == 0) last_analysis = it + 1;
+    }
+    table->insert(last_analysis, TipsKey());
     return table;
   }();
   return *kTable;
@@ -738,6 +924,17 @@ class ConfigBuilder {
                 "': " + e.msg);
     }
     ApplyValue(path, value, site, /*use_lines=*/false);
+  }
+
+  // analysis.tip with shape file: reads its table (LoadTipTable), the file
+  // relative to the config file that named it.
+  void LoadTipFiles() {
+    if (config_->analysis.tip.shape != TipShape::kFile) return;
+    const Assignment* set = FindAssignment("analysis.tip.file");
+    if (set == nullptr) set = FindAssignment("analysis.tip.shape");
+    const Site site{set ? set->source : source_, set ? set->line : 0,
+                    "analysis.tip.file"};
+    LoadTipTable(site, &config_->analysis.tip);
   }
 
   void Validate() const {
@@ -956,6 +1153,7 @@ ExperimentConfig ParseExperimentConfig(
     throw ConfigError(source, e.mark.is_null() ? 0 : e.mark.line + 1, "",
                       std::string("YAML error: ") + e.msg);
   }
+  builder.LoadTipFiles();
   builder.Validate();
   return config;
 }

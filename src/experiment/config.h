@@ -81,6 +81,10 @@ struct ExperimentConfig {
   // first. Empty or one element: a single run with relax.minimizer.
   std::vector<MinimizerType> minimizers;
   AnalysisOptions analysis;
+  // analysis.tips: tips applied in turn to the same relaxed surfaces (a tip
+  // sweep; each also with analysis.remove_jumps_threshold and the scaling
+  // options). Empty: none. Elements with shape file carry their table.
+  std::vector<TipOptions> tips;
   OutputOptions output;
 };
 

@@ -13,6 +13,7 @@
 #include "experiment/collect.h"
 #include "experiment/files.h"
 #include "experiment/network_file.h"
+#include "experiment/tip_sweep.h"
 #include "network/network.h"
 #include "relax/kernels/energy.h"
 #include "relax/relaxer.h"
@@ -311,6 +312,7 @@ RunReport RunExperiment(const ExperimentConfig& config,
       const NetworkAnalysis analysis = AnalyzeNetwork(
           network, RelaxedPositions(network, displacement), config.analysis);
       WriteNetworkAnalysis(task_dir, analysis);
+      WriteTaskTipSweep(task_dir, analysis.extracted_surface, config);
       const int q2 = QIndex(config, 2.0);
       char line[160];
       std::snprintf(line, sizeof(line),

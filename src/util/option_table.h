@@ -177,6 +177,8 @@ struct OptionDescriptor {
   // Replaces the allowed values derived from the type and bounds in the
   // documentation when they do not say everything (e.g. "ascending").
   std::string allowed;
+  // Strings only: a file path (any text, empty for none), not a label.
+  bool is_path = false;
 };
 
 // The value of a field as text: numbers as FormatOptionDouble (integers in
@@ -353,6 +355,7 @@ std::vector<OptionDescriptor<Outer>> NestOptions(
     outer.bounds = inner.bounds;
     outer.meaning = inner.meaning;
     outer.allowed = inner.allowed;
+    outer.is_path = inner.is_path;
     std::visit(
         [&](const auto& ref) {
           using Ref = std::decay_t<decltype(ref)>;
