@@ -28,7 +28,12 @@ LENGTH_NAMES = ["2^-3.5", "2^0.5", "2^2.5", "2^4.5"]
 
 
 def read_csv(path):
-    return np.genfromtxt(path, delimiter=",", names=True)
+    """Columns by their names as written ("H_0.5": genfromtxt's own names
+    drop the dot)."""
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {name: data[:, i] for i, name in enumerate(names)}
 
 
 def tip_size(shape, name):
@@ -59,14 +64,16 @@ def main():
         for ensemble in sorted(glob.glob(os.path.join(tip_dir, "c*", "ensemble"))):
             c = float(os.path.basename(os.path.dirname(ensemble))[1:])
             hurst = read_csv(os.path.join(ensemble, "hurst.csv"))
-            qs = [n[2:] for n in hurst.dtype.names if n.startswith("H_")]
+            qs = [n[2:] for n in hurst if n.startswith("H_")]
             curves[(label, c)] = (hurst, qs)
             for length, length_name in zip(LENGTHS, LENGTH_NAMES):
                 i = int(np.argmin(np.abs(hurst["L"] / length - 1)))
                 if abs(hurst["L"][i] / length - 1) > 1e-6:
                     continue
                 values = [hurst["H_" + q][i] for q in qs]
-                errors = [hurst["err_H_" + q][i] for q in qs]
+                # One realisation: no jackknife, no err_ columns.
+                errors = [hurst["err_H_" + q][i] if "err_H_" + q in hurst
+                          else float("nan") for q in qs]
                 spread = values[0] - values[-1]
                 spread_error = math.hypot(errors[0], errors[-1])
                 rows.append((int(index), label, shape, size, c, length_name,
@@ -119,8 +126,7 @@ def main():
                              squeeze=False)
     labels = sorted({r[1] for r in rows}, key=lambda s: [x[0] for x in rows if x[1] == s][0])
     shown = [l for l in labels if l == "none"]
-    shown += [l for l in labels if l in ("running_average_w1", "paraboloid_r1",
-                                         "paraboloid_r4")]
+    shown += [l for l in labels if l in ("running_average_w2", "paraboloid_r1")]
     styles = ["-", "--", ":", "-."]
     for j, c in enumerate(concentrations):
         ax = axes[0][j]
@@ -131,7 +137,10 @@ def main():
             for iq, q in enumerate(qs):
                 ax.semilogx(hurst["L"], hurst["H_" + q], styles[k % 4],
                             color=plt.cm.viridis(iq / max(len(qs) - 1, 1)),
-                            label=(f"{label}" if iq == 0 else None))
+                            label=(f"{label} ({styles[k % 4]})" if iq == 0 else None))
+        for iq, q in enumerate(qs):
+            ax.plot([], [], "-", color=plt.cm.viridis(iq / max(len(qs) - 1, 1)),
+                    label=f"q = {q}")
         ax.set_title(f"c = {c:g}")
         ax.set_xlabel("L (lattice units)")
         ax.set_ylabel("H_q(L)")
@@ -145,6 +154,7 @@ def main():
                 if not pts:
                     continue
                 x, y, e = zip(*pts)
+                e = None if all(math.isnan(v) for v in e) else e
                 ax.errorbar(x, y, yerr=e, marker=marker, ms=4,
                             color=plt.cm.plasma(n / len(LENGTH_NAMES)),
                             ls="-" if shape == "paraboloid" else "--",

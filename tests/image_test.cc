@@ -16,6 +16,7 @@
 #include "analysis/analysis.h"
 #include "analysis/profile.h"
 #include "analysis/scaling.h"
+#include "analysis/synthetic.h"
 #include "analysis/tip.h"
 #include "network/random.h"
 
@@ -485,6 +486,71 @@ TEST(Image, AnalyzeImageReconstructsThroughAMorphologicalTip) {
   const ImageAnalysis smoothed = AnalyzeImage(image, options);
   EXPECT_EQ(smoothed.analysed.z, RowRunningAverage(image, 5.0).z);
   EXPECT_TRUE(smoothed.certainty.empty());
+}
+
+// Known exponents recovered: fractional Brownian surfaces (Fourier
+// filtering) with H = 0.3, 0.5, 0.8, eight independent 128 x 128 images
+// each, analysed without levelling. The mean over images of H_q at the
+// midpoints L = 2.83 and 5.66 pixels agrees with the generator's exact
+// expectation (FractionalBrownianStructureFunction; the same for every q of
+// a Gaussian surface) within 4 standard errors of that mean, the errors from
+// the spread between the independent images. The error the analysis states
+// for one image (jackknife over its rows) is smaller than that spread: the
+// rows of one image are correlated (docs/afm.md), so it is a lower bound.
+TEST(ImageStatistical, RecoversTheExponentsOfFractionalBrownianSurfaces) {
+  AnalysisOptions options;
+  options.image.row_level_order = -1;
+  constexpr int kImages = 8;
+  constexpr int kSize = 128;
+  for (const double hurst : {0.3, 0.5, 0.8}) {
+    Xoshiro256StarStar rng(77);
+    const std::vector<double> structure =
+        FractionalBrownianStructureFunction(kSize, kSize, hurst, {2, 4, 8});
+    std::vector<std::vector<std::vector<double>>> values(
+        2, std::vector<std::vector<double>>(options.scaling.q.size()));
+    // H_2 at L = 5.66: the mean error stated for one image, and the
+    // standard deviation between the images.
+    double stated = 0.0, spread_of_h2 = 0.0;
+    for (int i = 0; i < kImages; ++i) {
+      const HeightImage image =
+          FractionalBrownianSurface(kSize, kSize, hurst, &rng);
+      const ImageAnalysis analysis = AnalyzeImage(image, options);
+      for (int point = 0; point < 2; ++point) {
+        const double length = std::sqrt(2.0) * (2 << point);
+        for (size_t iq = 0; iq < options.scaling.q.size(); ++iq) {
+          values[point][iq].push_back(
+              HurstAt(analysis.hurst, static_cast<int>(iq), length));
+        }
+      }
+      // The stated error of H_2 at L = 5.66.
+      for (size_t l = 0; l < analysis.hurst.length.size(); ++l) {
+        if (std::fabs(analysis.hurst.length[l] / (4 * std::sqrt(2.0)) - 1) <
+            1e-9) {
+          stated += analysis.hurst.error[3][l] / kImages;
+        }
+      }
+    }
+    for (int point = 0; point < 2; ++point) {
+      const double expected =
+          std::log(structure[point + 1] / structure[point]) /
+          (2.0 * std::log(2.0));
+      for (size_t iq = 0; iq < options.scaling.q.size(); ++iq) {
+        const std::vector<double>& h = values[point][iq];
+        double mean = 0.0;
+        for (const double v : h) mean += v / h.size();
+        double variance = 0.0;
+        for (const double v : h) variance += (v - mean) * (v - mean);
+        const double spread = std::sqrt(variance / (h.size() - 1));
+        const double error = spread / std::sqrt(static_cast<double>(h.size()));
+        EXPECT_LT(std::fabs(mean - expected), 4 * error)
+            << "H = " << hurst << ", q = " << options.scaling.q[iq]
+            << ", L = " << std::sqrt(2.0) * (2 << point) << ": " << mean
+            << " against " << expected << " +- " << error;
+        if (point == 1 && iq == 3) spread_of_h2 = spread;
+      }
+    }
+    EXPECT_LT(stated, spread_of_h2) << "H = " << hurst;
+  }
 }
 
 }  // namespace

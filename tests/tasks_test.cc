@@ -7,11 +7,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "experiment/analysis_files.h"
+#include "experiment/analyze.h"
 #include "experiment/collect.h"
 #include "experiment/config.h"
 #include "experiment/files.h"
@@ -206,6 +209,80 @@ TEST(Runner, SelectedTasksThenCollectEqualAFullRunBitForBit) {
   EXPECT_EQ(RunsRowsButWallTime(part.out_dir),
             RunsRowsButWallTime(full.out_dir));
   EXPECT_EQ(RunsRowsButWallTime(part.out_dir).size(), 6u);
+}
+
+// A tip sweep: the sweep's "none" tip reproduces the main analysis (whose
+// own tip is none) bit for bit; tip_sweep.csv has one row per (tip,
+// concentration); selected tasks then collect give the same sweep as a full
+// run; and gelnet analyze of the run with the same tips gives it again.
+TEST(Runner, TipSweepIsCollectedLikeTheMainTablesAndReanalysedIdentically) {
+  const std::string tips =
+      "analysis.tips=[{shape: none}, {shape: paraboloid, radius: 0.5}, "
+      "{shape: running_average, width: 1}]";
+  const ExperimentConfig config = ParseExperimentConfig(
+      "name: small\nseed: 11\n"
+      "network: {lx: 8, ly: 6, vacancy_concentrations: [0.0, 0.2], "
+      "realizations_by_concentration: [2, 3]}\n"
+      "relax: {quiet: true, threads: 1}\n",
+      "small.yaml", {tips});
+  ASSERT_EQ(config.tips.size(), 3u);
+  RunOptions full;
+  full.out_dir = FreshDirectory("tips_full");
+  RunExperiment(config, full);
+  for (const std::string file :
+       {"hurst_table.csv", "saturation.csv", "crossover.csv"}) {
+    EXPECT_EQ(ReadFile(full.out_dir + "/tips/00_none/" + file),
+              ReadFile(full.out_dir + "/" + file))
+        << file;
+  }
+  EXPECT_EQ(ReadFile(full.out_dir + "/tips/00_none/c0.200/ensemble/hurst.csv"),
+            ReadFile(full.out_dir + "/c0.200/ensemble/hurst.csv"));
+  EXPECT_TRUE(Exists(full.out_dir + "/c0.200/r002/tips/01_paraboloid_r0.5/"
+                                    "surface_raw.csv"));
+  // tip,shape,radius,... with one row per (tip, concentration).
+  std::vector<std::vector<std::string>> sweep;
+  {
+    std::stringstream text(ReadFile(full.out_dir + "/tip_sweep.csv"));
+    std::string line;
+    while (std::getline(text, line)) {
+      std::vector<std::string> cells;
+      std::stringstream row(line);
+      std::string cell;
+      while (std::getline(row, cell, ',')) cells.push_back(cell);
+      sweep.push_back(cells);
+    }
+  }
+  ASSERT_EQ(sweep.size(), 7u);  // header + 3 tips x 2 concentrations
+  EXPECT_EQ(sweep[0][0], "tip");
+  EXPECT_EQ(sweep[0][1], "shape");
+  EXPECT_EQ(sweep[3][1], "paraboloid");
+  EXPECT_EQ(sweep[5][1], "running_average");
+  // A dilated surface is smoother: its H_2 at the table's length is higher
+  // than the raw one's (a property of this paraboloid on these networks,
+  // not a law; it guards against a tip that is silently not applied).
+  const size_t h2 = static_cast<size_t>(
+      std::find(sweep[0].begin(), sweep[0].end(), "H_2") - sweep[0].begin());
+  ASSERT_LT(h2, sweep[0].size());
+  EXPECT_GT(std::stod(sweep[3][h2]), std::stod(sweep[1][h2]));
+
+  RunOptions part;
+  part.out_dir = FreshDirectory("tips_part");
+  part.tasks = {3, 0};
+  RunExperiment(config, part);
+  part.tasks = {1, 2, 4};
+  RunExperiment(config, part);
+  CollectExperiment(config, part.out_dir, CollectScope::kEverything);
+  EXPECT_EQ(ReadFile(part.out_dir + "/tip_sweep.csv"),
+            ReadFile(full.out_dir + "/tip_sweep.csv"));
+
+  const std::string reanalysed = FreshDirectory("tips_reanalysed");
+  const ExperimentConfig plain = SmallConfig();
+  RunOptions without;
+  without.out_dir = FreshDirectory("tips_without");
+  RunExperiment(plain, without);
+  AnalyzeRunDirectory(without.out_dir, reanalysed, {tips}, nullptr);
+  EXPECT_EQ(ReadFile(reanalysed + "/tip_sweep.csv"),
+            ReadFile(full.out_dir + "/tip_sweep.csv"));
 }
 
 TEST(Runner, SkipsATaskWhoseLockIsHeldAndCollectReportsItRunning) {

@@ -145,24 +145,32 @@ HeightImage FractionalBrownianSurface(int nx, int ny, double hurst,
   return image;
 }
 
-double FractionalBrownianStructureFunction(int nx, int ny, double hurst,
-                                           int lag) {
+std::vector<double> FractionalBrownianStructureFunction(
+    int nx, int ny, double hurst, const std::vector<int>& lags) {
   if (!IsPowerOfTwo(nx) || !IsPowerOfTwo(ny) || !(hurst > 0.0 && hurst < 1.0)) {
     throw std::invalid_argument(
         "FractionalBrownianStructureFunction: nx, ny powers of two >= 2 and "
         "0 < H < 1 required");
   }
-  double sum = 0.0;
+  std::vector<double> sums(lags.size(), 0.0);
   for (int iy = 0; iy < ny; ++iy) {
     const int n = iy <= ny / 2 ? iy : iy - ny;
     for (int ix = 0; ix < nx; ++ix) {
       const int m = ix <= nx / 2 ? ix : ix - nx;
-      sum += FoldedSpectrum(kTwoPi * m / nx, kTwoPi * n / ny, m == 0 && n == 0,
-                            hurst) *
-             (1.0 - std::cos(kTwoPi * m * lag / nx));
+      const double spectrum = FoldedSpectrum(kTwoPi * m / nx, kTwoPi * n / ny,
+                                             m == 0 && n == 0, hurst);
+      for (size_t i = 0; i < lags.size(); ++i) {
+        sums[i] += spectrum * (1.0 - std::cos(kTwoPi * m * lags[i] / nx));
+      }
     }
   }
-  return sum;
+  return sums;
+}
+
+double FractionalBrownianStructureFunction(int nx, int ny, double hurst,
+                                           int lag) {
+  return FractionalBrownianStructureFunction(nx, ny, hurst,
+                                             std::vector<int>{lag})[0];
 }
 
 void InsertSteps(HeightImage* image, int steps, double step_height,

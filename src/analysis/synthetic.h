@@ -67,6 +67,9 @@ HeightImage FractionalBrownianSurface(int nx, int ny, double hurst,
 // holds for every q.
 double FractionalBrownianStructureFunction(int nx, int ny, double hurst,
                                            int lag);
+// The same at several lags (one pass over the spectrum).
+std::vector<double> FractionalBrownianStructureFunction(
+    int nx, int ny, double hurst, const std::vector<int>& lags);
 
 // Adds straight terraces to an image: `steps` step edges, each the line
 // x = x0 + slope (y - y0) (x0 uniform over the image, slope uniform in

@@ -500,6 +500,43 @@ int main(int argc, char** argv) {
   synthetic->add_option("--q", synthetic_orders,
                         "orders q of C_q, e.g. --q 0.5,1,2,4");
 
+  CLI::App* synthetic_image = app.add_subcommand(
+      "synthetic-image",
+      "a test image with a known Hurst exponent: a fractional Brownian "
+      "surface by Fourier filtering, optionally with terrace steps, written "
+      "as .gwy, .npy and/or text");
+  gelnet::SyntheticImageOptions image_options;
+  std::vector<std::string> image_outputs;
+  std::string image_expected;
+  synthetic_image
+      ->add_option("--out", image_outputs,
+                   "IMAGE.gwy, IMAGE.npy or IMAGE.txt (repeatable: the same "
+                   "image in each)")
+      ->required();
+  synthetic_image->add_option("--nx", image_options.nx, "pixels per row")
+      ->capture_default_str();
+  synthetic_image->add_option("--ny", image_options.ny, "rows")
+      ->capture_default_str();
+  synthetic_image->add_option("--hurst", image_options.hurst, "H in (0, 1)")
+      ->capture_default_str();
+  synthetic_image
+      ->add_option("--steps", image_options.steps, "terrace edges added")
+      ->capture_default_str();
+  synthetic_image
+      ->add_option("--step-height", image_options.step_height,
+                   "standard deviation of a terrace's rise (surface units)")
+      ->capture_default_str();
+  synthetic_image
+      ->add_option("--pixel-size", image_options.pixel_size,
+                   "pixel size written to .gwy and text")
+      ->capture_default_str();
+  synthetic_image->add_option("--seed", image_options.seed, "seed")
+      ->capture_default_str();
+  synthetic_image->add_option(
+      "--expected", image_expected,
+      "also write the generator's exact expected H(L) along rows to this "
+      "CSV (lag,L,H; without steps)");
+
   CLI::App* compare = app.add_subcommand(
       "compare",
       "run every minimiser (or --minimizers) on the same networks of a YAML "
@@ -590,6 +627,16 @@ int main(int argc, char** argv) {
       }
       gelnet::RunSyntheticStudy(study, synthetic_out, &std::cout);
       std::cout << "results in " << synthetic_out << std::endl;
+      return 0;
+    }
+    if (synthetic_image->parsed()) {
+      try {
+        gelnet::WriteSyntheticImages(image_options, image_outputs,
+                                     image_expected);
+      } catch (const std::invalid_argument& e) {
+        throw gelnet::AnalyzeInputError(std::string("synthetic-image: ") +
+                                        e.what());
+      }
       return 0;
     }
     if (analyze->parsed()) {

@@ -15,6 +15,8 @@
 #include "experiment/image_file.h"
 #include "experiment/network_file.h"
 #include "experiment/runner.h"
+#include "experiment/tasks.h"
+#include "experiment/tip_sweep.h"
 #include "experiment/version.h"
 
 namespace gelnet {
@@ -145,7 +147,13 @@ AnalysisOptions FileAnalysisOptions(const std::vector<std::string>& overrides) {
           "--set analysis.tip.shape=paraboloid)");
     }
   }
-  return ParseExperimentConfig("", "--set", overrides).analysis;
+  const ExperimentConfig config = ParseExperimentConfig("", "--set", overrides);
+  if (!config.tips.empty()) {
+    throw AnalyzeInputError(
+        "--set analysis.tips: a tip sweep applies to run directories; for a "
+        "file, run gelnet analyze once per tip with --set analysis.tip.*");
+  }
+  return config.analysis;
 }
 
 ProfileAnalysis AnalyzeProfileFile(const std::string& path,
@@ -322,10 +330,15 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
   int analysed = 0;
   int missing = 0;
   std::vector<ConcentrationSummary> rows;
+  // For the tip sweep: the tasks analysed, by concentration.
+  const std::vector<ExperimentTask> tasks = ExperimentTasks(config);
+  std::vector<std::vector<int>> analysed_by_concentration(
+      config.vacancy_concentrations.size());
+  int task_index = 0;
   for (size_t ci = 0; ci < config.vacancy_concentrations.size(); ++ci) {
     const double c = config.vacancy_concentrations[ci];
     std::vector<NetworkAnalysis> analyses;
-    for (int r = 0; r < config.RealizationsAt(ci); ++r) {
+    for (int r = 0; r < config.RealizationsAt(ci); ++r, ++task_index) {
       const std::string task =
           JoinPath(ConcentrationDirectory(c), RealizationDirectory(r));
       const std::string network_path =
@@ -343,6 +356,8 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
       const std::string task_out = JoinPath(out_dir, task);
       MakeDirectories(task_out);
       WriteNetworkAnalysis(task_out, analysis);
+      WriteTaskTipSweep(task_out, analysis.extracted_surface, config);
+      analysed_by_concentration[ci].push_back(task_index);
       analyses.push_back(analysis);
       ++analysed;
       if (log) {
@@ -366,6 +381,7 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
     throw AnalyzeInputError(run_dir + ": no network.h5 files to analyse");
   }
   WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
+  CollectTipSweep(config, out_dir, out_dir, tasks, analysed_by_concentration);
   if (!SameDirectory(run_dir, out_dir)) {
     // A run directory of its own: the config with the analysis settings
     // actually applied, and the run's table of relaxations.

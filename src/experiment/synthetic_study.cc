@@ -10,6 +10,7 @@
 #include "analysis/synthetic.h"
 #include "experiment/analysis_files.h"
 #include "experiment/files.h"
+#include "experiment/image_file.h"
 #include "experiment/version.h"
 #include "network/random.h"
 
@@ -118,6 +119,83 @@ void RunSyntheticStudy(const SyntheticStudyOptions& options,
                "with jumps");
   WriteFileAtomically(JoinPath(out_dir, "synthetic.yaml"),
                       SyntheticStudyYaml(options, jumps));
+}
+
+bool SyntheticImageOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& problem) {
+    if (error) *error = problem;
+    return false;
+  };
+  auto power_of_two = [](int n) { return n >= 2 && (n & (n - 1)) == 0; };
+  if (!power_of_two(nx) || nx < 16) {
+    return fail("--nx must be a power of two >= 16, got " + std::to_string(nx));
+  }
+  if (!power_of_two(ny)) {
+    return fail("--ny must be a power of two >= 2, got " + std::to_string(ny));
+  }
+  if (!(hurst > 0.0 && hurst < 1.0)) return fail("--hurst must be in (0, 1)");
+  if (steps < 0) return fail("--steps must be >= 0");
+  if (!(step_height >= 0.0)) return fail("--step-height must be >= 0");
+  if (!(pixel_size > 0.0) || !std::isfinite(pixel_size)) {
+    return fail("--pixel-size must be > 0");
+  }
+  return true;
+}
+
+void WriteSyntheticImages(const SyntheticImageOptions& options,
+                          const std::vector<std::string>& outputs,
+                          const std::string& expected_csv) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  for (const std::string& path : outputs) {
+    if (ImageFormatOfPath(path) == ImageFormat::kNone) {
+      throw std::invalid_argument(path +
+                                  ": unknown image extension (use .gwy, "
+                                  ".npy, .txt, .asc or .dat)");
+    }
+  }
+  if (!expected_csv.empty() && options.steps > 0) {
+    throw std::invalid_argument(
+        "--expected: the exact exponent is known only without steps");
+  }
+  Xoshiro256StarStar rng(options.seed);
+  HeightImage image =
+      FractionalBrownianSurface(options.nx, options.ny, options.hurst, &rng);
+  InsertSteps(&image, options.steps, options.step_height, &rng);
+  image.dx = options.pixel_size;
+  image.dy = options.pixel_size;
+  for (const std::string& path : outputs) {
+    switch (ImageFormatOfPath(path)) {
+      case ImageFormat::kGwyddion:
+        WriteGwy(path, image);
+        break;
+      case ImageFormat::kNpy:
+        WriteNpy(path, image);
+        break;
+      case ImageFormat::kText:
+        WriteTextMatrix(path, image);
+        break;
+      case ImageFormat::kNone:
+        break;
+    }
+  }
+  if (expected_csv.empty()) return;
+  std::vector<int> lags;
+  for (int lag = 1; lag <= options.nx / 2; lag *= 2) lags.push_back(lag);
+  const std::vector<double> structure = FractionalBrownianStructureFunction(
+      options.nx, options.ny, options.hurst, lags);
+  std::string csv = "lag,L,H\n";
+  for (size_t i = 0; i + 1 < lags.size(); ++i) {
+    const int lag = lags[i];
+    const double g1 = structure[i];
+    const double g2 = structure[i + 1];
+    char line[128];
+    std::snprintf(line, sizeof(line), "%d,%.17g,%.17g\n", lag,
+                  std::sqrt(2.0) * lag * options.pixel_size,
+                  std::log(g2 / g1) / (2.0 * std::log(2.0)));
+    csv += line;
+  }
+  WriteFileAtomically(expected_csv, csv);
 }
 
 }  // namespace gelnet

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "analysis/scaling.h"
 
@@ -46,6 +47,38 @@ std::string SyntheticStudyYaml(const SyntheticStudyOptions& options,
 
 void RunSyntheticStudy(const SyntheticStudyOptions& options,
                        const std::string& out_dir, std::ostream* log);
+
+// `gelnet synthetic-image`: test images with a known exponent for the
+// measured-data side (FractionalBrownianSurface, optionally with
+// InsertSteps), written in any of the image formats gelnet analyze reads.
+struct SyntheticImageOptions {
+  // Pixels along a row and rows: powers of two >= 16 and >= 2.
+  int nx = 256;
+  int ny = 256;
+  // Requires 0 < H < 1.
+  double hurst = 0.5;
+  // Terrace edges added (InsertSteps) and the standard deviation of their
+  // rise, in units of the surface's standard deviation. Require >= 0.
+  int steps = 0;
+  double step_height = 1.0;
+  // The pixel size written to .gwy and text files (dx = dy). Requires > 0.
+  double pixel_size = 1.0;
+  uint64_t seed = 1;
+
+  // Within the bounds above; otherwise false with a message naming the flag.
+  bool IsValid(std::string* error) const;
+};
+
+// Writes the same image to every path of `outputs` (format by extension:
+// .gwy, .npy, .txt/.asc/.dat), and, if `expected_csv` is not empty, the
+// generator's exact expected effective exponent along rows (steps == 0
+// only): columns lag,L,H with L = sqrt(2) lag dx the midpoint of the lags
+// lag and 2 lag (powers of two up to nx / 4), H = log(G(2 lag) / G(lag)) /
+// (2 log 2) from FractionalBrownianStructureFunction, the same for every q.
+// Throws std::invalid_argument for invalid options or an unknown extension.
+void WriteSyntheticImages(const SyntheticImageOptions& options,
+                          const std::vector<std::string>& outputs,
+                          const std::string& expected_csv);
 
 }  // namespace gelnet
 
