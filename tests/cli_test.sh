@@ -572,5 +572,57 @@ status=$?
   && pass "analyze IMAGE.npy without --pixel-size -> exit 2, nothing written: $(head -1 "$work/scan_bad.log")" \
   || { fail "analyze IMAGE.npy without --pixel-size ($status)"; cat "$work/scan_bad.log"; }
 
+# --- tips: a sweep over the same relaxed surfaces, and a tip on a profile ----
+"$gelnet" run "$source_dir/config/default.yaml" --out "$work/tips" -q --set network.lx=16 --set network.ly=12 \
+  --set "network.vacancy_concentrations=[0,0.3]" --set network.realizations=2 \
+  --set "analysis.tips=[{shape: none}, {shape: paraboloid, radius: 1}, {shape: cone, radius: 0.5, half_angle: 30}]" \
+  > "$work/tips.log" 2>&1
+status=$?
+if [ $status -eq 0 ] && $py - "$work/tips" <<'PY'
+import sys, numpy as np
+d = sys.argv[1]
+sweep = np.genfromtxt(d + "/tip_sweep.csv", delimiter=",", names=True, dtype=None, encoding=None, deletechars="")
+assert len(sweep) == 6, sweep
+assert list(sweep["shape"]) == ["none"] * 2 + ["paraboloid"] * 2 + ["cone"] * 2, sweep["shape"]
+assert np.all(sweep["realizations"] == 2)
+# The sweep's "none" equals the main table (whose tip is none).
+main = np.genfromtxt(d + "/hurst_table.csv", delimiter=",", names=True, deletechars="")
+assert np.array_equal(sweep["H_2"][:2], main["H_2"]), (sweep["H_2"], main["H_2"])
+# A dilated surface lies above the raw one everywhere.
+raw = np.genfromtxt(d + "/c0.300/r001/tips/01_paraboloid_r1/surface_raw.csv", delimiter=",", names=True)
+seen = np.genfromtxt(d + "/c0.300/r001/tips/01_paraboloid_r1/surface.csv", delimiter=",", names=True)
+assert np.all(seen["h"] >= raw["h"]) and np.any(seen["h"] > raw["h"])
+PY
+then pass "run with analysis.tips writes tip_sweep.csv (loads in NumPy; its none rows are the main table)"
+else fail "run with analysis.tips ($status)"; cat "$work/tips.log"; fi
+"$gelnet" analyze "$work/tips/c0.300/r000/surface.csv" --out "$work/tip_profile" \
+  --set analysis.tip.shape=running_average --set analysis.tip.width=2 > "$work/tip_profile.log" 2>&1
+[ $? -eq 0 ] && [ -f "$work/tip_profile/surface_raw.csv" ] && cmp -s "$work/tip_profile/surface_raw.csv" "$work/tips/c0.300/r000/surface.csv" \
+  && pass "analyze PROFILE.csv with a tip keeps the profile as surface_raw.csv" \
+  || { fail "analyze PROFILE.csv with a tip"; cat "$work/tip_profile.log"; }
+rm -rf "$work/tips_bad"
+"$gelnet" run "$source_dir/config/default.yaml" --out "$work/tips_bad" -q --set "analysis.tips=[{shape: paraboloid, radus: 1}]" > "$work/tips_bad.log" 2>&1
+status=$?
+[ $status -eq 2 ] && grep -q "key 'analysis.tips\[0\].radus': unknown tip key" "$work/tips_bad.log" && [ ! -e "$work/tips_bad" ] \
+  && pass "a misspelt tip key -> exit 2 naming it: $(head -1 "$work/tips_bad.log")" \
+  || { fail "a misspelt tip key ($status)"; cat "$work/tips_bad.log"; }
+printf 'r,p\n0,0\n1,0.5\n2,0.4\n' > "$work/narrowing_tip.csv"
+printf 'analysis:\n  tip:\n    shape: file\n    file: narrowing_tip.csv\n' > "$work/narrowing.yaml"
+"$gelnet" run "$work/narrowing.yaml" --out "$work/tips_bad" -q > "$work/tips_bad.log" 2>&1
+status=$?
+[ $status -eq 2 ] && grep -q "narrowing.yaml:4: key 'analysis.tip.file': tip file .*narrowing_tip.csv: .*row 3: p must not decrease" "$work/tips_bad.log" \
+  && [ ! -e "$work/tips_bad" ] \
+  && pass "a tip file that narrows upwards -> exit 2 naming the config line and the tip file's row" \
+  || { fail "a tip file that narrows upwards ($status)"; cat "$work/tips_bad.log"; }
+"$gelnet" synthetic-image --hurst 0.7 --nx 64 --ny 8 --out "$work/syn.gwy" --out "$work/syn.npy" --out "$work/syn.txt" \
+  --expected "$work/syn_expected.csv" > "$work/syn.log" 2>&1 \
+  && "$gelnet" analyze "$work/syn.gwy" --out "$work/syn_gwy" > /dev/null 2>&1 \
+  && "$gelnet" analyze "$work/syn.npy" --pixel-size 1 --out "$work/syn_npy" > /dev/null 2>&1 \
+  && "$gelnet" analyze "$work/syn.txt" --out "$work/syn_txt" > /dev/null 2>&1 \
+  && cmp -s "$work/syn_gwy/hurst.csv" "$work/syn_npy/hurst.csv" && cmp -s "$work/syn_gwy/hurst.csv" "$work/syn_txt/hurst.csv" \
+  && [ "$(head -1 "$work/syn_expected.csv")" = "lag,L,H" ] \
+  && pass "synthetic-image in .gwy, .npy and text analyses identically" \
+  || { fail "synthetic-image in three formats"; cat "$work/syn.log"; }
+
 echo "$passes passed, $failures failed"
 [ $failures -eq 0 ]

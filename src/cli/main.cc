@@ -346,11 +346,7 @@ void PrintOptions(bool markdown) {
     std::cout << gelnet::OptionsMarkdownTable();
     return;
   }
-  for (const auto& descriptor : gelnet::ExperimentOptionTable()) {
-    std::cout << descriptor.key << ": " << gelnet::OptionDefaultText(descriptor)
-              << "  # " << gelnet::OptionAllowedText(descriptor) << "; "
-              << descriptor.meaning << "\n";
-  }
+  std::cout << gelnet::OptionsText();
 }
 
 }  // namespace

@@ -456,6 +456,27 @@ const std::vector<OptionOrder<ExperimentConfig>>& ExperimentOptionOrders() {
   return *kOrders;
 }
 
+std::string OptionsText() {
+  std::string text;
+  bool tips_written = false;
+  const auto& table = ExperimentOptionTable();
+  for (size_t i = 0; i < table.size(); ++i) {
+    const auto& descriptor = table[i];
+    text += descriptor.key + ": " + OptionDefaultText(descriptor) + "  # " +
+            OptionAllowedText(descriptor) + "; " + descriptor.meaning + "\n";
+    const bool last_analysis =
+        descriptor.key.rfind("analysis.", 0) == 0 &&
+        (i + 1 == table.size() || table[i + 1].key.rfind("analysis.", 0) != 0);
+    if (last_analysis && !tips_written) {
+      text += std::string(kTipsKey) +
+              ": []  # list of maps with the keys of analysis.tip; tips "
+              "applied in turn to the same surfaces (a tip sweep)\n";
+      tips_written = true;
+    }
+  }
+  return text;
+}
+
 std::string OptionsMarkdownTable() {
   std::string rows = OptionMarkdownRows(ExperimentOptionTable());
   // analysis.tips after the last analysis key.

@@ -115,6 +115,10 @@ const std::vector<OptionOrder<ExperimentConfig>>& ExperimentOptionOrders();
 // separator row and one row per key (gelnet options --markdown).
 std::string OptionsMarkdownTable();
 
+// The same as text (gelnet options): "KEY: DEFAULT  # ALLOWED; MEANING", one
+// line per key, analysis.tips included.
+std::string OptionsText();
+
 // Every key with its resolved value, as YAML that ParseExperimentConfig reads
 // back to an equal configuration.
 std::string ResolvedConfigYaml(const ExperimentConfig& config);
