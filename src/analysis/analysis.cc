@@ -176,9 +176,12 @@ NetworkAnalysis AnalyzeNetwork(const Network& network,
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   const auto start = std::chrono::steady_clock::now();
   NetworkAnalysis analysis;
-  analysis.extracted_surface =
-      ExtractSurface(network, position, options.surface);
-  analysis.surface = AnalyzeSurface(analysis.extracted_surface, options);
+  analysis.has_surface = !network.periodic_y;
+  if (analysis.has_surface) {
+    analysis.extracted_surface =
+        ExtractSurface(network, position, options.surface);
+    analysis.surface = AnalyzeSurface(analysis.extracted_surface, options);
+  }
   analysis.bulk = DensityFluctuations(network, position, options.bulk);
   analysis.layers = LayerProfile(network, position);
   analysis.seconds =
@@ -194,22 +197,35 @@ EnsembleAnalysis AnalyzeEnsemble(const std::vector<NetworkAnalysis>& runs,
   }
   EnsembleAnalysis ensemble;
   ensemble.realizations = static_cast<int>(runs.size());
-  std::vector<CorrelationCurve> correlations;
-  std::vector<WidthCurve> widths;
+  ensemble.has_surface = runs.front().has_surface;
   for (const NetworkAnalysis& run : runs) {
-    correlations.push_back(run.surface.correlations);
-    widths.push_back(run.surface.width);
+    if (run.has_surface != ensemble.has_surface) {
+      throw std::invalid_argument(
+          "an ensemble mixes realisations with and without a surface "
+          "(network.periodic_y)");
+    }
   }
-  ensemble.correlations = AverageCorrelations(correlations);
-  ensemble.hurst = EnsembleHurst(correlations);
-  ensemble.width = AverageWidths(widths);
-  const double period = runs.front().surface.profile.period();
-  ensemble.saturation =
-      SaturationValues(ensemble.correlations.mean, period, options);
-  ensemble.crossover = CrossoverLengths(ensemble.hurst, options);
-  ensemble.width_saturation = WidthSaturation(ensemble.width, period, options);
-  JackknifeSaturationAndCrossover(correlations, widths, period, options,
-                                  &ensemble);
+  if (ensemble.has_surface) {
+    std::vector<CorrelationCurve> correlations;
+    std::vector<WidthCurve> widths;
+    for (const NetworkAnalysis& run : runs) {
+      correlations.push_back(run.surface.correlations);
+      widths.push_back(run.surface.width);
+    }
+    ensemble.correlations = AverageCorrelations(correlations);
+    ensemble.hurst = EnsembleHurst(correlations);
+    ensemble.width = AverageWidths(widths);
+    const double period = runs.front().surface.profile.period();
+    ensemble.saturation =
+        SaturationValues(ensemble.correlations.mean, period, options);
+    ensemble.crossover = CrossoverLengths(ensemble.hurst, options);
+    ensemble.width_saturation =
+        WidthSaturation(ensemble.width, period, options);
+    JackknifeSaturationAndCrossover(correlations, widths, period, options,
+                                    &ensemble);
+  } else {
+    ensemble.width_saturation = std::numeric_limits<double>::quiet_NaN();
+  }
 
   // R(L): mean and standard error over realisations, per box size.
   const std::vector<DensityFluctuation>& first_bulk = runs.front().bulk;

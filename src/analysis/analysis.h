@@ -82,6 +82,9 @@ ProfileAnalysis AnalyzeSurface(const HeightProfile& surface,
 
 // One relaxed network: its surface, the surface's scaling, the bulk.
 struct NetworkAnalysis {
+  // False for a network periodic in y (no free surface): then
+  // extracted_surface and surface are empty, only bulk and layers are set.
+  bool has_surface = true;
   // The surface as extracted (ExtractSurface), before any tip or jump
   // removal: what a tip sweep starts from.
   HeightProfile extracted_surface;
@@ -91,7 +94,9 @@ struct NetworkAnalysis {
   double seconds = 0.0;
 };
 
-// `position`: relaxed x, y of every node (2 per node).
+// `position`: relaxed x, y of every node (2 per node). A network periodic in
+// y gets no surface analysis (has_surface false), and its R(L) covers the
+// whole periodic box (DensityFluctuations).
 NetworkAnalysis AnalyzeNetwork(const Network& network,
                                const std::vector<double>& position,
                                const AnalysisOptions& options);
@@ -101,6 +106,10 @@ NetworkAnalysis AnalyzeNetwork(const Network& network,
 // averages, jackknife errors).
 struct EnsembleAnalysis {
   int realizations = 0;
+  // False when the realisations have no surface (periodic in y): then the
+  // surface members below (correlations to crossover_error) are empty (the
+  // scalars NaN) and only bulk and layers are set.
+  bool has_surface = true;
   CorrelationEnsemble correlations;
   HurstCurve hurst;
   WidthCurve width;
@@ -127,8 +136,10 @@ struct EnsembleAnalysis {
   std::vector<LayerProfileRow> layers;
 };
 
-// The inputs need only their width, correlations, bulk and layers filled.
-// Throws std::invalid_argument if they do not share lags, scales and boxes.
+// The inputs need only their width, correlations, bulk and layers filled
+// (and has_surface: either all or none of them have a surface). Throws
+// std::invalid_argument if they do not share lags, scales and boxes, or mix
+// realisations with and without a surface.
 EnsembleAnalysis AnalyzeEnsemble(const std::vector<NetworkAnalysis>& runs,
                                  const ScalingOptions& options);
 

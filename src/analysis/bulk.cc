@@ -35,7 +35,7 @@ std::vector<double> BoxSides(const BulkOptions& options) {
   return sides;
 }
 
-// x mod width in [0, width).
+// x mod width in [0, width) (also y mod the period of a periodic bulk).
 double WrapX(double x, double width) {
   double wrapped = std::fmod(x, width);
   if (wrapped < 0.0) wrapped += width;
@@ -223,6 +223,20 @@ std::vector<DensityFluctuation> DensityFluctuations(
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   ValidateNetworkPositions(network, position, "DensityFluctuations");
+  if (network.periodic_y) {
+    // No surfaces to keep away from: every node, at (x mod lx,
+    // y mod ly sqrt(3)/2), in boxes tiling the whole periodic box
+    // [0, lx) x [0, ly sqrt(3)/2); the band options do not apply.
+    const double period_y = network.lattice().period_y();
+    std::vector<double> x(network.num_nodes());
+    std::vector<double> y(network.num_nodes());
+    for (int64_t node = 0; node < network.num_nodes(); ++node) {
+      x[node] = position[2 * node];
+      y[node] = WrapX(position[2 * node + 1], period_y);
+    }
+    return DensityFluctuationsOfPoints(x, y, network.lx, 0.0, period_y,
+                                       options);
+  }
   // The band follows the relaxed network: a fully relaxed network contracts
   // by about 20% in y, so a band fixed in reference coordinates would leave
   // its top boxes partly empty and swamp R(L) with that density step.

@@ -42,7 +42,10 @@ const std::vector<OptionOrder<BulkOptions>>& BulkOptionOrders();
 // (x taken mod lx) times floor(band height / L) boxes up; a box side that
 // fits no box gets boxes = 0 and NaN (so every realisation has every side).
 // Poisson points give R = 0; a regular arrangement R > 0. `variance` is <N^2> -
-// <N>^2 (population variance over boxes).
+// <N>^2 (population variance over boxes). A network periodic in y has no
+// band: every node counts, at (x mod lx, y mod ly sqrt(3)/2), and the boxes
+// tile the whole periodic box (floor(lx / L) times floor(ly sqrt(3)/2 / L)),
+// whatever band_bottom and band_top say.
 struct DensityFluctuation {
   double box_size = 0.0;
   int boxes = 0;

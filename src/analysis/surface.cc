@@ -51,6 +51,11 @@ void ValidateInput(const Network& network, const std::vector<double>& position,
                    const SurfaceOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  if (network.periodic_y) {
+    throw std::invalid_argument(
+        "ExtractSurface: a network periodic in y (network.periodic_y) has no "
+        "free surface");
+  }
   if (network.lx < 1) {
     throw std::invalid_argument(
         "ExtractSurface: network lx must be >= 1, got " +

@@ -32,8 +32,8 @@ const std::vector<OptionDescriptor<SurfaceOptions>>& SurfaceOptionTable();
 // A spring that is exactly vertical crosses x_m only if its x equals x_m, at
 // the higher of its two ends. Cost: O(springs + sum of their horizontal spans
 // in samples), not springs x samples.
-// Throws std::invalid_argument if the options are invalid or position has
-// the wrong size.
+// Throws std::invalid_argument if the options are invalid, position has
+// the wrong size or the network is periodic in y (it has no surface).
 HeightProfile ExtractSurface(const Network& network,
                              const std::vector<double>& position,
                              const SurfaceOptions& options);

@@ -192,7 +192,7 @@ void WriteProfileAnalysis(const std::string& directory,
 
 void WriteNetworkAnalysis(const std::string& directory,
                           const NetworkAnalysis& analysis) {
-  WriteProfileAnalysis(directory, analysis.surface);
+  if (analysis.has_surface) WriteProfileAnalysis(directory, analysis.surface);
   std::vector<double> length, ratio;
   for (const DensityFluctuation& point : analysis.bulk) {
     length.push_back(point.box_size);
@@ -239,9 +239,11 @@ ProfileAnalysis ReadProfileAnalysis(const std::string& directory) {
   return analysis;
 }
 
-NetworkAnalysis ReadNetworkAnalysis(const std::string& directory) {
+NetworkAnalysis ReadNetworkAnalysis(const std::string& directory,
+                                    bool has_surface) {
   NetworkAnalysis analysis;
-  analysis.surface = ReadProfileAnalysis(directory);
+  analysis.has_surface = has_surface;
+  if (has_surface) analysis.surface = ReadProfileAnalysis(directory);
 
   const std::string bulk_path = JoinPath(directory, "bulk.csv");
   const CsvTable bulk = ReadCsv(bulk_path);
@@ -273,13 +275,15 @@ NetworkAnalysis ReadNetworkAnalysis(const std::string& directory) {
 
 void WriteEnsembleAnalysis(const std::string& directory,
                            const EnsembleAnalysis& ensemble) {
-  WriteFileAtomically(JoinPath(directory, "width.csv"),
-                      WidthCsv(ensemble.width));
-  WriteFileAtomically(JoinPath(directory, "correlation.csv"),
-                      CorrelationCsv(ensemble.correlations.mean,
-                                     &ensemble.correlations.standard_error));
-  WriteFileAtomically(JoinPath(directory, "hurst.csv"),
-                      HurstCsv(ensemble.hurst));
+  if (ensemble.has_surface) {
+    WriteFileAtomically(JoinPath(directory, "width.csv"),
+                        WidthCsv(ensemble.width));
+    WriteFileAtomically(JoinPath(directory, "correlation.csv"),
+                        CorrelationCsv(ensemble.correlations.mean,
+                                       &ensemble.correlations.standard_error));
+    WriteFileAtomically(JoinPath(directory, "hurst.csv"),
+                        HurstCsv(ensemble.hurst));
+  }
   // Profiles without a network (gelnet synthetic) have no bulk.
   if (!ensemble.bulk_length.empty()) {
     WriteFileAtomically(
@@ -295,7 +299,14 @@ void WriteEnsembleAnalysis(const std::string& directory,
 
 void WriteTopLevelTables(const std::string& out_dir,
                          const std::vector<double>& q,
-                         const std::vector<ConcentrationSummary>& rows) {
+                         const std::vector<ConcentrationSummary>& all_rows) {
+  // Tables of the surface: concentrations without one (periodic in y) have
+  // no row, and with no row left no table is written.
+  std::vector<ConcentrationSummary> rows;
+  for (const ConcentrationSummary& row : all_rows) {
+    if (row.ensemble.has_surface) rows.push_back(row);
+  }
+  if (rows.empty()) return;
   std::ostringstream hurst, saturation, crossover;
   hurst << "vacancy_concentration,realizations";
   saturation << "vacancy_concentration,realizations,w_sat";

@@ -10,6 +10,8 @@
 //                                              err_H_0.5, ... jackknife)
 //   bulk.csv         L,R                      (ensemble: L,R,R_err)
 //   profile.csv      row,y_reference,y_mean
+//   (network.periodic_y: no surface, width, correlation, hurst files and no
+//   top-level tables; bulk.csv covers the whole periodic box)
 //   hurst_table.csv  vacancy_concentration,realizations,H_0.5,...,err_H_0.5,...
 //                    at L = 2^-3.5 (paper Table I)
 //   saturation.csv   vacancy_concentration,realizations,w_sat,Csat_0.5,...,
@@ -43,7 +45,8 @@ struct CsvTable {
 CsvTable ReadCsv(const std::string& path);
 
 // Writes the per-realisation files of one network into `directory`
-// (surface, width, correlation, hurst, bulk, profile), each atomically.
+// (surface, width, correlation, hurst, bulk, profile), each atomically;
+// without a surface (periodic in y) only bulk and profile.
 void WriteNetworkAnalysis(const std::string& directory,
                           const NetworkAnalysis& analysis);
 
@@ -57,10 +60,13 @@ void WriteProfileAnalysis(const std::string& directory,
 ProfileAnalysis ReadProfileAnalysis(const std::string& directory);
 
 // Reads back what WriteNetworkAnalysis wrote (width, correlation, bulk,
-// profile, and the surface for its period), enough for AnalyzeEnsemble.
-NetworkAnalysis ReadNetworkAnalysis(const std::string& directory);
+// profile, and the surface for its period), enough for AnalyzeEnsemble;
+// has_surface false (periodic in y) reads bulk and profile only.
+NetworkAnalysis ReadNetworkAnalysis(const std::string& directory,
+                                    bool has_surface = true);
 
-// Writes the ensemble files of one concentration into `directory`.
+// Writes the ensemble files of one concentration into `directory` (without
+// a surface, EnsembleAnalysis::has_surface false: bulk and profile only).
 void WriteEnsembleAnalysis(const std::string& directory,
                            const EnsembleAnalysis& ensemble);
 
@@ -70,7 +76,9 @@ struct ConcentrationSummary {
   EnsembleAnalysis ensemble;
 };
 
-// Writes OUT/hurst_table.csv, OUT/saturation.csv and OUT/crossover.csv.
+// Writes OUT/hurst_table.csv, OUT/saturation.csv and OUT/crossover.csv, one
+// row per concentration with a surface; none of them if no row has one
+// (a periodic bulk, network.periodic_y).
 void WriteTopLevelTables(const std::string& out_dir,
                          const std::vector<double>& q,
                          const std::vector<ConcentrationSummary>& rows);

@@ -55,7 +55,8 @@ CollectReport CollectExperiment(const ExperimentConfig& config,
     std::vector<NetworkAnalysis> analyses;
     for (const int index : complete_by_concentration[ci]) {
       analyses.push_back(
-          ReadNetworkAnalysis(JoinPath(out_dir, tasks[index].directory)));
+          ReadNetworkAnalysis(JoinPath(out_dir, tasks[index].directory),
+                              /*has_surface=*/!config.network.periodic_y));
     }
     ConcentrationSummary row;
     row.vacancy_concentration = config.vacancy_concentrations[ci];
@@ -67,6 +68,7 @@ CollectReport CollectExperiment(const ExperimentConfig& config,
     WriteEnsembleAnalysis(ensemble_dir, row.ensemble);
     rows.push_back(std::move(row));
   }
+  // None with network.periodic_y (no surface, WriteTopLevelTables).
   if (!rows.empty()) {
     WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
   }

@@ -99,6 +99,7 @@ void WriteNetworkFile(const std::string& path, const Network& network,
     H5::H5File file(temporary, H5F_ACC_TRUNC);
     WriteAttribute<int32_t>(file, "lx", network.lx);
     WriteAttribute<int32_t>(file, "ly", network.ly);
+    WriteAttribute<uint8_t>(file, "periodic_y", network.periodic_y ? 1 : 0);
     WriteAttribute<uint64_t>(file, "seed", network.seed);
     WriteAttribute<double>(file, "vacancy_concentration",
                            network.vacancy_concentration);
@@ -138,6 +139,10 @@ void WriteNetworkFile(const std::string& path, const Network& network,
     H5::Group springs = file.createGroup("/springs");
     WriteDataset(springs, "nodes", ends, 2);
     WriteDataset(springs, "image_shift", network.spring_image_shift, 1);
+    // t of r_b - r_a + (s lx, t ly sqrt(3)/2): zeros unless periodic in y.
+    std::vector<int8_t> shift_y(n_springs);
+    for (int64_t s = 0; s < n_springs; ++s) shift_y[s] = network.ImageShiftY(s);
+    WriteDataset(springs, "image_shift_y", shift_y, 1);
     WriteDataset(springs, "rest_length", network.rest_length, 1);
     WriteDataset(springs, "stiffness", network.stiffness, 1);
   } catch (const H5::Exception& e) {
@@ -170,6 +175,10 @@ void ReadNetworkFile(const std::string& path, Network* network,
     Network result;
     result.lx = ReadAttribute<int32_t>(file, "lx");
     result.ly = ReadAttribute<int32_t>(file, "ly");
+    // Files written before the periodic bulk have neither periodic_y nor
+    // /springs/image_shift_y: not periodic in y.
+    result.periodic_y = file.attrExists("periodic_y") &&
+                        ReadAttribute<uint8_t>(file, "periodic_y") != 0;
     result.seed = ReadAttribute<uint64_t>(file, "seed");
     result.vacancy_concentration =
         ReadAttribute<double>(file, "vacancy_concentration");
@@ -201,6 +210,18 @@ void ReadNetworkFile(const std::string& path, Network* network,
     result.rest_length = ReadDataset<double>(springs, "rest_length", 1);
     result.stiffness = ReadDataset<double>(springs, "stiffness", 1);
     const int64_t n_springs = static_cast<int64_t>(ends.size() / 2);
+    if (result.periodic_y) {
+      if (!springs.nameExists("image_shift_y")) {
+        throw std::runtime_error(
+            "periodic_y is set but /springs/image_shift_y is missing");
+      }
+      result.spring_image_shift_y =
+          ReadDataset<int8_t>(springs, "image_shift_y", 1);
+      if (static_cast<int64_t>(result.spring_image_shift_y.size()) !=
+          n_springs) {
+        throw std::runtime_error("/springs datasets disagree in length");
+      }
+    }
     if (static_cast<int64_t>(result.spring_image_shift.size()) != n_springs ||
         static_cast<int64_t>(result.rest_length.size()) != n_springs ||
         static_cast<int64_t>(result.stiffness.size()) != n_springs) {
@@ -218,11 +239,14 @@ void ReadNetworkFile(const std::string& path, Network* network,
       }
       result.spring_a[s] = a;
       result.spring_b[s] = b;
-      // The orientation follows from the reference vector.
+      // The orientation follows from the reference vector
+      // r_b - r_a + (s lx, t ly sqrt(3)/2): its x, and its y in rows,
+      // dj = j_b - j_a + t ly.
       const double dx = result.ReferenceX(b) - result.ReferenceX(a) +
                         result.spring_image_shift[s] * result.lx;
       const int dj =
-          lattice.Row(result.node_site[b]) - lattice.Row(result.node_site[a]);
+          lattice.Row(result.node_site[b]) - lattice.Row(result.node_site[a]) +
+          result.ImageShiftY(s) * result.ly;
       if (dj == 0 && dx == 1.0) {
         result.spring_direction[s] = BondDirection::kRight;
       } else if (dj == 1 && dx == 0.5) {

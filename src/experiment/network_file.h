@@ -7,6 +7,11 @@
 //   /nodes/fixed               N     uint8,   1 for row 0
 //   /springs/nodes             S x 2 int32,   a, b
 //   /springs/image_shift       S     int8,    s of r_b - r_a + (s lx, 0)
+//   /springs/image_shift_y     S     int8,    t: the bond vector is
+//                         r_b - r_a + (s lx, t ly sqrt(3)/2); zeros unless the
+//                         root attribute periodic_y (uint8) is 1. Both were
+//                         added to format 1: files without them read as not
+//                         periodic in y, which is what they are.
 //   /springs/rest_length       S     float64
 //   /springs/stiffness         S     float64
 //   root attributes: lx, ly, seed, vacancy_concentration, gamma, vacancies,

@@ -315,11 +315,18 @@ RunReport RunExperiment(const ExperimentConfig& config,
       WriteTaskTipSweep(task_dir, analysis.extracted_surface, config);
       const int q2 = QIndex(config, 2.0);
       char line[160];
-      std::snprintf(line, sizeof(line),
-                    "%s: analysed in %.2f s, w_sat %.4g, H_2(2^-3.5) %.4f",
-                    header, analysis.seconds, analysis.surface.width_saturation,
-                    q2 >= 0 ? HurstAt(analysis.surface.hurst, q2, kTableLength)
-                            : std::nan(""));
+      if (analysis.has_surface) {
+        std::snprintf(
+            line, sizeof(line),
+            "%s: analysed in %.2f s, w_sat %.4g, H_2(2^-3.5) %.4f", header,
+            analysis.seconds, analysis.surface.width_saturation,
+            q2 >= 0 ? HurstAt(analysis.surface.hurst, q2, kTableLength)
+                    : std::nan(""));
+      } else {
+        std::snprintf(line, sizeof(line),
+                      "%s: analysed in %.2f s (periodic bulk: no surface)",
+                      header, analysis.seconds);
+      }
       Log(options.log, line);
     }
     // summary.yaml last: its presence marks the task complete.

@@ -23,6 +23,11 @@ struct NetworkOptions {
   // Rows; row 0 is bonded to the substrate, row ly-1 is the free top.
   // Requires ly >= 2.
   int ly = 48;
+  // A periodic bulk (docs/model.md, "Periodic bulk"): y periodic too, with
+  // period ly sqrt(3)/2 (row ly-1 bonded to row 0), no substrate, the largest
+  // cluster kept and its lowest-numbered node pinned. Requires an even
+  // ly >= 4.
+  bool periodic_y = false;
   // Parameter of the Rayleigh rest-length density
   // P(l0) = 2 gamma l0 exp(-gamma l0^2). Requires gamma > 0.
   double gamma = kDefaultGamma;
@@ -46,17 +51,21 @@ const std::vector<OptionDescriptor<NetworkOptions>>& NetworkOptionTable();
 struct Network {
   int lx = 0;
   int ly = 0;
+  // Periodic in y as well (NetworkOptions::periodic_y): no substrate, node 0
+  // pinned, and spring_image_shift_y holds one shift per spring.
+  bool periodic_y = false;
   double gamma = kDefaultGamma;
   double vacancy_concentration = 0.0;
   // The seed the network was built from (rest lengths and vacancies).
   uint64_t seed = 0;
 
   // Sites removed as vacancies, and further sites discarded because their
-  // cluster had no site in row 0.
+  // cluster had no site in row 0 (periodic in y: was not the largest).
   int64_t vacancies = 0;
   int64_t discarded_nodes = 0;
 
-  // Per node: its lattice site j*lx + i, and whether it is fixed (row 0).
+  // Per node: its lattice site j*lx + i, and whether it is fixed (row 0;
+  // periodic in y only node 0, pinned).
   std::vector<int32_t> node_site;
   std::vector<uint8_t> node_fixed;
 
@@ -69,12 +78,24 @@ struct Network {
   std::vector<BondDirection> spring_direction;
   std::vector<double> rest_length;
   std::vector<double> stiffness;
+  // Periodic in y only (else empty): the y image shift t of
+  // r_b - r_a + (s lx, t ly sqrt(3)/2), 1 across the seam, else 0. The
+  // relaxation never reads it: its reference vector D comes from
+  // spring_direction.
+  std::vector<int8_t> spring_image_shift_y;
+
+  // t of spring s: 0 unless periodic in y.
+  int ImageShiftY(int64_t s) const {
+    return spring_image_shift_y.empty() ? 0 : spring_image_shift_y[s];
+  }
 
   int64_t num_nodes() const { return static_cast<int64_t>(node_site.size()); }
   int64_t num_springs() const { return static_cast<int64_t>(spring_a.size()); }
   int64_t num_free_nodes() const;
 
-  TriangularLattice lattice() const { return TriangularLattice(lx, ly); }
+  TriangularLattice lattice() const {
+    return TriangularLattice(lx, ly, periodic_y);
+  }
   double ReferenceX(int64_t node) const {
     return lattice().ReferenceX(node_site[node]);
   }

@@ -76,4 +76,28 @@ int64_t RemoveFloatingClusters(const TriangularLattice& lattice,
   return removed;
 }
 
+int64_t RemoveAllButLargestCluster(const TriangularLattice& lattice,
+                                   std::vector<uint8_t>* occupied) {
+  const std::vector<int32_t> label = LabelClusters(lattice, *occupied);
+  // size[root] = sites labelled root; the kept root maximises size, and the
+  // ascending scan with a strict > keeps the lowest root (= the lowest site)
+  // of equal sizes.
+  std::vector<int64_t> size(lattice.num_sites(), 0);
+  for (const int32_t root : label) {
+    if (root >= 0) ++size[root];
+  }
+  int32_t kept = -1;
+  for (int32_t root = 0; root < lattice.num_sites(); ++root) {
+    if (size[root] > 0 && (kept < 0 || size[root] > size[kept])) kept = root;
+  }
+  int64_t removed = 0;
+  for (int32_t site = 0; site < lattice.num_sites(); ++site) {
+    if (label[site] >= 0 && label[site] != kept) {
+      (*occupied)[site] = 0;
+      ++removed;
+    }
+  }
+  return removed;
+}
+
 }  // namespace gelnet

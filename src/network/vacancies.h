@@ -31,6 +31,13 @@ std::vector<int32_t> LabelClusters(const TriangularLattice& lattice,
 int64_t RemoveFloatingClusters(const TriangularLattice& lattice,
                                std::vector<uint8_t>* occupied);
 
+// A periodic bulk has no substrate: clears occupied[site] for every site
+// outside the largest cluster (the most sites; of equal ones, the one with
+// the lowest site). Returns the number of sites cleared (all but the largest
+// cluster's; 0 if no site is occupied).
+int64_t RemoveAllButLargestCluster(const TriangularLattice& lattice,
+                                   std::vector<uint8_t>* occupied);
+
 }  // namespace gelnet
 
 #endif  // GELNET_NETWORK_VACANCIES_H_

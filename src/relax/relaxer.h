@@ -68,6 +68,7 @@ enum class ShiftScope {
   kAll,
   // Only the nodes of floppy parts (not rigid with the substrate by the
   // pebble game, network/rigidity.h); the rigid ones get the intact shift.
+  // On a network periodic in y (no substrate) the same as kAll.
   kFloppy,
 };
 

@@ -24,8 +24,15 @@ CholeskyPreconditioner::CholeskyPreconditioner(const Network& network,
       transverse_floor_(
           options.preconditioned.ForNetwork(network).transverse_stiffness),
       options_(options) {
+  // The pebble game (network/rigidity.h) finds the parts not rigid with a
+  // substrate: the fixed nodes as one immovable body, a finite framework's
+  // three rigid motions. A network periodic in y has no substrate, only one
+  // pinned node, and the game knows neither the periodic images (which
+  // forbid the rotation it would count as floppy) nor the torus, so there
+  // the floppy scope acts as `all`: every free node gets the shift.
   if (options.preconditioned.ForNetwork(network).shift_scope ==
-      ShiftScope::kFloppy) {
+          ShiftScope::kFloppy &&
+      !network.periodic_y) {
     const auto start = Clock::now();
     const RigidityAnalysis rigidity = AnalyzeRigidity(network);
     floppy_.reserve(network.num_free_nodes());
