@@ -4,7 +4,9 @@ plot_network.py and figures.py).
 network.h5 (gelnet-network-1): attributes lx, ly, seed, vacancy_concentration;
 /nodes/position (n x 2), /nodes/fixed (substrate flag); /springs/nodes (m x 2
 node indices), /springs/image_shift (periodic image of the second end, in
-units of lx), /springs/rest_length.
+units of lx), /springs/rest_length; with the attribute periodic_y (a periodic
+bulk) also /springs/image_shift_y (the image in y, in units of ly sqrt(3)/2).
+Files without them are not periodic in y.
 """
 import h5py
 import numpy as np
@@ -26,10 +28,17 @@ def load_network(path):
             "ends": f["/springs/nodes"][...],
             "shift": f["/springs/image_shift"][...],
             "rest_length": f["/springs/rest_length"][...],
+            "periodic_y": bool(f.attrs.get("periodic_y", 0)),
         }
+        springs = f["/springs"]
+        net["shift_y"] = (springs["image_shift_y"][...] if "image_shift_y" in springs
+                          else np.zeros(len(net["ends"]), dtype=np.int8))
+    net["period_y"] = net["ly"] * np.sqrt(3.0) / 2.0
     start = net["position"][net["ends"][:, 0]]
     end = net["position"][net["ends"][:, 1]].copy()
-    end[:, 0] += net["shift"] * lx  # unwrap across the periodic boundary
+    # Unwrap across the periodic boundaries: r_b + (s lx, t ly sqrt(3)/2).
+    end[:, 0] += net["shift"] * lx
+    end[:, 1] += net["shift_y"] * net["period_y"]
     length = np.hypot(*(end - start).T)
     net["segments"] = np.stack([start, end], axis=1)
     net["strain"] = (length - net["rest_length"]) / net["rest_length"]
@@ -45,7 +54,9 @@ def strain_limit(strain):
 
 def draw_network(ax, net, window=None, linewidth=0.6, limit=None, node_size=0):
     """Draws the springs of `net` coloured by strain (coolwarm, symmetric
-    limits) and the substrate nodes in black. window = (x0, x1, y0, y1)
+    limits) and the substrate nodes in black (the one pinned node of a
+    periodic bulk; its seam springs are drawn from their row-ly-1 end, up
+    past the top of the box). window = (x0, x1, y0, y1)
     restricts the drawing to springs with an end inside it (and sets the
     axes limits; periodic images across x = 0 / lx are drawn too). Returns
     the LineCollection (for a colour bar)."""
@@ -78,7 +89,8 @@ def draw_network(ax, net, window=None, linewidth=0.6, limit=None, node_size=0):
         ax.plot(position[:, 0], position[:, 1], "k.", markersize=node_size)
     if window is None:
         ax.set_xlim(-1, net["lx"] + 1)
-        ax.set_ylim(-1, position[:, 1].max() + 1)
+        top = net["period_y"] if net.get("periodic_y") else position[:, 1].max()
+        ax.set_ylim(-1, top + 1)
     else:
         ax.set_xlim(window[0], window[1])
         ax.set_ylim(window[2], window[3])

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Draws a relaxed network from network.h5: springs coloured by strain
-(l - l0) / l0, the substrate row in black.
+(l - l0) / l0, the substrate row in black (a periodic bulk: its pinned node;
+the springs across the y seam reach past the top of the box).
 
     /usr/bin/python3 scripts/plot_network.py OUT/c0.400/r000/network.h5 [-o network.png]
 """
@@ -22,7 +23,8 @@ def main():
 
     net = load_network(args.network)
     lx = net["lx"]
-    fig, ax = plt.subplots(figsize=(10, 10 * net["position"][:, 1].max() / lx + 1))
+    height = net["period_y"] if net["periodic_y"] else net["position"][:, 1].max()
+    fig, ax = plt.subplots(figsize=(10, 10 * height / lx + 1))
     lines = draw_network(ax, net)
     ax.set_xlabel("x (lattice units)")
     ax.set_ylabel("y")

@@ -355,5 +355,92 @@ TEST(Bulk, LayerProfileMarksEmptyRowsWithNaN) {
   EXPECT_THROW(LayerProfile(network, {0.0}), std::invalid_argument);
 }
 
+
+// ---------------------------------------------------------------------------
+// Periodic in y (network.periodic_y): the boxes tile the whole periodic box.
+
+TEST(Bulk, PeriodicBulkWrapsYIntoTheBoxAndIgnoresTheBand) {
+  // 8 x 8 periodic lattice, every node moved down by 1: y_j = j sqrt(3)/2 - 1
+  // taken mod 8 sqrt(3)/2 = 6.93. L = 2: 4 x 3 boxes over [0, 8) x [0, 6).
+  // Rows by box: row 0 (-1 -> 5.93) in [4,6); row 1 (-0.13 -> 6.79) above
+  // the tiling; rows 2, 3 (0.73, 1.60) in [0,2); 4, 5 (2.46, 3.33) in [2,4);
+  // 6, 7 (4.20, 5.06) in [4,6). Two nodes of every row per box column:
+  // counts 4, 4, 6 per column, <N> = 56/12, <N^2> = 272/12, variance 8/9,
+  // R = (14/3) / (8/9) - 1 = 4.25. Unwrapped, rows 0 and 1 would be lost
+  // (counts 4, 4, 4: variance 0).
+  const Network network = MakePeriodicNetwork(8, 8);
+  std::vector<double> position = ReferencePositions(network);
+  for (int64_t n = 0; n < network.num_nodes(); ++n) position[2 * n + 1] -= 1.0;
+  for (const auto& band : std::vector<std::pair<double, double>>{
+           {0.0, 1.0}, {0.25, 0.75}, {0.5, 0.6}}) {
+    const std::vector<DensityFluctuation> result = DensityFluctuations(
+        network, position, SingleBox(2.0, band.first, band.second));
+    ASSERT_EQ(result.size(), 1u);
+    EXPECT_EQ(result[0].boxes, 12);
+    EXPECT_DOUBLE_EQ(result[0].mean_count, 56.0 / 12.0);
+    EXPECT_NEAR(result[0].variance, 8.0 / 9.0, 1e-14);
+    EXPECT_NEAR(result[0].ratio, 4.25, 1e-12);
+  }
+}
+
+TEST(Bulk, PeriodicBulkEqualsABruteForceCountOverTheWholeBox) {
+  for (const double c : {0.0, 0.3, 0.45}) {
+    const Network network = MakePeriodicNetwork(10, 8, c, 6);
+    const double period_y = 8 * kRowHeight;
+    // Relaxed-looking positions: every node moved by up to 0.8 each way,
+    // so that rows 0 and 7 cross the seam, plus a drift of the whole box.
+    Xoshiro256StarStar rng(99);
+    std::vector<double> position = ReferencePositions(network);
+    for (double& value : position) {
+      value += 1.6 * (rng.UniformDouble() - 0.5) - 0.3;
+    }
+    BulkOptions options;
+    options.min_box = 0.5;
+    options.max_box = 4.0;
+    const std::vector<DensityFluctuation> result =
+        DensityFluctuations(network, position, options);
+    ASSERT_EQ(result.size(), 13u);  // 3 octaves, 4 per octave
+    for (const DensityFluctuation& point : result) {
+      const double side = point.box_size;
+      const int across = static_cast<int>(std::floor(10.0 / side));
+      const int up = static_cast<int>(std::floor(period_y / side));
+      // Box (p, q) = [p L, (p+1) L) x [q L, (q+1) L) in the wrapped box,
+      // each node tested against each box.
+      std::vector<long double> counts;
+      for (int p = 0; p < across; ++p) {
+        for (int q = 0; q < up; ++q) {
+          int64_t count = 0;
+          for (int64_t n = 0; n < network.num_nodes(); ++n) {
+            const double x = position[2 * n] - 10.0 * std::floor(position[2 * n] / 10.0);
+            const double y = position[2 * n + 1] -
+                             period_y * std::floor(position[2 * n + 1] / period_y);
+            count += (x >= p * side && x < (p + 1) * side && y >= q * side &&
+                      y < (q + 1) * side)
+                         ? 1
+                         : 0;
+          }
+          counts.push_back(static_cast<long double>(count));
+        }
+      }
+      ASSERT_EQ(point.boxes, static_cast<int>(counts.size())) << side;
+      long double sum = 0.0L, sum_squares = 0.0L;
+      for (const long double n : counts) {
+        sum += n;
+        sum_squares += n * n;
+      }
+      const long double b = static_cast<long double>(counts.size());
+      const long double mean = sum / b;
+      const long double variance = sum_squares / b - mean * mean;
+      EXPECT_NEAR(point.mean_count, static_cast<double>(mean), 1e-13) << side;
+      EXPECT_NEAR(point.variance, static_cast<double>(variance),
+                  1e-12 * static_cast<double>(mean * mean))
+          << side;
+      EXPECT_NEAR(point.ratio, static_cast<double>(mean / variance - 1.0L),
+                  1e-9 * std::fabs(static_cast<double>(mean / variance)))
+          << "L " << side << " c " << c;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gelnet

@@ -559,6 +559,42 @@ TEST(Config, RejectsConcentrationsThatShareAKey) {
               "element 1: duplicate value 2e-07");
 }
 
+TEST(Config, ReadsAPeriodicBulkAndRecordsItInTheResolvedYaml) {
+  EXPECT_FALSE(ExperimentConfig().network.periodic_y);
+  const ExperimentConfig c = ParseExperimentConfig(
+      "network:\n  ly: 8\n  periodic_y: true\n", kSource);
+  EXPECT_TRUE(c.network.periodic_y);
+  const std::string yaml = ResolvedConfigYaml(c);
+  EXPECT_TRUE(Contains(yaml, "  periodic_y: true\n"));
+  ExpectConfigsEqual(ParseExperimentConfig(yaml, "resolved"), c);
+  EXPECT_TRUE(Contains(ResolvedConfigYaml(ExperimentConfig()),
+                       "  periodic_y: false\n"));
+}
+
+TEST(Config, RejectsAPeriodicBulkWithAnOddOrSmallLyNamingTheKey) {
+  ExpectError(ErrorOf("network:\n  ly: 7\n  periodic_y: true\n"), 3,
+              "network.periodic_y", "needs an even network.ly >= 4");
+  ExpectError(ErrorOf("network:\n  periodic_y: true\n  ly: 2\n"), 3,
+              "network.ly", "with network.periodic_y needs an even");
+  // Set by --set: the error is the override's.
+  const ConfigError error =
+      ErrorOf("network:\n  ly: 9\n", {"network.periodic_y=true"});
+  EXPECT_EQ(error.source(), "--set") << error.what();
+  EXPECT_EQ(error.key(), "network.periodic_y") << error.what();
+  EXPECT_TRUE(Contains(error.what(), "got 9"));
+}
+
+TEST(Config, RejectsSurfaceKeysWithAPeriodicBulk) {
+  const std::string periodic = "network:\n  periodic_y: true\n";
+  ExpectError(ErrorOf(periodic + "analysis:\n  tip:\n    shape: cone\n"), 5,
+              "analysis.tip.shape", "has no surface");
+  ExpectError(
+      ErrorOf(periodic + "analysis:\n  remove_jumps_threshold: 0.05\n"), 4,
+      "analysis.remove_jumps_threshold", "has no surface");
+  ExpectError(ErrorOf(periodic + "analysis:\n  tips: [{shape: none}]\n"), 4,
+              "analysis.tips", "must be empty");
+}
+
 TEST(Config, AcceptsSmallDistinctValuesInOtherLists) {
   // Refresh forces below 1e-6 are distinct thresholds, not duplicates.
   const ExperimentConfig config = ParseExperimentConfig(

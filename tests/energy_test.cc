@@ -709,5 +709,113 @@ TEST(SpringLaw, FusedEnergyAndSpringHessianOfOneSpringAreTheLawBitForBit) {
   }
 }
 
+// ---------------------------------------------------------------------------
+// Periodic in y (network.periodic_y).
+
+// Periodic in y every kernel takes a spring's reference vector D from its
+// BondDirection, so the 2 lx seam springs (row ly-1 to row 0, y image shift 1)
+// are unit springs like every other, never the (ly-1) sqrt(3)/2 of the
+// absolute rows. With each rest length set to the rounded length of its D
+// (1 in a row, sqrt(1/4 + kRowHeight^2) = 1 - 2^-53 on a diagonal) the
+// unrelaxed network's energy and gradient are exactly 0 in every kernel.
+Network PeriodicNetworkAtTheLatticeLengths(double rest_length_override) {
+  Network network = MakePeriodicNetwork(6, 4, 0.0, 5);
+  for (int64_t s = 0; s < network.num_springs(); ++s) {
+    double dx, dy;
+    ReferenceBondVector(network.spring_direction[s], &dx, &dy);
+    network.rest_length[s] = rest_length_override > 0.0
+                                 ? rest_length_override
+                                 : SpringLength(dx, dy);
+    network.stiffness[s] = 1.0 / network.rest_length[s];
+  }
+  return network;
+}
+
+TEST(NetworkEnergy, PeriodicInYAtTheLatticeLengthsIsExactlyZeroInEveryKernel) {
+  const Network network = PeriodicNetworkAtTheLatticeLengths(0.0);
+  ASSERT_EQ(network.num_springs(), 72);
+  std::vector<double> u(2 * network.num_nodes(), 0.0);
+  std::vector<double> gradient;
+  EXPECT_EQ(NetworkEnergy(network, u, &gradient), 0.0);
+  for (const double g : gradient) EXPECT_EQ(g, 0.0);
+  for (const int threads : {1, 2}) {
+    const FusedEnergy fused(network, threads);
+    std::vector<double> x(fused.num_parameters(), 0.0), g(x.size(), 1.0);
+    EXPECT_EQ(fused.Evaluate(x.data(), g.data()).Result(), 0.0);
+    for (const double value : g) EXPECT_EQ(value, 0.0);
+  }
+  SpringProblem spring_problem(network, &u);
+  EXPECT_EQ(spring_problem.ResetReference(), 0.0);
+  double cost = 1.0;
+  std::vector<double> ceres_gradient;
+  ASSERT_TRUE(spring_problem.problem()->Evaluate(
+      ceres::Problem::EvaluateOptions(), &cost, nullptr, &ceres_gradient,
+      nullptr));
+  EXPECT_EQ(cost, 0.0);
+  for (const double value : ceres_gradient) EXPECT_EQ(value, 0.0);
+  // The Hessian of every spring is k n n' along its unit D: the seam's
+  // blocks are those of any spring of the same direction.
+  SpringHessian hessian(network);
+  std::vector<double> free_x(2 * network.num_free_nodes(), 0.0);
+  hessian.Assemble(free_x.data(), HessianKind::kFull, 0.0);
+  const std::vector<std::vector<double>> dense = DenseHessian(hessian);
+  // Every free node has six unit neighbours: the trace of its 2 x 2 diagonal
+  // block is sum over them of k |n|^2 = 6 (k = 1/l0, l0 = 1 or 1 - 2^-53).
+  for (size_t i = 0; i + 1 < dense.size(); i += 2) {
+    EXPECT_NEAR(dense[i][i] + dense[i + 1][i + 1], 6.0, 1e-14) << "row " << i;
+  }
+}
+
+TEST(NetworkEnergy, PeriodicInYWithUnitRestLengthsHasZeroEnergyToRounding) {
+  // l0 = 1 everywhere: each of the 2 lx ly diagonal springs (the seam's
+  // included) is 1 - 2^-53 long, so E = 2 lx ly (1/2) (2^-53)^2 (about
+  // 1e-30), the in-row springs add 0, and |g| ~ 2^-53.
+  const Network network = PeriodicNetworkAtTheLatticeLengths(1.0);
+  const std::vector<double> u(2 * network.num_nodes(), 0.0);
+  std::vector<double> gradient;
+  const double stretch = SpringLength(0.5, kRowHeight) - 1.0;
+  const double expected = 2 * 6 * 4 * SpringEnergy(1.0, stretch);
+  EXPECT_GT(expected, 0.0);
+  EXPECT_NEAR(NetworkEnergy(network, u, &gradient), expected, 1e-12 * expected);
+  EXPECT_LT(MaxFreeForce(network, gradient), 1e-15);
+}
+
+TEST(NetworkEnergy, PeriodicInYGradientAgreesWithFiniteDifferencesAcrossTheSeam) {
+  for (const double c : {0.0, 0.3}) {
+    const Network network = MakePeriodicNetwork(6, 6, c, 19);
+    std::vector<double> u = RandomDisplacement(network, 0.3, 29);
+    std::vector<double> gradient;
+    const double energy = NetworkEnergy(network, u, &gradient);
+    // The kernels agree across the seam too.
+    const FusedEnergy fused(network, 2);
+    std::vector<double> x(fused.num_parameters()), fused_gradient(x.size());
+    fused.ToParameters(u, x.data());
+    EXPECT_NEAR(fused.Evaluate(x.data(), fused_gradient.data()).Result(),
+                energy, 1e-12 * energy);
+    std::vector<double> mapped;
+    fused.FromParameters(fused_gradient.data(), &mapped);
+    int seam_coordinates = 0;
+    const double h = 1e-6;
+    for (size_t i = 0; i < u.size(); ++i) {
+      if (network.node_fixed[i / 2]) {
+        EXPECT_EQ(gradient[i], 0.0);
+        continue;
+      }
+      const int row = network.node_site[i / 2] / network.lx;
+      seam_coordinates += (row == 0 || row == network.ly - 1) ? 1 : 0;
+      const double saved = u[i];
+      u[i] = saved + h;
+      const double plus = NetworkEnergy(network, u, nullptr);
+      u[i] = saved - h;
+      const double minus = NetworkEnergy(network, u, nullptr);
+      u[i] = saved;
+      EXPECT_NEAR(gradient[i], (plus - minus) / (2 * h), 1e-6)
+          << "coordinate " << i << " (row " << row << ") at c = " << c;
+      EXPECT_NEAR(mapped[i], gradient[i], 1e-12) << "coordinate " << i;
+    }
+    EXPECT_GT(seam_coordinates, 0);
+  }
+}
+
 }  // namespace
 }  // namespace gelnet

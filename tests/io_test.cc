@@ -53,6 +53,8 @@ TEST(NetworkFile, RoundTripsEveryArrayExactly) {
   ReadNetworkFile(path, &read, &read_u);
   EXPECT_EQ(read.lx, network.lx);
   EXPECT_EQ(read.ly, network.ly);
+  EXPECT_FALSE(read.periodic_y);
+  EXPECT_TRUE(read.spring_image_shift_y.empty());
   EXPECT_EQ(read.seed, network.seed);
   EXPECT_EQ(read.gamma, network.gamma);
   EXPECT_EQ(read.vacancy_concentration, network.vacancy_concentration);
@@ -67,6 +69,65 @@ TEST(NetworkFile, RoundTripsEveryArrayExactly) {
   EXPECT_EQ(read.rest_length, network.rest_length);
   EXPECT_EQ(read.stiffness, network.stiffness);
   EXPECT_EQ(read_u, u);
+}
+
+TEST(NetworkFile, RoundTripsAPeriodicBulkWithItsYImageShifts) {
+  NetworkOptions options;
+  options.lx = 8;
+  options.ly = 6;
+  options.periodic_y = true;
+  options.vacancy_concentration = 0.3;
+  const Network network = BuildNetwork(options, 4321);
+  ASSERT_EQ(static_cast<int64_t>(network.spring_image_shift_y.size()),
+            network.num_springs());
+  std::vector<double> u(2 * network.num_nodes());
+  for (size_t i = 0; i < u.size(); ++i) {
+    u[i] = network.node_fixed[i / 2] ? 0.0 : 0.01 * std::sin(0.7 * i);
+  }
+  const std::string path = FreshDirectory("periodic.h5");
+  WriteNetworkFile(path, network, u);
+  Network read;
+  std::vector<double> read_u;
+  ReadNetworkFile(path, &read, &read_u);
+  EXPECT_TRUE(read.periodic_y);
+  EXPECT_EQ(read.ly, network.ly);
+  EXPECT_EQ(read.discarded_nodes, network.discarded_nodes);
+  EXPECT_EQ(read.node_site, network.node_site);
+  EXPECT_EQ(read.node_fixed, network.node_fixed);
+  EXPECT_EQ(read.spring_a, network.spring_a);
+  EXPECT_EQ(read.spring_b, network.spring_b);
+  EXPECT_EQ(read.spring_image_shift, network.spring_image_shift);
+  EXPECT_EQ(read.spring_image_shift_y, network.spring_image_shift_y);
+  // The seam springs' directions follow from dj = j_b - j_a + t ly = 1.
+  EXPECT_EQ(read.spring_direction, network.spring_direction);
+  EXPECT_EQ(read.rest_length, network.rest_length);
+  EXPECT_EQ(read_u, u);
+  int seam = 0;
+  for (const int8_t t : read.spring_image_shift_y) seam += t;
+  EXPECT_GT(seam, 0);
+}
+
+TEST(NetworkFile, AFileWrittenBeforeThePeriodicBulkReadsAsNotPeriodic) {
+  // Stored by commit 5b7a3e4, before periodic_y and /springs/image_shift_y.
+  const std::string path =
+      std::string(GELNET_SOURCE_DIR) +
+      "/data/reproduction/reduced/table1/c0.400/r000/network.h5";
+  Network read;
+  std::vector<double> u;
+  ReadNetworkFile(path, &read, &u);
+  EXPECT_FALSE(read.periodic_y);
+  EXPECT_TRUE(read.spring_image_shift_y.empty());
+  EXPECT_EQ(read.lx, 256);
+  EXPECT_EQ(read.ly, 192);
+  // Rebuilt from its seed, the network is the one stored.
+  NetworkOptions options;
+  options.lx = read.lx;
+  options.ly = read.ly;
+  options.vacancy_concentration = read.vacancy_concentration;
+  const Network built = BuildNetwork(options, read.seed);
+  EXPECT_EQ(read.node_site, built.node_site);
+  EXPECT_EQ(read.spring_direction, built.spring_direction);
+  EXPECT_EQ(read.rest_length, built.rest_length);
 }
 
 TEST(NetworkFile, ReadingAMissingFileNamesIt) {
@@ -427,6 +488,55 @@ TEST(AnalysisFiles, NetworkAnalysisReadsBackExactly) {
   }
   ASSERT_EQ(read.layers.size(), analysis.layers.size());
   EXPECT_EQ(read.layers[3].y_mean, analysis.layers[3].y_mean);
+}
+
+TEST(AnalysisFiles, PeriodicBulkWritesAndReadsOnlyBulkAndProfile) {
+  NetworkOptions options;
+  options.lx = 8;
+  options.ly = 6;
+  options.periodic_y = true;
+  options.vacancy_concentration = 0.2;
+  const Network network = BuildNetwork(options, 5);
+  std::vector<double> u(2 * network.num_nodes(), 0.0);
+  AnalysisOptions analysis_options;
+  analysis_options.bulk.max_box = 2.0;
+  const NetworkAnalysis analysis =
+      AnalyzeNetwork(network, RelaxedPositions(network, u), analysis_options);
+  EXPECT_FALSE(analysis.has_surface);
+  EXPECT_TRUE(analysis.surface.profile.h.empty());
+  const std::string directory = FreshDirectory("periodic_analysis_files");
+  std::system(("mkdir -p '" + directory + "'").c_str());
+  WriteNetworkAnalysis(directory, analysis);
+  for (const char* name : {"surface.csv", "width.csv", "correlation.csv",
+                           "hurst.csv"}) {
+    EXPECT_FALSE(Exists(directory + "/" + name)) << name;
+  }
+  const NetworkAnalysis read =
+      ReadNetworkAnalysis(directory, /*has_surface=*/false);
+  ASSERT_EQ(read.bulk.size(), analysis.bulk.size());
+  EXPECT_EQ(read.layers.size(), 6u);
+  // The ensemble of two has bulk and layers only, and no top-level tables.
+  const EnsembleAnalysis ensemble =
+      AnalyzeEnsemble({read, read}, analysis_options.scaling);
+  EXPECT_FALSE(ensemble.has_surface);
+  EXPECT_TRUE(ensemble.correlations.mean.length.empty());
+  EXPECT_EQ(ensemble.bulk_ratio.size(), analysis.bulk.size());
+  const std::string out = FreshDirectory("periodic_tables");
+  std::system(("mkdir -p '" + out + "/ensemble'").c_str());
+  WriteEnsembleAnalysis(out + "/ensemble", ensemble);
+  EXPECT_TRUE(Exists(out + "/ensemble/bulk.csv"));
+  EXPECT_FALSE(Exists(out + "/ensemble/hurst.csv"));
+  ConcentrationSummary row;
+  row.ensemble = ensemble;
+  WriteTopLevelTables(out, analysis_options.scaling.q, {row});
+  EXPECT_FALSE(Exists(out + "/hurst_table.csv"));
+  EXPECT_FALSE(Exists(out + "/saturation.csv"));
+  EXPECT_FALSE(Exists(out + "/crossover.csv"));
+  // An ensemble cannot mix networks with and without a surface.
+  NetworkAnalysis with_surface = read;
+  with_surface.has_surface = true;
+  EXPECT_THROW(AnalyzeEnsemble({read, with_surface}, analysis_options.scaling),
+               std::invalid_argument);
 }
 
 // The first line of a file.

@@ -551,5 +551,178 @@ TEST(NetworkOptions, RejectsOutOfRangeFieldsAndBuildNetworkThrows) {
   }
 }
 
+
+// ---------------------------------------------------------------------------
+// Periodic in y (network.periodic_y, docs/model.md, "Periodic bulk")
+
+// The bond set of the rules with y wrapping too: (i, j) to (i+1, j),
+// (i, j+1) and (i-1, j+1) from an even row or (i+1, j+1) from an odd one,
+// every index mod lx or ly.
+std::set<std::pair<int32_t, int32_t>> PeriodicSpecBondSet(int lx, int ly) {
+  std::set<std::pair<int32_t, int32_t>> bonds;
+  auto id = [lx, ly](int i, int j) {
+    return ((j % ly) + ly) % ly * lx + ((i % lx) + lx) % lx;
+  };
+  for (int j = 0; j < ly; ++j) {
+    for (int i = 0; i < lx; ++i) {
+      bonds.insert(Unordered(id(i, j), id(i + 1, j)));
+      bonds.insert(Unordered(id(i, j), id(i, j + 1)));
+      bonds.insert(Unordered(id(i, j), id(j % 2 == 0 ? i - 1 : i + 1, j + 1)));
+    }
+  }
+  return bonds;
+}
+
+TEST(Lattice, PeriodicInYHasThreeLxLyBondsAndSixNeighboursAtEverySite) {
+  // 4 x 4 by hand: 4 in-row bonds per row (16), 8 between each of the three
+  // pairs of adjacent rows (24) and 8 across the seam: 48 = 3 lx ly.
+  EXPECT_EQ(TriangularLattice(4, 4, true).num_bonds(), 48);
+  for (const auto& [lx, ly] : std::vector<std::pair<int, int>>{
+           {3, 4}, {4, 4}, {5, 6}, {8, 6}, {7, 10}}) {
+    const TriangularLattice lattice(lx, ly, /*periodic_y=*/true);
+    const std::vector<LatticeBond> bonds = AllBonds(lattice);
+    EXPECT_EQ(lattice.num_bonds(), 3 * int64_t{lx} * ly);
+    ASSERT_EQ(static_cast<int64_t>(bonds.size()), 3 * int64_t{lx} * ly);
+    std::set<std::pair<int32_t, int32_t>> seen;
+    std::vector<int> degree(lattice.num_sites(), 0);
+    for (const LatticeBond& bond : bonds) {
+      EXPECT_NE(bond.a, bond.b);
+      EXPECT_TRUE(seen.insert(Unordered(bond.a, bond.b)).second)
+          << "bond " << bond.a << "-" << bond.b << " twice in " << lx << "x"
+          << ly;
+      ++degree[bond.a];
+      ++degree[bond.b];
+    }
+    EXPECT_EQ(seen, PeriodicSpecBondSet(lx, ly)) << lx << "x" << ly;
+    for (int32_t site = 0; site < lattice.num_sites(); ++site) {
+      EXPECT_EQ(degree[site], 6) << "site " << site << " of " << lx << "x"
+                                 << ly;
+    }
+  }
+}
+
+TEST(Lattice, PeriodicInYSeamBondsHaveTheOddToEvenRowDirectionsAndShiftOne) {
+  const int lx = 5, ly = 6;
+  const TriangularLattice lattice(lx, ly, true);
+  const double period_y = ly * kRowHeight;
+  EXPECT_EQ(lattice.period_y(), period_y);
+  int seam = 0;
+  std::vector<LatticeBond> bonds = AllBonds(lattice);
+  // The first lx (3 ly - 2) bonds are those of the lattice that is not
+  // periodic, in its order: rest lengths drawn in this order are shared.
+  const std::vector<LatticeBond> open = AllBonds(TriangularLattice(lx, ly));
+  for (size_t k = 0; k < open.size(); ++k) {
+    EXPECT_EQ(bonds[k].a, open[k].a);
+    EXPECT_EQ(bonds[k].b, open[k].b);
+    EXPECT_EQ(bonds[k].image_shift_y, 0);
+  }
+  for (const LatticeBond& bond : bonds) {
+    ASSERT_TRUE(bond.image_shift_y == 0 || bond.image_shift_y == 1);
+    // r_b - r_a + (s lx, t ly sqrt(3)/2) is the direction's unit vector.
+    double dx, dy;
+    ReferenceBondVector(bond.direction, &dx, &dy);
+    const double vx = lattice.ReferenceX(bond.b) - lattice.ReferenceX(bond.a) +
+                      bond.image_shift * lx;
+    const double vy = lattice.ReferenceY(bond.b) - lattice.ReferenceY(bond.a) +
+                      bond.image_shift_y * period_y;
+    EXPECT_NEAR(vx, dx, 1e-12);
+    EXPECT_NEAR(vy, dy, 1e-12);
+    if (bond.image_shift_y == 0) continue;
+    ++seam;
+    EXPECT_EQ(lattice.Row(bond.a), ly - 1);
+    EXPECT_EQ(lattice.Row(bond.b), 0);
+    // As from odd row j to row j + 1: (i, j+1) up-left, (i+1, j+1) up-right.
+    const int i = lattice.Column(bond.a);
+    if (bond.direction == BondDirection::kUpLeft) {
+      EXPECT_EQ(lattice.Column(bond.b), i);
+      EXPECT_EQ(bond.image_shift, 0);
+    } else {
+      ASSERT_EQ(bond.direction, BondDirection::kUpRight);
+      EXPECT_EQ(lattice.Column(bond.b), (i + 1) % lx);
+      EXPECT_EQ(bond.image_shift, i + 1 == lx ? 1 : 0);
+    }
+  }
+  EXPECT_EQ(seam, 2 * lx);
+}
+
+NetworkOptions PeriodicOptions(int lx, int ly, double c) {
+  NetworkOptions options = Options(lx, ly, c);
+  options.periodic_y = true;
+  return options;
+}
+
+TEST(BuildNetwork, PeriodicInYPinsNodeZeroAndSharesTheOpenLatticesRestLengths) {
+  const Network open = BuildNetwork(Options(6, 4, 0.0), 77);
+  const Network net = BuildNetwork(PeriodicOptions(6, 4, 0.0), 77);
+  EXPECT_TRUE(net.periodic_y);
+  EXPECT_EQ(net.num_nodes(), 24);
+  EXPECT_EQ(net.num_springs(), 72);  // 3 lx ly
+  EXPECT_EQ(net.num_free_nodes(), 23);
+  for (int64_t n = 0; n < net.num_nodes(); ++n) {
+    EXPECT_EQ(net.node_fixed[n], n == 0 ? 1 : 0) << "node " << n;
+  }
+  ASSERT_EQ(static_cast<int64_t>(net.spring_image_shift_y.size()),
+            net.num_springs());
+  EXPECT_TRUE(open.spring_image_shift_y.empty());
+  int seam = 0;
+  for (int64_t s = 0; s < net.num_springs(); ++s) {
+    seam += net.ImageShiftY(s);
+    EXPECT_EQ(net.stiffness[s], 1.0 / net.rest_length[s]);
+    if (s < open.num_springs()) {
+      EXPECT_EQ(net.rest_length[s], open.rest_length[s]) << "spring " << s;
+      EXPECT_EQ(net.spring_a[s], open.spring_a[s]);
+      EXPECT_EQ(net.spring_b[s], open.spring_b[s]);
+    }
+  }
+  EXPECT_EQ(seam, 12);
+}
+
+TEST(BuildNetwork, PeriodicInYKeepsOneConnectedClusterWithItsFirstNodePinned) {
+  for (const double c : {0.3, 0.45, 0.55}) {
+    for (const uint64_t seed : {1u, 2u, 3u}) {
+      const Network net = BuildNetwork(PeriodicOptions(10, 8, c), seed);
+      ASSERT_GT(net.num_nodes(), 0);
+      EXPECT_EQ(net.vacancies + net.discarded_nodes + net.num_nodes(), 80);
+      EXPECT_EQ(net.num_free_nodes(), net.num_nodes() - 1);
+      EXPECT_EQ(net.node_fixed[0], 1);
+      // Every node reachable from node 0 along the springs.
+      std::vector<std::vector<int32_t>> adjacent(net.num_nodes());
+      for (int64_t s = 0; s < net.num_springs(); ++s) {
+        adjacent[net.spring_a[s]].push_back(net.spring_b[s]);
+        adjacent[net.spring_b[s]].push_back(net.spring_a[s]);
+      }
+      std::vector<uint8_t> reached(net.num_nodes(), 0);
+      std::vector<int32_t> stack = {0};
+      reached[0] = 1;
+      int64_t count = 1;
+      while (!stack.empty()) {
+        const int32_t v = stack.back();
+        stack.pop_back();
+        for (const int32_t w : adjacent[v]) {
+          if (reached[w]) continue;
+          reached[w] = 1;
+          ++count;
+          stack.push_back(w);
+        }
+      }
+      EXPECT_EQ(count, net.num_nodes()) << "c " << c << " seed " << seed;
+    }
+  }
+}
+
+TEST(NetworkOptions, PeriodicInYNeedsAnEvenLyOfAtLeastFour) {
+  std::string error;
+  EXPECT_TRUE(PeriodicOptions(3, 4, 0.0).IsValid(&error)) << error;
+  EXPECT_TRUE(PeriodicOptions(5, 10, 0.2).IsValid(&error)) << error;
+  for (const int ly : {2, 3, 5, 7}) {
+    error.clear();
+    EXPECT_FALSE(PeriodicOptions(4, ly, 0.0).IsValid(&error)) << "ly " << ly;
+    EXPECT_NE(error.find("network.periodic_y"), std::string::npos) << error;
+    EXPECT_NE(error.find("even ly >= 4"), std::string::npos) << error;
+    EXPECT_THROW(BuildNetwork(PeriodicOptions(4, ly, 0.0), 1),
+                 std::invalid_argument);
+  }
+}
+
 }  // namespace
 }  // namespace gelnet

@@ -22,8 +22,8 @@ namespace {
 // nodes' absolute positions and the springs' periodic image shifts in long
 // double, independently of the relax layer's kernels (which start from
 // reference bond vectors): E = sum_s (k_s / 2) (|d_s| - l0_s)^2,
-// d_s = r_b + u_b - r_a - u_a + (shift_s lx, 0), and dE/du_b = -dE/du_a =
-// k_s (1 - l0_s / |d_s|) d_s.
+// d_s = r_b + u_b - r_a - u_a + (shift_s lx, shift_y_s ly sqrt(3)/2), and
+// dE/du_b = -dE/du_a = k_s (1 - l0_s / |d_s|) d_s.
 struct IndependentState {
   long double energy = 0.0L;
   double max_force = 0.0;
@@ -40,8 +40,11 @@ IndependentState EvaluateIndependently(const Network& network,
         static_cast<long double>(network.ReferenceX(b)) + u[2 * b] -
         network.ReferenceX(a) - u[2 * a] +
         static_cast<long double>(network.spring_image_shift[s]) * network.lx;
-    const long double dy = static_cast<long double>(network.ReferenceY(b)) +
-                           u[2 * b + 1] - network.ReferenceY(a) - u[2 * a + 1];
+    const long double dy =
+        static_cast<long double>(network.ReferenceY(b)) + u[2 * b + 1] -
+        network.ReferenceY(a) - u[2 * a + 1] +
+        static_cast<long double>(network.ImageShiftY(s)) * network.ly *
+            static_cast<long double>(kRowHeight);
     const long double length = std::sqrt(dx * dx + dy * dy);
     const long double k = network.stiffness[s];
     const long double stretch = length - network.rest_length[s];
@@ -113,6 +116,29 @@ TEST_P(RelaxEveryMinimizer, NetworkWithVacanciesAndDanglingPartsConverges) {
   const RelaxSummary summary = Relax(network, options, &u);
   EXPECT_TRUE(summary.converged) << summary.BriefReport();
   EXPECT_LT(summary.energy, summary.initial_energy);
+}
+
+TEST_P(RelaxEveryMinimizer, PeriodicBulkWithVacanciesConvergesBelowTolerance) {
+  // Periodic in y: no substrate, node 0 pinned, the seam's springs relaxed
+  // like the rest; checked by the independent evaluation, which forms the
+  // seam's bond vectors from absolute rows and the y image shift.
+  const Network network = MakePeriodicNetwork(12, 8, 0.3, 1);
+  ASSERT_GT(network.vacancies, 0);
+  ASSERT_EQ(network.num_free_nodes(), network.num_nodes() - 1);
+  RelaxOptions options = Options();
+  options.force_tolerance = 1e-5;
+  options.max_iterations = 1000000;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_TRUE(summary.converged) << summary.BriefReport();
+  EXPECT_EQ(summary.termination, Termination::kForceTolerance);
+  EXPECT_LT(summary.energy, summary.initial_energy);
+  EXPECT_EQ(u[0], 0.0);  // the pinned node
+  EXPECT_EQ(u[1], 0.0);
+  const IndependentState end = EvaluateIndependently(network, u);
+  EXPECT_NEAR(summary.energy, static_cast<double>(end.energy),
+              1e-12 * summary.energy);
+  EXPECT_LT(end.max_force, 1e-5);
 }
 
 TEST_P(RelaxEveryMinimizer, UnfrustratedNetworkReturnsToZeroEnergy) {

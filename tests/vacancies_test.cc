@@ -404,5 +404,92 @@ TEST(RemoveFloatingClusters, RemovesEverythingWhenRowZeroIsEmpty) {
   EXPECT_EQ(occupied, std::vector<uint8_t>(9, 0));
 }
 
+
+// ---------------------------------------------------------------------------
+// RemoveAllButLargestCluster (periodic in y: no substrate)
+
+// 8 x 4, periodic in y. A = (0..2, 0) (3 sites), B = (0..3, 2) (4 sites);
+// row 1 is empty, and (4, 3), (5, 3) of the top row join (5, 0), (6, 0) of
+// row 0 only across the seam: (i, 3) is bonded to (i, 0) and (i+1, 0).
+int32_t Site8(int i, int j) { return j * 8 + i; }
+
+TEST(RemoveAllButLargestCluster, KeepsTheLargestClusterOfAHandMadeOccupancy) {
+  const TriangularLattice lattice(8, 4, /*periodic_y=*/true);
+  // C = (5, 3), (5, 0), (6, 0): 3 sites, B (4) is the largest.
+  std::vector<uint8_t> occupied = Occupation(
+      32, {Site8(0, 0), Site8(1, 0), Site8(2, 0), Site8(0, 2), Site8(1, 2),
+           Site8(2, 2), Site8(3, 2), Site8(5, 3), Site8(5, 0), Site8(6, 0)});
+  EXPECT_EQ(RemoveAllButLargestCluster(lattice, &occupied), 6);
+  EXPECT_EQ(occupied, Occupation(32, {Site8(0, 2), Site8(1, 2), Site8(2, 2),
+                                      Site8(3, 2)}));
+}
+
+TEST(RemoveAllButLargestCluster, BreaksATieByTheLowestSiteAcrossTheSeam) {
+  const TriangularLattice lattice(8, 4, /*periodic_y=*/true);
+  // C = (4, 3), (5, 3), (5, 0), (6, 0): 4 sites joined only across the seam,
+  // lowest site 5, against B's 4 sites from site 16: C is kept.
+  const std::set<int32_t> c = {Site8(4, 3), Site8(5, 3), Site8(5, 0),
+                               Site8(6, 0)};
+  std::set<int32_t> sites = {Site8(0, 0), Site8(1, 0), Site8(2, 0),
+                             Site8(0, 2), Site8(1, 2), Site8(2, 2),
+                             Site8(3, 2)};
+  sites.insert(c.begin(), c.end());
+  std::vector<uint8_t> occupied = Occupation(32, sites);
+  EXPECT_EQ(RemoveAllButLargestCluster(lattice, &occupied), 7);
+  EXPECT_EQ(occupied, Occupation(32, c));
+  // Without the seam C is two pairs, and B alone is the largest.
+  occupied = Occupation(32, sites);
+  const std::vector<int32_t> open_label =
+      LabelClusters(TriangularLattice(8, 4), occupied);
+  EXPECT_NE(open_label[Site8(4, 3)], open_label[Site8(5, 0)]);
+}
+
+TEST(RemoveAllButLargestCluster, AgreesWithTheLargestBreadthFirstComponent) {
+  int64_t total_removed = 0;
+  for (const RandomCase& rc : RandomCases()) {
+    if (rc.ly < 4 || rc.ly % 2 != 0) continue;
+    const TriangularLattice lattice(rc.lx, rc.ly, true);
+    // The spec adjacency plus the seam: (i, ly-1) to (i, 0) and (i+1, 0).
+    std::vector<std::vector<int32_t>> adj = SpecAdjacency(rc.lx, rc.ly);
+    for (int i = 0; i < rc.lx; ++i) {
+      const int32_t top = (rc.ly - 1) * rc.lx + i;
+      for (const int32_t bottom : {i, (i + 1) % rc.lx}) {
+        adj[top].push_back(bottom);
+        adj[bottom].push_back(top);
+      }
+    }
+    const std::vector<int32_t> component = BfsComponents(adj, rc.occupied);
+    // The largest component, of equal ones the one found first (from the
+    // lowest site).
+    std::map<int32_t, int64_t> size;
+    for (const int32_t k : component) {
+      if (k >= 0) ++size[k];
+    }
+    int32_t largest = -1;
+    for (const auto& [k, n] : size) {
+      if (largest < 0 || n > size[largest]) largest = k;
+    }
+    std::vector<uint8_t> occupied = rc.occupied;
+    const int64_t removed = RemoveAllButLargestCluster(lattice, &occupied);
+    int64_t before = 0, after = 0;
+    for (size_t s = 0; s < occupied.size(); ++s) {
+      before += rc.occupied[s];
+      after += occupied[s];
+      ASSERT_EQ(occupied[s], component[s] >= 0 && component[s] == largest)
+          << "site " << s << " of " << rc.lx << "x" << rc.ly << " c " << rc.c;
+    }
+    EXPECT_EQ(removed, before - after);
+    total_removed += removed;
+  }
+  EXPECT_GT(total_removed, 0);
+}
+
+TEST(RemoveAllButLargestCluster, RemovesNothingFromAnEmptyLattice) {
+  std::vector<uint8_t> occupied(32, 0);
+  EXPECT_EQ(RemoveAllButLargestCluster(TriangularLattice(8, 4, true),
+                                       &occupied),
+            0);
+}
+
 }  // namespace
 }  // namespace gelnet
