@@ -348,7 +348,8 @@ TEST(Config, RejectsUnknownKeyListingAllowedKeys) {
               "completely_different",
               "name, seed, network, relax, analysis, output");
   ExpectError(ErrorOf("network:\n  qqqqqqqq: 1\n"), 2, "network.qqqqqqqq",
-              "lx, ly, gamma, vacancy_concentrations, realizations");
+              "lx, ly, periodic_y, gamma, vacancy_concentrations, "
+              "realizations");
 }
 
 TEST(Config, RejectsScalarWhereMapExpected) {
@@ -584,15 +585,17 @@ TEST(Config, RejectsAPeriodicBulkWithAnOddOrSmallLyNamingTheKey) {
   EXPECT_TRUE(Contains(error.what(), "got 9"));
 }
 
-TEST(Config, RejectsSurfaceKeysWithAPeriodicBulk) {
-  const std::string periodic = "network:\n  periodic_y: true\n";
-  ExpectError(ErrorOf(periodic + "analysis:\n  tip:\n    shape: cone\n"), 5,
-              "analysis.tip.shape", "has no surface");
-  ExpectError(
-      ErrorOf(periodic + "analysis:\n  remove_jumps_threshold: 0.05\n"), 4,
-      "analysis.remove_jumps_threshold", "has no surface");
-  ExpectError(ErrorOf(periodic + "analysis:\n  tips: [{shape: none}]\n"), 4,
-              "analysis.tips", "must be empty");
+TEST(Config, AcceptsTheSurfaceKeysWithAPeriodicBulkThatIgnoresThem) {
+  // No surface to analyse: tips, jump removal and the band are not used
+  // (the runner skips them), and refusing them would make configurations
+  // that differ in periodic_y alone differ in more keys.
+  const ExperimentConfig c = ParseExperimentConfig(
+      "network:\n  periodic_y: true\nanalysis:\n  tip:\n    shape: cone\n"
+      "  remove_jumps_threshold: 0.05\n  tips: [{shape: none}]\n"
+      "  bulk_band_bottom: 0.5\n",
+      kSource);
+  EXPECT_TRUE(c.network.periodic_y);
+  EXPECT_EQ(c.tips.size(), 1u);
 }
 
 TEST(Config, AcceptsSmallDistinctValuesInOtherLists) {

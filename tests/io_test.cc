@@ -15,6 +15,7 @@
 #include "experiment/analysis_files.h"
 #include "experiment/analyze.h"
 #include "experiment/checkpoint_file.h"
+#include "experiment/collect.h"
 #include "experiment/config.h"
 #include "experiment/files.h"
 #include "experiment/network_file.h"
@@ -419,6 +420,45 @@ TEST(Runner, WritesOneDirectoryPerTaskAndResumes) {
     EXPECT_EQ(second.results[i].relax.energy, first.results[i].relax.energy);
     EXPECT_EQ(second.results[i].seed, first.results[i].seed);
   }
+}
+
+TEST(Runner, PeriodicBulkWritesBulkAndProfileButNoSurfaceFilesOrTables) {
+  ExperimentConfig config = ParseExperimentConfig(
+      "name: tiny_periodic\n"
+      "network: {lx: 6, ly: 4, periodic_y: true, "
+      "vacancy_concentrations: [0.0, 0.25], realizations: 2}\n"
+      "relax: {quiet: true, threads: 1}\n"
+      "analysis: {tips: [{shape: none}]}\n",
+      "tiny_periodic.yaml");
+  RunOptions options;
+  options.out_dir = FreshDirectory("runner_periodic");
+  const RunReport report = RunExperiment(config, options);
+  EXPECT_EQ(report.converged, 4);
+  EXPECT_EQ(report.results[0].springs, 72);  // 3 lx ly
+  EXPECT_EQ(report.results[0].free_nodes, 23);
+  for (const char* task : {"c0.000/r000", "c0.250/r001"}) {
+    const std::string dir = options.out_dir + "/" + task;
+    EXPECT_TRUE(Exists(dir + "/bulk.csv")) << task;
+    EXPECT_TRUE(Exists(dir + "/profile.csv")) << task;
+    EXPECT_FALSE(Exists(dir + "/surface.csv")) << task;
+    EXPECT_FALSE(Exists(dir + "/hurst.csv")) << task;
+    EXPECT_FALSE(Exists(dir + "/tips")) << task;
+  }
+  EXPECT_TRUE(Exists(options.out_dir + "/c0.250/ensemble/bulk.csv"));
+  EXPECT_FALSE(Exists(options.out_dir + "/c0.250/ensemble/hurst.csv"));
+  for (const char* table : {"hurst_table.csv", "saturation.csv",
+                            "crossover.csv", "tip_sweep.csv"}) {
+    EXPECT_FALSE(Exists(options.out_dir + "/" + table)) << table;
+  }
+  Network network;
+  std::vector<double> u;
+  ReadNetworkFile(options.out_dir + "/c0.250/r000/network.h5", &network, &u);
+  EXPECT_TRUE(network.periodic_y);
+  // gelnet collect builds the same from the task directories.
+  const CollectReport collected =
+      CollectExperiment(config, options.out_dir, CollectScope::kEverything);
+  EXPECT_EQ(collected.complete, 4);
+  EXPECT_FALSE(Exists(options.out_dir + "/hurst_table.csv"));
 }
 
 TEST(Runner, RefusesAnOutputDirectoryOfAnotherConfiguration) {

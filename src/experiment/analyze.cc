@@ -356,7 +356,9 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
       const std::string task_out = JoinPath(out_dir, task);
       MakeDirectories(task_out);
       WriteNetworkAnalysis(task_out, analysis);
-      WriteTaskTipSweep(task_out, analysis.extracted_surface, config);
+      if (analysis.has_surface) {
+        WriteTaskTipSweep(task_out, analysis.extracted_surface, config);
+      }
       analysed_by_concentration[ci].push_back(task_index);
       analyses.push_back(analysis);
       ++analysed;

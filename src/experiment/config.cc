@@ -1040,41 +1040,24 @@ class ConfigBuilder {
     int order = 0;
   };
 
-  // network.periodic_y: the rows must pair across the seam, and the keys of
-  // the surface analysis, which a periodic bulk does not have, stay unset.
+  // network.periodic_y: the rows must pair across the seam. (The keys of the
+  // surface analysis and the bulk band are accepted and do not apply.)
   void ValidatePeriodicBulk() const {
-    const auto fail = [this](const std::string& key,
-                             const std::string& problem) {
-      const Assignment* set = FindAssignment(key);
-      throw ConfigError(set ? set->source : source_, set ? set->line : 0, key,
-                        problem);
-    };
     const int ly = config_->network.ly;
-    if (ly % 2 != 0 || ly < 4) {
-      const Assignment* ly_set = FindAssignment("network.ly");
-      const Assignment* periodic_set = FindAssignment("network.periodic_y");
-      const bool blame_ly = ly_set != nullptr &&
-                            (periodic_set == nullptr ||
-                             ly_set->order > periodic_set->order);
-      fail(blame_ly ? "network.ly" : "network.periodic_y",
-           std::string(blame_ly ? "with network.periodic_y " : "") +
-               "needs an even network.ly >= 4 (the row offsets (j mod 2)/2 "
-               "must repeat across the seam), got " +
-               std::to_string(ly));
-    }
-    const std::string no_surface =
-        ": a periodic bulk (network.periodic_y: true) has no surface";
-    if (!config_->tips.empty()) {
-      fail(kTipsKey, "must be empty" + no_surface + " to put through a tip");
-    }
-    if (config_->analysis.tip.shape != TipShape::kNone) {
-      fail("analysis.tip.shape",
-           "must be none" + no_surface + " to put through a tip");
-    }
-    if (config_->analysis.remove_jumps_threshold > 0.0) {
-      fail("analysis.remove_jumps_threshold",
-           "must be 0" + no_surface + " to remove jumps from");
-    }
+    if (ly % 2 == 0 && ly >= 4) return;
+    const Assignment* ly_set = FindAssignment("network.ly");
+    const Assignment* periodic_set = FindAssignment("network.periodic_y");
+    const bool blame_ly =
+        ly_set != nullptr &&
+        (periodic_set == nullptr || ly_set->order > periodic_set->order);
+    const Assignment* set = blame_ly ? ly_set : periodic_set;
+    throw ConfigError(
+        set ? set->source : source_, set ? set->line : 0,
+        blame_ly ? "network.ly" : "network.periodic_y",
+        std::string(blame_ly ? "with network.periodic_y " : "") +
+            "needs an even network.ly >= 4 (the row offsets (j mod 2)/2 "
+            "must repeat across the seam), got " +
+            std::to_string(ly));
   }
 
   // Reports `problem` about a whole section at the key of it set last.

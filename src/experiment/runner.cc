@@ -312,7 +312,9 @@ RunReport RunExperiment(const ExperimentConfig& config,
       const NetworkAnalysis analysis = AnalyzeNetwork(
           network, RelaxedPositions(network, displacement), config.analysis);
       WriteNetworkAnalysis(task_dir, analysis);
-      WriteTaskTipSweep(task_dir, analysis.extracted_surface, config);
+      if (analysis.has_surface) {
+        WriteTaskTipSweep(task_dir, analysis.extracted_surface, config);
+      }
       const int q2 = QIndex(config, 2.0);
       char line[160];
       if (analysis.has_surface) {

@@ -95,7 +95,8 @@ void CollectTipSweep(
     const ExperimentConfig& config, const std::string& out_dir,
     const std::string& task_root, const std::vector<ExperimentTask>& tasks,
     const std::vector<std::vector<int>>& complete_by_concentration) {
-  if (config.tips.empty()) return;
+  // A periodic bulk has no surface to put through the tips.
+  if (config.tips.empty() || config.network.periodic_y) return;
   std::ostringstream sweep;
   bool header_written = false;
   for (size_t i = 0; i < config.tips.size(); ++i) {
