@@ -355,7 +355,6 @@ TEST(Bulk, LayerProfileMarksEmptyRowsWithNaN) {
   EXPECT_THROW(LayerProfile(network, {0.0}), std::invalid_argument);
 }
 
-
 // ---------------------------------------------------------------------------
 // Periodic in y (network.periodic_y): the boxes tile the whole periodic box.
 
@@ -411,9 +410,11 @@ TEST(Bulk, PeriodicBulkEqualsABruteForceCountOverTheWholeBox) {
         for (int q = 0; q < up; ++q) {
           int64_t count = 0;
           for (int64_t n = 0; n < network.num_nodes(); ++n) {
-            const double x = position[2 * n] - 10.0 * std::floor(position[2 * n] / 10.0);
-            const double y = position[2 * n + 1] -
-                             period_y * std::floor(position[2 * n + 1] / period_y);
+            const double x =
+                position[2 * n] - 10.0 * std::floor(position[2 * n] / 10.0);
+            const double y =
+                position[2 * n + 1] -
+                period_y * std::floor(position[2 * n + 1] / period_y);
             count += (x >= p * side && x < (p + 1) * side && y >= q * side &&
                       y < (q + 1) * side)
                          ? 1

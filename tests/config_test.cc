@@ -562,8 +562,8 @@ TEST(Config, RejectsConcentrationsThatShareAKey) {
 
 TEST(Config, ReadsAPeriodicBulkAndRecordsItInTheResolvedYaml) {
   EXPECT_FALSE(ExperimentConfig().network.periodic_y);
-  const ExperimentConfig c = ParseExperimentConfig(
-      "network:\n  ly: 8\n  periodic_y: true\n", kSource);
+  const ExperimentConfig c =
+      ParseExperimentConfig("network:\n  ly: 8\n  periodic_y: true\n", kSource);
   EXPECT_TRUE(c.network.periodic_y);
   const std::string yaml = ResolvedConfigYaml(c);
   EXPECT_TRUE(Contains(yaml, "  periodic_y: true\n"));

@@ -723,9 +723,8 @@ Network PeriodicNetworkAtTheLatticeLengths(double rest_length_override) {
   for (int64_t s = 0; s < network.num_springs(); ++s) {
     double dx, dy;
     ReferenceBondVector(network.spring_direction[s], &dx, &dy);
-    network.rest_length[s] = rest_length_override > 0.0
-                                 ? rest_length_override
-                                 : SpringLength(dx, dy);
+    network.rest_length[s] = rest_length_override > 0.0 ? rest_length_override
+                                                        : SpringLength(dx, dy);
     network.stiffness[s] = 1.0 / network.rest_length[s];
   }
   return network;
@@ -780,7 +779,8 @@ TEST(NetworkEnergy, PeriodicInYWithUnitRestLengthsHasZeroEnergyToRounding) {
   EXPECT_LT(MaxFreeForce(network, gradient), 1e-15);
 }
 
-TEST(NetworkEnergy, PeriodicInYGradientAgreesWithFiniteDifferencesAcrossTheSeam) {
+TEST(NetworkEnergy,
+     PeriodicInYGradientAgreesWithFiniteDifferencesAcrossTheSeam) {
   for (const double c : {0.0, 0.3}) {
     const Network network = MakePeriodicNetwork(6, 6, c, 19);
     std::vector<double> u = RandomDisplacement(network, 0.3, 29);

@@ -547,8 +547,8 @@ TEST(AnalysisFiles, PeriodicBulkWritesAndReadsOnlyBulkAndProfile) {
   const std::string directory = FreshDirectory("periodic_analysis_files");
   std::system(("mkdir -p '" + directory + "'").c_str());
   WriteNetworkAnalysis(directory, analysis);
-  for (const char* name : {"surface.csv", "width.csv", "correlation.csv",
-                           "hurst.csv"}) {
+  for (const char* name :
+       {"surface.csv", "width.csv", "correlation.csv", "hurst.csv"}) {
     EXPECT_FALSE(Exists(directory + "/" + name)) << name;
   }
   const NetworkAnalysis read =

@@ -551,7 +551,6 @@ TEST(NetworkOptions, RejectsOutOfRangeFieldsAndBuildNetworkThrows) {
   }
 }
 
-
 // ---------------------------------------------------------------------------
 // Periodic in y (network.periodic_y, docs/model.md, "Periodic bulk")
 
@@ -595,8 +594,8 @@ TEST(Lattice, PeriodicInYHasThreeLxLyBondsAndSixNeighboursAtEverySite) {
     }
     EXPECT_EQ(seen, PeriodicSpecBondSet(lx, ly)) << lx << "x" << ly;
     for (int32_t site = 0; site < lattice.num_sites(); ++site) {
-      EXPECT_EQ(degree[site], 6) << "site " << site << " of " << lx << "x"
-                                 << ly;
+      EXPECT_EQ(degree[site], 6)
+          << "site " << site << " of " << lx << "x" << ly;
     }
   }
 }

@@ -40,11 +40,11 @@ IndependentState EvaluateIndependently(const Network& network,
         static_cast<long double>(network.ReferenceX(b)) + u[2 * b] -
         network.ReferenceX(a) - u[2 * a] +
         static_cast<long double>(network.spring_image_shift[s]) * network.lx;
-    const long double dy =
-        static_cast<long double>(network.ReferenceY(b)) + u[2 * b + 1] -
-        network.ReferenceY(a) - u[2 * a + 1] +
-        static_cast<long double>(network.ImageShiftY(s)) * network.ly *
-            static_cast<long double>(kRowHeight);
+    const long double dy = static_cast<long double>(network.ReferenceY(b)) +
+                           u[2 * b + 1] - network.ReferenceY(a) - u[2 * a + 1] +
+                           static_cast<long double>(network.ImageShiftY(s)) *
+                               network.ly *
+                               static_cast<long double>(kRowHeight);
     const long double length = std::sqrt(dx * dx + dy * dy);
     const long double k = network.stiffness[s];
     const long double stretch = length - network.rest_length[s];

@@ -404,7 +404,6 @@ TEST(RemoveFloatingClusters, RemovesEverythingWhenRowZeroIsEmpty) {
   EXPECT_EQ(occupied, std::vector<uint8_t>(9, 0));
 }
 
-
 // ---------------------------------------------------------------------------
 // RemoveAllButLargestCluster (periodic in y: no substrate)
 
@@ -430,9 +429,8 @@ TEST(RemoveAllButLargestCluster, BreaksATieByTheLowestSiteAcrossTheSeam) {
   // lowest site 5, against B's 4 sites from site 16: C is kept.
   const std::set<int32_t> c = {Site8(4, 3), Site8(5, 3), Site8(5, 0),
                                Site8(6, 0)};
-  std::set<int32_t> sites = {Site8(0, 0), Site8(1, 0), Site8(2, 0),
-                             Site8(0, 2), Site8(1, 2), Site8(2, 2),
-                             Site8(3, 2)};
+  std::set<int32_t> sites = {Site8(0, 0), Site8(1, 0), Site8(2, 0), Site8(0, 2),
+                             Site8(1, 2), Site8(2, 2), Site8(3, 2)};
   sites.insert(c.begin(), c.end());
   std::vector<uint8_t> occupied = Occupation(32, sites);
   EXPECT_EQ(RemoveAllButLargestCluster(lattice, &occupied), 7);
@@ -486,9 +484,8 @@ TEST(RemoveAllButLargestCluster, AgreesWithTheLargestBreadthFirstComponent) {
 
 TEST(RemoveAllButLargestCluster, RemovesNothingFromAnEmptyLattice) {
   std::vector<uint8_t> occupied(32, 0);
-  EXPECT_EQ(RemoveAllButLargestCluster(TriangularLattice(8, 4, true),
-                                       &occupied),
-            0);
+  EXPECT_EQ(
+      RemoveAllButLargestCluster(TriangularLattice(8, 4, true), &occupied), 0);
 }
 
 }  // namespace

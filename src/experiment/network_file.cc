@@ -244,9 +244,9 @@ void ReadNetworkFile(const std::string& path, Network* network,
       // dj = j_b - j_a + t ly.
       const double dx = result.ReferenceX(b) - result.ReferenceX(a) +
                         result.spring_image_shift[s] * result.lx;
-      const int dj =
-          lattice.Row(result.node_site[b]) - lattice.Row(result.node_site[a]) +
-          result.ImageShiftY(s) * result.ly;
+      const int dj = lattice.Row(result.node_site[b]) -
+                     lattice.Row(result.node_site[a]) +
+                     result.ImageShiftY(s) * result.ly;
       if (dj == 0 && dx == 1.0) {
         result.spring_direction[s] = BondDirection::kRight;
       } else if (dj == 1 && dx == 0.5) {

@@ -30,9 +30,10 @@ bool NetworkOptions::IsValid(std::string* error) const {
   // Rows alternate in offset (j mod 2)/2, so the seam ly-1 -> 0 is an odd row
   // below an even one only for even ly; ly = 2 would bond rows 0 and 1 twice.
   if (periodic_y && (ly % 2 != 0 || ly < 4)) {
-    *error = "network.periodic_y needs an even ly >= 4 (the row offsets "
-             "(j mod 2)/2 must repeat across the seam), got ly = " +
-             std::to_string(ly);
+    *error =
+        "network.periodic_y needs an even ly >= 4 (the row offsets "
+        "(j mod 2)/2 must repeat across the seam), got ly = " +
+        std::to_string(ly);
     return false;
   }
   if (!(vacancy_concentration >= 0.0 && vacancy_concentration < 1.0)) {
@@ -106,7 +107,9 @@ Network BuildNetwork(const NetworkOptions& options, uint64_t seed) {
   network.spring_direction.reserve(expected_springs);
   network.rest_length.reserve(expected_springs);
   network.stiffness.reserve(expected_springs);
-  if (options.periodic_y) network.spring_image_shift_y.reserve(expected_springs);
+  if (options.periodic_y) {
+    network.spring_image_shift_y.reserve(expected_springs);
+  }
   lattice.ForEachBond([&](const LatticeBond& bond) {
     const double rest_length =
         RayleighFromUniform(rest_length_rng.UniformDoubleOpen(), options.gamma);
