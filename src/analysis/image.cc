@@ -8,31 +8,11 @@
 #include <vector>
 
 #include "analysis/analysis.h"
+#include "analysis/summation.h"
 #include "analysis/tip.h"
 
 namespace gelnet {
 namespace {
-
-// Pairwise (cascade) summation of term(i), i = begin .. end - 1: rounding
-// error O(log n) rather than O(n).
-template <typename Term>
-double PairwiseSum(size_t begin, size_t end, const Term& term) {
-  constexpr size_t kBlock = 128;
-  if (end - begin <= kBlock) {
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    size_t i = begin;
-    for (; i + 4 <= end; i += 4) {
-      s0 += term(i);
-      s1 += term(i + 1);
-      s2 += term(i + 2);
-      s3 += term(i + 3);
-    }
-    for (; i < end; ++i) s0 += term(i);
-    return (s0 + s1) + (s2 + s3);
-  }
-  const size_t middle = begin + (end - begin) / 2;
-  return PairwiseSum(begin, middle, term) + PairwiseSum(middle, end, term);
-}
 
 // a^q for a >= 0: when 2q is an integer up to 2 kMaxWhole, a^floor(q) by
 // multiplication times sqrt(a) if 2q is odd (q = 0.5, 1, 1.5, 2, 2.5, ...);

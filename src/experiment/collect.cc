@@ -49,13 +49,27 @@ CollectReport CollectExperiment(const ExperimentConfig& config,
     return report;
   }
 
+  const std::vector<ConcentrationSummary> rows =
+      WriteEnsembles(config, out_dir, complete_by_concentration, [&](int task) {
+        return ReadNetworkAnalysis(JoinPath(out_dir, tasks[task].directory));
+      });
+  if (!rows.empty()) {
+    WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
+  }
+  CollectTipSweep(config, out_dir, out_dir, tasks, complete_by_concentration);
+  return report;
+}
+
+std::vector<ConcentrationSummary> WriteEnsembles(
+    const ExperimentConfig& config, const std::string& out_dir,
+    const std::vector<std::vector<int>>& complete_by_concentration,
+    const std::function<NetworkAnalysis(int task)>& read) {
   std::vector<ConcentrationSummary> rows;
-  for (size_t ci = 0; ci < config.vacancy_concentrations.size(); ++ci) {
+  for (size_t ci = 0; ci < complete_by_concentration.size(); ++ci) {
     if (complete_by_concentration[ci].empty()) continue;
     std::vector<NetworkAnalysis> analyses;
-    for (const int index : complete_by_concentration[ci]) {
-      analyses.push_back(
-          ReadNetworkAnalysis(JoinPath(out_dir, tasks[index].directory)));
+    for (const int task : complete_by_concentration[ci]) {
+      analyses.push_back(read(task));
     }
     ConcentrationSummary row;
     row.vacancy_concentration = config.vacancy_concentrations[ci];
@@ -67,11 +81,7 @@ CollectReport CollectExperiment(const ExperimentConfig& config,
     WriteEnsembleAnalysis(ensemble_dir, row.ensemble);
     rows.push_back(std::move(row));
   }
-  if (!rows.empty()) {
-    WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
-  }
-  CollectTipSweep(config, out_dir, out_dir, tasks, complete_by_concentration);
-  return report;
+  return rows;
 }
 
 }  // namespace gelnet

@@ -4,9 +4,11 @@
 #ifndef GELNET_EXPERIMENT_COLLECT_H_
 #define GELNET_EXPERIMENT_COLLECT_H_
 
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "experiment/analysis_files.h"
 #include "experiment/config.h"
 #include "experiment/tasks.h"
 
@@ -45,6 +47,15 @@ std::string SharedFilesLockPath(const std::string& out_dir);
 // used). Throws std::runtime_error naming a file that cannot be read.
 CollectReport CollectExperiment(const ExperimentConfig& config,
                                 const std::string& out_dir, CollectScope scope);
+
+// For every concentration with tasks in complete_by_concentration (task
+// indices, one list per concentration of config): the ensemble
+// (AnalyzeEnsemble) of read(task) over its tasks, written to
+// OUT/cC/ensemble/. Returns the rows of the top-level tables.
+std::vector<ConcentrationSummary> WriteEnsembles(
+    const ExperimentConfig& config, const std::string& out_dir,
+    const std::vector<std::vector<int>>& complete_by_concentration,
+    const std::function<NetworkAnalysis(int task)>& read);
 
 }  // namespace gelnet
 

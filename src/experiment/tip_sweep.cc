@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "experiment/analysis_files.h"
+#include "experiment/collect.h"
 #include "experiment/files.h"
 
 namespace gelnet {
@@ -102,26 +103,13 @@ void CollectTipSweep(
     const TipOptions& tip = config.tips[i];
     const int index = static_cast<int>(i);
     const std::string tip_out = TipsDirectory(out_dir, tip, index);
-    std::vector<ConcentrationSummary> rows;
-    for (size_t ci = 0; ci < complete_by_concentration.size(); ++ci) {
-      std::vector<NetworkAnalysis> analyses;
-      for (const int task : complete_by_concentration[ci]) {
-        NetworkAnalysis analysis;
-        analysis.surface = ReadProfileAnalysis(TipsDirectory(
-            JoinPath(task_root, tasks[task].directory), tip, index));
-        analyses.push_back(std::move(analysis));
-      }
-      if (analyses.empty()) continue;
-      ConcentrationSummary row;
-      row.vacancy_concentration = config.vacancy_concentrations[ci];
-      row.ensemble = AnalyzeEnsemble(analyses, config.analysis.scaling);
-      const std::string ensemble_dir = JoinPath(
-          JoinPath(tip_out, ConcentrationDirectory(row.vacancy_concentration)),
-          "ensemble");
-      MakeDirectories(ensemble_dir);
-      WriteEnsembleAnalysis(ensemble_dir, row.ensemble);
-      rows.push_back(std::move(row));
-    }
+    const std::vector<ConcentrationSummary> rows = WriteEnsembles(
+        config, tip_out, complete_by_concentration, [&](int task) {
+          NetworkAnalysis analysis;
+          analysis.surface = ReadProfileAnalysis(TipsDirectory(
+              JoinPath(task_root, tasks[task].directory), tip, index));
+          return analysis;
+        });
     if (rows.empty()) continue;
     WriteTopLevelTables(tip_out, config.analysis.scaling.q, rows);
     // Join the three tables row by row (same concentrations, same order).
