@@ -121,6 +121,7 @@ add_test(NAME regression.compare_tables_self_test
                  --self-test ${PROJECT_SOURCE_DIR}/data/regression/lbfgs --rtol 1e-9 --atol 1e-9)
 set_tests_properties(regression.compare_tables_self_test PROPERTIES LABELS "regression" TIMEOUT 60)
 target_compile_definitions(config_test PRIVATE GELNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(io_test PRIVATE GELNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The README's key table is generated: it must equal `gelnet options
 # --markdown` (the diff is printed; scripts/update_options_table.sh --write

@@ -189,6 +189,34 @@ TEST(Config, OmittedKeysKeepStructDefaults) {
   EXPECT_EQ(c.output.network, OutputOptions{}.network);
 }
 
+TEST(Config, ReadsGravityDefaultingToNoneAndRefusesANegativeOne) {
+  EXPECT_EQ(ParseExperimentConfig("", kSource).network.gravity, 0.0);
+  const ExperimentConfig c =
+      ParseExperimentConfig("network:\n  gravity: 0.0125\n", kSource);
+  EXPECT_EQ(c.network.gravity, 0.0125);
+  EXPECT_TRUE(Contains(ResolvedConfigYaml(c),
+                       "network:\n  lx: 64\n  ly: 48\n  "
+                       "gamma: 0.3183098861837907\n  gravity: "
+                       "0.0125\n"));
+  EXPECT_EQ(ParseExperimentConfig("", kSource, {"network.gravity=0.05"})
+                .network.gravity,
+            0.05);
+  ExpectError(ErrorOf("network:\n  gravity: -0.01\n"), 2, "network.gravity",
+              "must be >= 0");
+  ExpectError(ErrorOf("network:\n  gravity: .inf\n"), 2, "network.gravity",
+              "finite");
+  ExpectError(ErrorOf("network:\n  gravity: heavy\n"), 2, "network.gravity",
+              "number");
+  const ConfigError error = ErrorOf("", {"network.gravity=-1"});
+  EXPECT_EQ(error.key(), "network.gravity");
+  // The resolved configuration of a run without the key (one written before
+  // gravity existed) is that of gravity 0: such a run directory resumes.
+  const ExperimentConfig defaults;
+  EXPECT_EQ(ResolvedConfigYaml(
+                ParseExperimentConfig("network:\n  gravity: 0\n", kSource)),
+            ResolvedConfigYaml(defaults));
+}
+
 TEST(Config, AcceptsScalarConcentrationAsOneElementList) {
   const ExperimentConfig c = ParseExperimentConfig(
       "network:\n  vacancy_concentrations: 0.25\n", kSource);
@@ -348,7 +376,7 @@ TEST(Config, RejectsUnknownKeyListingAllowedKeys) {
               "completely_different",
               "name, seed, network, relax, analysis, output");
   ExpectError(ErrorOf("network:\n  qqqqqqqq: 1\n"), 2, "network.qqqqqqqq",
-              "lx, ly, gamma, vacancy_concentrations, realizations");
+              "lx, ly, gamma, gravity, vacancy_concentrations, realizations");
 }
 
 TEST(Config, RejectsScalarWhereMapExpected) {

@@ -1,9 +1,11 @@
 // Tests of the spring energy: the one spring law (spring_law.h) and every
-// kernel that calls it, the Ceres residuals of the reference path and
-// gelnet's own compensated energy/gradient evaluation.
+// kernel that calls it, the weight of weak gravity (gravity_law.h), the Ceres
+// residuals of the reference path and gelnet's own compensated
+// energy/gradient evaluation.
 #include "relax/kernels/energy.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -11,6 +13,7 @@
 #include "gtest/gtest.h"
 #include "network/network.h"
 #include "relax/kernels/fused_energy.h"
+#include "relax/kernels/gravity_law.h"
 #include "relax/kernels/spring_cost.h"
 #include "relax/kernels/spring_hessian.h"
 #include "relax/kernels/spring_law.h"
@@ -22,6 +25,24 @@ namespace {
 
 Network SmallNetwork(double c, uint64_t seed) {
   return MakeNetwork(6, 5, c, seed);
+}
+
+// The same network with every free node weighted by g.
+Network WithGravity(Network network, double gravity) {
+  network.gravity = gravity;
+  return network;
+}
+
+// g sum over free nodes of (Y + u_y), in long double: the weight energy by
+// its definition.
+long double WeightByDefinition(const Network& network,
+                               const std::vector<double>& u) {
+  long double sum = 0.0L;
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.node_fixed[n]) continue;
+    sum += static_cast<long double>(network.ReferenceY(n)) + u[2 * n + 1];
+  }
+  return network.gravity * sum;
 }
 
 // Random displacements of free nodes, fixed nodes at zero.
@@ -90,11 +111,11 @@ double WorstJacobianError(const Cost& cost, double* const* blocks,
   for (int block = 0; block < num_blocks; ++block) {
     for (int i = 0; i < 2; ++i) {
       const double saved = blocks[block][i];
-      double plus, minus;
+      double plus = 0.0, minus = 0.0;
       blocks[block][i] = saved + h;
-      cost.Evaluate(parameters, &plus, nullptr);
+      EXPECT_TRUE(cost.Evaluate(parameters, &plus, nullptr));
       blocks[block][i] = saved - h;
-      cost.Evaluate(parameters, &minus, nullptr);
+      EXPECT_TRUE(cost.Evaluate(parameters, &minus, nullptr));
       blocks[block][i] = saved;
       worst = std::max(
           worst, std::fabs(jacobian[block][i] - (plus - minus) / (2 * h)));
@@ -195,6 +216,90 @@ TEST(NetworkEnergy, GradientAgreesWithCentralFiniteDifferences) {
   }
 }
 
+TEST(NetworkEnergy, GravityGradientAgreesWithCentralFiniteDifferences) {
+  // A network with vacancies; E includes g sum (Y + u_y) ~ 0.1 * 15 * 2.
+  const Network network = WithGravity(SmallNetwork(0.3, 29), 0.1);
+  ASSERT_GT(network.vacancies, 0);
+  std::vector<double> u = RandomDisplacement(network, 0.3, 31);
+  std::vector<double> gradient;
+  NetworkEnergy(network, u, &gradient);
+  const double h = 1e-6;
+  int free_coordinates = 0;
+  for (size_t i = 0; i < u.size(); ++i) {
+    if (network.node_fixed[i / 2]) {
+      EXPECT_EQ(gradient[i], 0.0);
+      continue;
+    }
+    ++free_coordinates;
+    const double saved = u[i];
+    u[i] = saved + h;
+    const double plus = NetworkEnergy(network, u, nullptr);
+    u[i] = saved - h;
+    const double minus = NetworkEnergy(network, u, nullptr);
+    u[i] = saved;
+    // The weight is linear (no truncation error); E ~ 10 rounds to ~1e-15,
+    // so the difference quotient carries ~1e-9 of rounding.
+    EXPECT_NEAR(gradient[i], (plus - minus) / (2 * h), 1e-6)
+        << "coordinate " << i;
+  }
+  EXPECT_GT(free_coordinates, 20);
+}
+
+TEST(NetworkEnergy, GravityAddsTheWeightByDefinitionAndGOnEveryFreeY) {
+  const Network plain = SmallNetwork(0.3, 37);
+  const Network weighted = WithGravity(plain, 0.0375);
+  const std::vector<double> u = RandomDisplacement(plain, 0.3, 41);
+  std::vector<double> plain_gradient, gradient;
+  const double plain_energy = NetworkEnergy(plain, u, &plain_gradient);
+  const double energy = NetworkEnergy(weighted, u, &gradient);
+  const long double weight = WeightByDefinition(weighted, u);
+  EXPECT_NEAR(energy - plain_energy, static_cast<double>(weight),
+              1e-13 * energy);
+  EXPECT_NEAR(GravityEnergy(weighted, u), static_cast<double>(weight),
+              1e-15 * static_cast<double>(weight));
+  EXPECT_EQ(GravityEnergy(plain, u), 0.0);
+  for (int64_t n = 0; n < plain.num_nodes(); ++n) {
+    const double g = plain.node_fixed[n] ? 0.0 : 0.0375;
+    EXPECT_EQ(gradient[2 * n], plain_gradient[2 * n]) << "node " << n;
+    // The springs' sum, then + g: one rounding, the same as here.
+    EXPECT_EQ(gradient[2 * n + 1], plain_gradient[2 * n + 1] + g)
+        << "node " << n;
+  }
+}
+
+TEST(NetworkEnergy, GravityZeroIsBitForBitTheSpringEnergy) {
+  // The energy and gradient of the model without gravity, as NetworkEnergy
+  // computed them before the weight existed: the compensated sum of the
+  // springs' law in spring order, their gradients accumulated in the same
+  // order, zeros on fixed nodes.
+  const Network network = SmallNetwork(0.2, 43);
+  ASSERT_EQ(network.gravity, 0.0);
+  const std::vector<double> u = RandomDisplacement(network, 0.3, 47);
+  CompensatedSum expected;
+  std::vector<double> expected_gradient(u.size(), 0.0);
+  for (int64_t s = 0; s < network.num_springs(); ++s) {
+    double dx, dy, gx, gy;
+    SpringVector(network, s, u.data(), &dx, &dy);
+    expected.Add(EvaluateSpring(dx, dy, network.rest_length[s],
+                                network.stiffness[s], &gx, &gy));
+    expected_gradient[2 * network.spring_b[s]] += gx;
+    expected_gradient[2 * network.spring_b[s] + 1] += gy;
+    expected_gradient[2 * network.spring_a[s]] -= gx;
+    expected_gradient[2 * network.spring_a[s] + 1] -= gy;
+  }
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (!network.node_fixed[n]) continue;
+    expected_gradient[2 * n] = expected_gradient[2 * n + 1] = 0.0;
+  }
+  std::vector<double> gradient;
+  EXPECT_EQ(NetworkEnergy(network, u, &gradient), expected.Result());
+  for (size_t i = 0; i < u.size(); ++i) {
+    // Bitwise, signed zeros included.
+    EXPECT_EQ(std::signbit(gradient[i]), std::signbit(expected_gradient[i]));
+    EXPECT_EQ(gradient[i], expected_gradient[i]) << "coordinate " << i;
+  }
+}
+
 TEST(NetworkEnergy, UnitRestLengthsGiveZeroEnergyAndZeroForce) {
   Network network = SmallNetwork(0.0, 1);
   for (double& l0 : network.rest_length) l0 = 1.0;
@@ -255,27 +360,57 @@ TEST(CompensatedSum, RecoversWhatNaiveSummationLoses) {
 TEST(FusedEnergy, AgreesWithTheReferenceEvaluationToRounding) {
   for (const double c : {0.0, 0.3}) {
     for (const int threads : {1, 2, 3}) {
-      const Network network = SmallNetwork(c, 21);
-      const std::vector<double> u = RandomDisplacement(network, 0.4, 8);
-      std::vector<double> gradient;
-      const double energy = NetworkEnergy(network, u, &gradient);
-      const FusedEnergy fused(network, threads);
-      std::vector<double> x(fused.num_parameters()), fused_gradient(x.size());
-      fused.ToParameters(u, x.data());
-      const double fused_energy =
-          fused.Evaluate(x.data(), fused_gradient.data()).Result();
-      EXPECT_NEAR(fused_energy, energy, 1e-12 * energy);
-      std::vector<double> mapped;
-      fused.FromParameters(fused_gradient.data(), &mapped);
-      double scale = 0.0;
-      for (double g : gradient) scale = std::max(scale, std::fabs(g));
-      for (size_t i = 0; i < gradient.size(); ++i) {
-        EXPECT_NEAR(mapped[i], gradient[i], 1e-12 * scale)
-            << "c " << c << " threads " << threads << " coordinate " << i;
+      for (const double gravity : {0.0, 0.05}) {
+        const Network network = WithGravity(SmallNetwork(c, 21), gravity);
+        const std::vector<double> u = RandomDisplacement(network, 0.4, 8);
+        std::vector<double> gradient;
+        const double energy = NetworkEnergy(network, u, &gradient);
+        const FusedEnergy fused(network, threads);
+        std::vector<double> x(fused.num_parameters()), fused_gradient(x.size());
+        fused.ToParameters(u, x.data());
+        const double fused_energy =
+            fused.Evaluate(x.data(), fused_gradient.data()).Result();
+        EXPECT_NEAR(fused_energy, energy, 1e-12 * energy);
+        std::vector<double> mapped;
+        fused.FromParameters(fused_gradient.data(), &mapped);
+        double scale = 0.0;
+        for (double g : gradient) scale = std::max(scale, std::fabs(g));
+        for (size_t i = 0; i < gradient.size(); ++i) {
+          EXPECT_NEAR(mapped[i], gradient[i], 1e-12 * scale)
+              << "c " << c << " threads " << threads << " gravity " << gravity
+              << " coordinate " << i;
+        }
+        // Without the gradient, the same energy.
+        EXPECT_EQ(fused.Evaluate(x.data(), nullptr).Result(), fused_energy);
+        std::vector<double> round_trip;
+        fused.FromParameters(x.data(), &round_trip);
+        EXPECT_EQ(round_trip, u);
       }
-      std::vector<double> round_trip;
-      fused.FromParameters(x.data(), &round_trip);
-      EXPECT_EQ(round_trip, u);
+    }
+  }
+}
+
+TEST(FusedEnergy, GravityAddsTheWeightByDefinitionOnEveryThreadCount) {
+  // 16 x 12 so that three threads get node ranges of their own.
+  const Network plain = MakeNetwork(16, 12, 0.2, 53);
+  const Network weighted = WithGravity(plain, 0.02);
+  const std::vector<double> u = RandomDisplacement(plain, 0.3, 59);
+  const long double weight = WeightByDefinition(weighted, u);
+  for (const int threads : {1, 2, 3}) {
+    const FusedEnergy fused_plain(plain, threads);
+    const FusedEnergy fused(weighted, threads);
+    std::vector<double> x(fused.num_parameters());
+    std::vector<double> g_plain(x.size()), g(x.size());
+    fused.ToParameters(u, x.data());
+    const double e_plain =
+        fused_plain.Evaluate(x.data(), g_plain.data()).Result();
+    const double e = fused.Evaluate(x.data(), g.data()).Result();
+    EXPECT_NEAR(e - e_plain, static_cast<double>(weight), 1e-13 * e)
+        << threads << " threads";
+    for (size_t i = 0; i < x.size(); ++i) {
+      // g first, then the springs: a different order of O(1) terms.
+      EXPECT_NEAR(g[i], g_plain[i] + (i % 2 == 1 ? 0.02 : 0.0), 1e-14)
+          << threads << " threads, parameter " << i;
     }
   }
 }
@@ -293,31 +428,133 @@ TEST(FusedEnergy, IsBitwiseDeterministicForAGivenThreadCount) {
 }
 
 TEST(SpringProblem, CeresCostPlusReferenceIsTheEnergyAndGradientAgrees) {
-  const Network network = SmallNetwork(0.2, 13);
-  std::vector<double> u = RandomDisplacement(network, 0.3, 6);
+  for (const double gravity : {0.0, 0.05}) {
+    SCOPED_TRACE(gravity);
+    const Network network = WithGravity(SmallNetwork(0.2, 13), gravity);
+    std::vector<double> u = RandomDisplacement(network, 0.3, 6);
+    SpringProblem spring_problem(network, &u);
+    // One residual per spring with a free end, and with gravity one per free
+    // node.
+    int64_t springs_with_a_free_end = 0;
+    for (int64_t s = 0; s < network.num_springs(); ++s) {
+      springs_with_a_free_end += !network.node_fixed[network.spring_a[s]] ||
+                                 !network.node_fixed[network.spring_b[s]];
+    }
+    EXPECT_EQ(spring_problem.problem()->NumResidualBlocks(),
+              springs_with_a_free_end +
+                  (gravity > 0.0 ? network.num_free_nodes() : 0));
+    const double reference = spring_problem.ResetReference();
+    EXPECT_NEAR(reference, NetworkEnergy(network, u, nullptr),
+                1e-13 * reference);
+    // Move away from the reference, then compare E and dE/du with gelnet's.
+    for (size_t i = 0; i < u.size(); ++i) {
+      if (!network.node_fixed[i / 2]) u[i] += 0.01 * std::cos(1.0 * i);
+    }
+    double cost = 0.0;
+    std::vector<double> ceres_gradient;
+    ceres::Problem::EvaluateOptions options;
+    ASSERT_TRUE(spring_problem.problem()->Evaluate(options, &cost, nullptr,
+                                                   &ceres_gradient, nullptr));
+    std::vector<double> gradient;
+    const double energy = NetworkEnergy(network, u, &gradient);
+    EXPECT_NEAR(cost + reference, energy, 1e-12 * energy);
+    // Ceres orders the gradient by parameter block: the free nodes in order.
+    size_t k = 0;
+    for (int64_t n = 0; n < network.num_nodes(); ++n) {
+      if (network.node_fixed[n]) continue;
+      EXPECT_NEAR(ceres_gradient[k], gradient[2 * n], 1e-12);
+      EXPECT_NEAR(ceres_gradient[k + 1], gradient[2 * n + 1], 1e-12);
+      k += 2;
+    }
+    EXPECT_EQ(k, ceres_gradient.size());
+  }
+}
+
+TEST(SpringProblem, WeightResidualsFollowTheNodesAcrossReReferences) {
+  // Sink every free node by 1.5 M in three steps of M / 2, re-referencing
+  // before each: every floor moves with its node, so the cost stays
+  // evaluable and cost + reference stays the energy.
+  const Network network = WithGravity(SmallNetwork(0.0, 19), 0.2);
+  const double margin = SpringProblem::WeightMargin(network);
+  EXPECT_EQ(margin, std::max(1.0, 4 * kRowHeight));
+  std::vector<double> u(2 * network.num_nodes(), 0.0);
   SpringProblem spring_problem(network, &u);
-  const double reference = spring_problem.ResetReference();
-  // Move away from the reference, then compare E and dE/du with gelnet's.
-  for (size_t i = 0; i < u.size(); ++i) {
-    if (!network.node_fixed[i / 2]) u[i] += 0.01 * std::cos(1.0 * i);
+  ceres::Problem::EvaluateOptions options;
+  for (int step = 1; step <= 3; ++step) {
+    const double reference = spring_problem.ResetReference();
+    for (int64_t n = 0; n < network.num_nodes(); ++n) {
+      if (!network.node_fixed[n]) u[2 * n + 1] -= 0.5 * margin;
+    }
+    double cost = 0.0;
+    ASSERT_TRUE(spring_problem.problem()->Evaluate(options, &cost, nullptr,
+                                                   nullptr, nullptr))
+        << "step " << step;
+    const double energy = NetworkEnergy(network, u, nullptr);
+    EXPECT_NEAR(cost + reference, energy, 1e-12 * std::fabs(energy))
+        << "step " << step;
+  }
+  // A node M below its floor (without a re-reference) is not evaluable.
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (!network.node_fixed[n]) u[2 * n + 1] -= margin;
   }
   double cost = 0.0;
-  std::vector<double> ceres_gradient;
-  ceres::Problem::EvaluateOptions options;
-  ASSERT_TRUE(spring_problem.problem()->Evaluate(options, &cost, nullptr,
-                                                 &ceres_gradient, nullptr));
-  std::vector<double> gradient;
-  const double energy = NetworkEnergy(network, u, &gradient);
-  EXPECT_NEAR(cost + reference, energy, 1e-12 * energy);
-  // Ceres orders the gradient by parameter block: the free nodes in order.
-  size_t k = 0;
-  for (int64_t n = 0; n < network.num_nodes(); ++n) {
-    if (network.node_fixed[n]) continue;
-    EXPECT_NEAR(ceres_gradient[k], gradient[2 * n], 1e-12);
-    EXPECT_NEAR(ceres_gradient[k + 1], gradient[2 * n + 1], 1e-12);
-    k += 2;
+  EXPECT_FALSE(spring_problem.problem()->Evaluate(options, &cost, nullptr,
+                                                  nullptr, nullptr));
+}
+
+TEST(WeightCost, HalfSquaredResidualIsTheWeightAboveItsFloor) {
+  // g = 0.125, M = 2, u_ref = -0.5, u_y = 0.5: h = 3, r = sqrt(2 g h) =
+  // sqrt(0.75), r^2 / 2 = g h = 0.375, dr/du = (0, g / r).
+  WeightCost cost;
+  std::atomic<bool> floor_reached{false};
+  cost.Set(0.125, 2.0, &floor_reached);
+  cost.set_reference(-0.5);
+  const double u[2] = {7.0, 0.5};
+  const double* parameters[1] = {u};
+  double residual, jacobian[2];
+  double* jacobians[1] = {jacobian};
+  ASSERT_TRUE(cost.Evaluate(parameters, &residual, jacobians));
+  EXPECT_DOUBLE_EQ(residual, std::sqrt(0.75));
+  EXPECT_DOUBLE_EQ(0.5 * residual * residual, 0.375);
+  EXPECT_EQ(jacobian[0], 0.0);
+  EXPECT_DOUBLE_EQ(jacobian[1], 0.125 / std::sqrt(0.75));
+  // The gradient J' r is g.
+  EXPECT_DOUBLE_EQ(jacobian[1] * residual, 0.125);
+  EXPECT_FALSE(floor_reached.load());
+  // At and below the floor (u_y <= u_ref - M = -2.5) it is not evaluable,
+  // and says so.
+  for (const double below : {-2.5, -2.5000001, -10.0}) {
+    const double v[2] = {0.0, below};
+    const double* at[1] = {v};
+    floor_reached = false;
+    EXPECT_FALSE(cost.Evaluate(at, &residual, jacobians)) << below;
+    EXPECT_TRUE(floor_reached.load()) << below;
   }
-  EXPECT_EQ(k, ceres_gradient.size());
+}
+
+TEST(WeightCost, AnalyticJacobianAgreesWithCentralDifferences) {
+  std::mt19937_64 engine(61);
+  std::uniform_real_distribution<double> uniform(-0.4, 0.4);
+  for (int trial = 0; trial < 200; ++trial) {
+    WeightCost cost;
+    cost.Set(0.01 + 0.1 * (uniform(engine) + 0.4), 1.0 + trial % 7, nullptr);
+    cost.set_reference(uniform(engine));
+    double u[2] = {uniform(engine), uniform(engine)};
+    double* blocks[1] = {u};
+    // h >= 0.2 and g <= 0.09: the third derivative 3 g^3 / r^5 of r is
+    // below 1, so truncation (h^2 / 6 of it) and rounding stay below 1e-10.
+    EXPECT_LT(WorstJacobianError(cost, blocks, 1), 1e-8) << "trial " << trial;
+  }
+}
+
+TEST(GravityLaw, MatchesTheHandComputedValues) {
+  // g = 0.25: E at height 3 is 0.75; r at h = 2 is sqrt(2 * 0.25 * 2) = 1,
+  // dr/du = g / r = 0.25, and r^2 / 2 = g h = 0.5.
+  EXPECT_EQ(WeightEnergy(0.25, 3.0), 0.75);
+  EXPECT_EQ(WeightEnergy(0.25, -0.5), -0.125);
+  EXPECT_EQ(WeightResidual(0.25, 2.0), 1.0);
+  EXPECT_EQ(WeightJacobian(0.25, 1.0), 0.25);
+  EXPECT_EQ(WeightResidual(0.25, 8.0), 2.0);
 }
 
 // ---------------------------------------------------------------------------

@@ -25,6 +25,7 @@
 #include "gtest/gtest.h"
 #include "network/network.h"
 #include "network/random.h"
+#include "relax/kernels/energy.h"
 #include "test_files.h"
 
 namespace gelnet {
@@ -67,6 +68,42 @@ TEST(NetworkFile, RoundTripsEveryArrayExactly) {
   EXPECT_EQ(read.rest_length, network.rest_length);
   EXPECT_EQ(read.stiffness, network.stiffness);
   EXPECT_EQ(read_u, u);
+}
+
+TEST(NetworkFile, RoundTripsGravity) {
+  for (const double gravity : {0.0, 0.0125}) {
+    NetworkOptions options;
+    options.lx = 5;
+    options.ly = 4;
+    options.gravity = gravity;
+    const Network network = BuildNetwork(options, 99);
+    const std::vector<double> u(2 * network.num_nodes(), 0.0);
+    const std::string path = FreshDirectory("gravity.h5");
+    WriteNetworkFile(path, network, u);
+    Network read;
+    std::vector<double> read_u;
+    ReadNetworkFile(path, &read, &read_u);
+    EXPECT_EQ(read.gravity, gravity);
+  }
+}
+
+TEST(NetworkFile, ReadsAFileWrittenBeforeGravityAsGravityZero) {
+  // A stored network.h5 of the reduced reproduction, written before the
+  // gravity attribute existed: it loads, without gravity, and its energy is
+  // the one its summary.yaml recorded.
+  const std::string dir = std::string(GELNET_SOURCE_DIR) +
+                          "/data/reproduction/reduced/table1/c0.000/r000/";
+  Network network;
+  network.gravity = 1.0;  // overwritten
+  std::vector<double> u;
+  ReadNetworkFile(dir + "network.h5", &network, &u);
+  EXPECT_EQ(network.gravity, 0.0);
+  const RealizationResult summary =
+      ParseSummaryYaml(ReadFile(dir + "summary.yaml"), "summary.yaml");
+  EXPECT_EQ(summary.gravity, 0.0);
+  EXPECT_EQ(summary.relax.gravity_energy, 0.0);
+  EXPECT_NEAR(NetworkEnergy(network, u, nullptr), summary.relax.energy,
+              1e-12 * summary.relax.energy);
 }
 
 TEST(NetworkFile, ReadingAMissingFileNamesIt) {
@@ -173,6 +210,28 @@ TEST(SummaryFile, RoundTripsEveryFieldExactly) {
     EXPECT_EQ(read.relax.refreshes[i].max_force,
               result.relax.refreshes[i].max_force);
   }
+}
+
+TEST(SummaryFile, RecordsGravityOnlyWhenThereIsSome) {
+  // Without gravity the summary has no gravity keys (it is what it was
+  // before gravity existed) and reads back as gravity 0.
+  const RealizationResult plain = SampleResult();
+  const std::string plain_text = SummaryYaml(plain);
+  EXPECT_EQ(plain_text.find("gravity"), std::string::npos);
+  const RealizationResult plain_read =
+      ParseSummaryYaml(plain_text, "summary.yaml");
+  EXPECT_EQ(plain_read.gravity, 0.0);
+  EXPECT_EQ(plain_read.relax.gravity_energy, 0.0);
+  RealizationResult weighted = SampleResult();
+  weighted.gravity = 0.01;
+  weighted.relax.gravity_energy = 1.0 / 3.0;
+  const std::string text = SummaryYaml(weighted);
+  EXPECT_NE(text.find("\ngravity: 0.01\ngravity_energy: "), std::string::npos)
+      << text;
+  const RealizationResult read = ParseSummaryYaml(text, "summary.yaml");
+  EXPECT_EQ(read.gravity, 0.01);
+  EXPECT_EQ(read.relax.gravity_energy, 1.0 / 3.0);
+  EXPECT_EQ(read.relax.energy, weighted.relax.energy);
 }
 
 TEST(SummaryFile, RecordsTheCheckpointFields) {

@@ -551,5 +551,43 @@ TEST(NetworkOptions, RejectsOutOfRangeFieldsAndBuildNetworkThrows) {
   }
 }
 
+TEST(NetworkOptions, GravityMustBeFiniteAndNotNegative) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double ok : {0.0, 1e-300, 0.01, 5.0}) {
+    NetworkOptions options = Options(5, 5, 0.0);
+    options.gravity = ok;
+    std::string error;
+    EXPECT_TRUE(options.IsValid(&error)) << ok << ": " << error;
+  }
+  for (const double bad : {-0.01, -1e-300, -inf, inf, nan}) {
+    NetworkOptions options = Options(5, 5, 0.0);
+    options.gravity = bad;
+    std::string error;
+    EXPECT_FALSE(options.IsValid(&error)) << bad;
+    EXPECT_NE(error.find("gravity"), std::string::npos) << error;
+    EXPECT_THROW(BuildNetwork(options, 1), std::invalid_argument);
+  }
+}
+
+TEST(BuildNetwork, GravityIsCopiedAndChangesNothingElse) {
+  for (const double c : {0.0, 0.3}) {
+    NetworkOptions weighted = Options(12, 9, c);
+    weighted.gravity = 0.025;
+    const Network plain = BuildNetwork(Options(12, 9, c), 77);
+    const Network net = BuildNetwork(weighted, 77);
+    EXPECT_EQ(plain.gravity, 0.0);
+    EXPECT_EQ(net.gravity, 0.025);
+    EXPECT_EQ(net.node_site, plain.node_site);
+    EXPECT_EQ(net.node_fixed, plain.node_fixed);
+    EXPECT_EQ(net.spring_a, plain.spring_a);
+    EXPECT_EQ(net.spring_b, plain.spring_b);
+    EXPECT_EQ(net.rest_length, plain.rest_length);
+    EXPECT_EQ(net.stiffness, plain.stiffness);
+    EXPECT_EQ(net.vacancies, plain.vacancies);
+    EXPECT_EQ(net.discarded_nodes, plain.discarded_nodes);
+  }
+}
+
 }  // namespace
 }  // namespace gelnet

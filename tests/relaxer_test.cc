@@ -21,11 +21,13 @@ namespace {
 // The energy and max free force at displacements u, computed here from the
 // nodes' absolute positions and the springs' periodic image shifts in long
 // double, independently of the relax layer's kernels (which start from
-// reference bond vectors): E = sum_s (k_s / 2) (|d_s| - l0_s)^2,
-// d_s = r_b + u_b - r_a - u_a + (shift_s lx, 0), and dE/du_b = -dE/du_a =
-// k_s (1 - l0_s / |d_s|) d_s.
+// reference bond vectors): E = sum_s (k_s / 2) (|d_s| - l0_s)^2
+// + g sum_{free n} y_n, d_s = r_b + u_b - r_a - u_a + (shift_s lx, 0),
+// dE/du_b = -dE/du_a = k_s (1 - l0_s / |d_s|) d_s plus g on every free y.
 struct IndependentState {
   long double energy = 0.0L;
+  // g sum_{free n} y_n.
+  long double gravity_energy = 0.0L;
   double max_force = 0.0;
 };
 
@@ -54,11 +56,41 @@ IndependentState EvaluateIndependently(const Network& network,
   }
   for (int64_t n = 0; n < network.num_nodes(); ++n) {
     if (network.node_fixed[n]) continue;
+    const long double y =
+        static_cast<long double>(network.ReferenceY(n)) + u[2 * n + 1];
+    state.gravity_energy += network.gravity * y;
+    gradient[2 * n + 1] += network.gravity;
+  }
+  state.energy += state.gravity_energy;
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.node_fixed[n]) continue;
     state.max_force = std::max(
         {state.max_force, static_cast<double>(std::fabs(gradient[2 * n])),
          static_cast<double>(std::fabs(gradient[2 * n + 1]))});
   }
   return state;
+}
+
+// Every rest length and stiffness 1: the reference lattice is stress-free.
+Network UnfrustratedNetwork(int lx, int ly, double gravity) {
+  Network network = MakeNetwork(lx, ly, 0.0, 5);
+  for (double& l0 : network.rest_length) l0 = 1.0;
+  for (double& k : network.stiffness) k = 1.0;
+  network.gravity = gravity;
+  return network;
+}
+
+// The mean relaxed height of the nodes of row `row`.
+double MeanRowHeight(const Network& network, const std::vector<double>& u,
+                     int row) {
+  double sum = 0.0;
+  int count = 0;
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.lattice().Row(network.node_site[n]) != row) continue;
+    sum += network.ReferenceY(n) + u[2 * n + 1];
+    ++count;
+  }
+  return sum / count;
 }
 
 class RelaxEveryMinimizer : public ::testing::TestWithParam<std::string> {
@@ -309,6 +341,168 @@ TEST_P(RelaxEveryMinimizer, RefusesACheckpointOfAnotherMinimizerOrSize) {
                std::invalid_argument);
 }
 
+// One free node (site (0, 1) of a 4 x 2 lattice) hanging from the fixed
+// node (0, 0) by one spring of rest length l0 and stiffness k = 1/l0.
+Network HangingNode(double rest_length, double gravity) {
+  Network network;
+  network.lx = 4;
+  network.ly = 2;
+  network.gravity = gravity;
+  network.node_site = {0, 4};
+  network.node_fixed = {1, 0};
+  network.spring_a = {0};
+  network.spring_b = {1};
+  network.spring_image_shift = {0};
+  network.spring_direction = {BondDirection::kUpRight};
+  network.rest_length = {rest_length};
+  network.stiffness = {1.0 / rest_length};
+  return network;
+}
+
+TEST_P(RelaxEveryMinimizer, NodeHangingFromOneSpringStretchesByItsWeight) {
+  // In equilibrium the node hangs straight below the fixed end with
+  // k (l - l0) = g, i.e. l = l0 + g l0 (k = 1/l0), so E = (k/2) (g l0)^2
+  // + g y with y = -l: E = -g l0 - g^2 l0 / 2, its weight part -g l0 (1 + g).
+  const double l0 = 1.25, g = 0.1;
+  const Network network = HangingNode(l0, g);
+  // Start 1.6 straight below the fixed end (stretched beyond l): the spring
+  // stays vertical (the x forces are exactly 0) and the node rises to l.
+  std::vector<double> u = {0.0, 0.0, -0.5, -1.6 - kRowHeight};
+  RelaxOptions options = Options();
+  options.force_tolerance = 1e-8;
+  const RelaxSummary summary = Relax(network, options, &u);
+  ASSERT_TRUE(summary.converged) << summary.BriefReport();
+  // Relative to the fixed end at (0, 0). A residual force f leaves the
+  // length within f / k = 1.25 f.
+  const double x = 0.5 + u[2], y = kRowHeight + u[3];
+  EXPECT_EQ(x, 0.0);
+  EXPECT_NEAR(-y, l0 + g * l0, 2 * options.force_tolerance);
+  EXPECT_NEAR(summary.energy, -g * l0 - 0.5 * g * g * l0, 1e-12);
+  EXPECT_NEAR(summary.gravity_energy, -g * l0 * (1.0 + g),
+              0.2 * options.force_tolerance);
+  EXPECT_EQ(u[0], 0.0);
+  EXPECT_EQ(u[1], 0.0);
+}
+
+TEST(Relax, ResidualMinimizersFollowANodeBelowItsWeightFloor) {
+  // lbfgs and trust_region hold the weight as residuals whose floors hang
+  // M = 1 (the height of this 2-row lattice) below the nodes at each
+  // segment's start. Started 0.01 below the fixed end (compressed), the node
+  // must sink 1.365 to l = l0 (1 + g): past its first floor. The segment
+  // that meets the floor must not be lost (Ceres discards a failed
+  // segment's iterates) and the next must start from where it ended, with
+  // the floor hung lower, without counting as a restart.
+  const double l0 = 1.25, g = 0.1;
+  const Network network = HangingNode(l0, g);
+  for (const MinimizerType minimizer :
+       {MinimizerType::kLbfgs, MinimizerType::kTrustRegion}) {
+    SCOPED_TRACE(MinimizerTypeToString(minimizer));
+    std::vector<double> u = {0.0, 0.0, -0.5, -0.01 - kRowHeight};
+    RelaxOptions options;
+    options.minimizer = minimizer;
+    options.display.quiet = true;
+    options.force_tolerance = 1e-8;
+    options.max_restarts = 0;
+    const RelaxSummary summary = Relax(network, options, &u);
+    ASSERT_TRUE(summary.converged) << summary.BriefReport();
+    EXPECT_EQ(summary.restarts, 0);
+    const double y = kRowHeight + u[3];
+    EXPECT_LT(y + 0.01, -1.0);  // sank by more than M
+    EXPECT_NEAR(-y, l0 + g * l0, 2e-8);
+    EXPECT_EQ(0.5 + u[2], 0.0);
+  }
+}
+
+TEST_P(RelaxEveryMinimizer, WithGravityReachesThePlainLbfgsMinimum) {
+  // An unfrustrated plate under its weight has one minimum near the
+  // reference (the sagged plate, about 0.19 down at the top), so every
+  // minimiser must reach the minimum Ceres' L-BFGS on the residual problem
+  // reaches. Both stop at max force < 1e-8 (near the weight terms'
+  // rounding floor for steepest descent here): with |grad E|_2 below
+  // sqrt(140) 1e-8, the energies then differ by less than
+  // |grad E|^2 / lambda_min = 7e-13 and the displacements by less than
+  // |grad E| / lambda_min = 5e-6 (lambda_min = 0.022, see
+  // UnfrustratedNetworkReturnsToZeroEnergy).
+  const Network network = UnfrustratedNetwork(10, 8, 0.01);
+  RelaxOptions reference_options = Options();
+  reference_options.minimizer = MinimizerType::kLbfgs;
+  reference_options.force_tolerance = 1e-8;
+  std::vector<double> u_reference;
+  const RelaxSummary reference =
+      Relax(network, reference_options, &u_reference);
+  ASSERT_TRUE(reference.converged) << reference.BriefReport();
+  RelaxOptions options = Options();
+  options.force_tolerance = 1e-8;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  ASSERT_TRUE(summary.converged) << summary.BriefReport();
+  EXPECT_NEAR(summary.energy, reference.energy, 1e-11);
+  EXPECT_NEAR(summary.gravity_energy, reference.gravity_energy, 1e-6);
+  for (size_t i = 0; i < u.size(); ++i) {
+    EXPECT_NEAR(u[i], u_reference[i], 1e-5) << "coordinate " << i;
+  }
+  // The weight did something: the top row sank.
+  EXPECT_LT(MeanRowHeight(network, u, 7), 7 * kRowHeight - 0.1);
+}
+
+TEST_P(RelaxEveryMinimizer,
+       UnfrustratedPlateSagsByItsWeightOverTheRowStiffness) {
+  // Under a uniform weight g per node the unfrustrated plate compresses
+  // homogeneously along x (periodic, the two up-springs of a node mirror
+  // each other): each node's two springs to the row above, at 60 degrees,
+  // give the link between rows j and j+1 the vertical stiffness
+  // 2 k sin^2(60) = 3/2 per column, and it carries the weight of the
+  // ly - 1 - j rows above it. To first order in g, row J therefore sinks by
+  //   (g / 1.5) sum_{j < J} (ly - 1 - j),
+  // g ly (ly - 1) / 3 = 0.0187 at the top. The next order softens the
+  // bottom link by 0.43 of its strain (0.5% here: 0.2% more sag); the
+  // residual force 1e-9 moves a row by less than 5e-7 (1e-4 of row 1's).
+  const int ly = 8;
+  const double g = 1e-3;
+  const Network network = UnfrustratedNetwork(10, ly, g);
+  RelaxOptions options = Options();
+  options.force_tolerance = 1e-9;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  ASSERT_TRUE(summary.converged) << summary.BriefReport();
+  double carried = 0.0;
+  for (int row = 1; row < ly; ++row) {
+    carried += ly - row;  // the rows row .. ly - 1, above link row - 1
+    const double predicted = g / 1.5 * carried;
+    const double drop = row * kRowHeight - MeanRowHeight(network, u, row);
+    EXPECT_NEAR(drop, predicted, 5e-3 * predicted) << "row " << row;
+  }
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    EXPECT_NEAR(u[2 * n], 0.0, 1e-6) << "node " << n;
+  }
+}
+
+TEST_P(RelaxEveryMinimizer, FrustratedNetworkWithGravityConvergesToItsEnergy) {
+  // As SmallFrustratedNetworkConvergesBelowTolerance, with a weight: the
+  // reported energy, its weight part and the force are those of the
+  // returned displacements, by the independent evaluation.
+  Network network = MakeNetwork(12, 10, 0.0, 42);
+  network.gravity = 0.005;
+  RelaxOptions options = Options();
+  options.force_tolerance = 1e-7;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  EXPECT_TRUE(summary.converged) << summary.BriefReport();
+  EXPECT_LT(summary.energy, summary.initial_energy);
+  const IndependentState start =
+      EvaluateIndependently(network, std::vector<double>(u.size(), 0.0));
+  const IndependentState end = EvaluateIndependently(network, u);
+  EXPECT_NEAR(summary.initial_energy, static_cast<double>(start.energy),
+              1e-12 * summary.initial_energy);
+  EXPECT_NEAR(summary.energy, static_cast<double>(end.energy),
+              1e-12 * summary.energy);
+  EXPECT_NEAR(summary.gravity_energy, static_cast<double>(end.gravity_energy),
+              1e-12 * summary.gravity_energy);
+  EXPECT_GT(summary.gravity_energy, 0.0);
+  EXPECT_NEAR(summary.max_force, end.max_force, 1e-12);
+  EXPECT_LT(end.max_force, 1e-7);
+}
+
 INSTANTIATE_TEST_SUITE_P(Minimizers, RelaxEveryMinimizer,
                          ::testing::ValuesIn(MinimizerTypeNames()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
@@ -430,6 +624,27 @@ TEST(Relax, TraceEveryIterationRecordsEachIterationOnce) {
     }
     EXPECT_LT(sampled.trace.size(), every.trace.size());
   }
+}
+
+TEST(Relax, GravityLowersTheTopRowOfAFrustratedNetwork) {
+  // The same frustrated network relaxed without and with a weight by the
+  // default minimiser: the weight compresses it, so the free surface sinks
+  // (by about g ly^2 / 3 for a plate of row stiffness 3/2; the frustrated
+  // network is softer).
+  Network network = MakeNetwork(16, 12, 0.0, 7);
+  RelaxOptions options;
+  options.display.quiet = true;
+  std::vector<double> u_plain;
+  const RelaxSummary plain = Relax(network, options, &u_plain);
+  ASSERT_TRUE(plain.converged) << plain.BriefReport();
+  EXPECT_EQ(plain.gravity_energy, 0.0);
+  network.gravity = 0.01;
+  std::vector<double> u;
+  const RelaxSummary weighted = Relax(network, options, &u);
+  ASSERT_TRUE(weighted.converged) << weighted.BriefReport();
+  const double drop =
+      MeanRowHeight(network, u_plain, 11) - MeanRowHeight(network, u, 11);
+  EXPECT_GT(drop, 0.01 * 12 * 11 / 3.0) << "top row sank by " << drop;
 }
 
 TEST(MinimizerType, StringConvertersRoundTrip) {

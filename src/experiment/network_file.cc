@@ -103,6 +103,7 @@ void WriteNetworkFile(const std::string& path, const Network& network,
     WriteAttribute<double>(file, "vacancy_concentration",
                            network.vacancy_concentration);
     WriteAttribute<double>(file, "gamma", network.gamma);
+    WriteAttribute<double>(file, "gravity", network.gravity);
     WriteAttribute<int64_t>(file, "vacancies", network.vacancies);
     WriteAttribute<int64_t>(file, "discarded_nodes", network.discarded_nodes);
     {
@@ -174,6 +175,10 @@ void ReadNetworkFile(const std::string& path, Network* network,
     result.vacancy_concentration =
         ReadAttribute<double>(file, "vacancy_concentration");
     result.gamma = ReadAttribute<double>(file, "gamma");
+    // Files written before gravity existed have no such attribute: none.
+    result.gravity = file.attrExists("gravity")
+                         ? ReadAttribute<double>(file, "gravity")
+                         : 0.0;
     result.vacancies = ReadAttribute<int64_t>(file, "vacancies");
     result.discarded_nodes = ReadAttribute<int64_t>(file, "discarded_nodes");
     const TriangularLattice lattice = result.lattice();

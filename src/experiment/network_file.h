@@ -9,8 +9,12 @@
 //   /springs/image_shift       S     int8,    s of r_b - r_a + (s lx, 0)
 //   /springs/rest_length       S     float64
 //   /springs/stiffness         S     float64
-//   root attributes: lx, ly, seed, vacancy_concentration, gamma, vacancies,
-//   discarded_nodes, format ("gelnet-network-1").
+//   root attributes: lx, ly, seed, vacancy_concentration, gamma, gravity,
+//   vacancies, discarded_nodes, format ("gelnet-network-1"). gravity (the
+//   weight g of every free node, NetworkOptions::gravity) was added to
+//   format 1 as an optional attribute: files written before it lack it and
+//   read as gravity 0, which is what they were relaxed with, so the format
+//   name did not change.
 #ifndef GELNET_EXPERIMENT_NETWORK_FILE_H_
 #define GELNET_EXPERIMENT_NETWORK_FILE_H_
 

@@ -278,6 +278,7 @@ RunReport RunExperiment(const ExperimentConfig& config,
     result.nodes = network.num_nodes();
     result.free_nodes = network.num_free_nodes();
     result.springs = network.num_springs();
+    result.gravity = network.gravity;
     char counts[256];
     std::snprintf(counts, sizeof(counts),
                   "%s: seed %llu, %lld vacancies, %lld nodes discarded, "

@@ -66,6 +66,13 @@ std::string SummaryYaml(const RealizationResult& result) {
   out << YAML::Key << "energy" << YAML::Value << Exact(relax.energy);
   out << YAML::Key << "energy_per_spring" << YAML::Value
       << Exact(result.springs > 0 ? relax.energy / result.springs : 0.0);
+  // Only with gravity: without, the summary is exactly what it was before
+  // gravity existed.
+  if (result.gravity != 0.0) {
+    out << YAML::Key << "gravity" << YAML::Value << Exact(result.gravity);
+    out << YAML::Key << "gravity_energy" << YAML::Value
+        << Exact(relax.gravity_energy);
+  }
   out << YAML::Key << "max_force" << YAML::Value << Exact(relax.max_force);
   out << YAML::Key << "force_tolerance" << YAML::Value
       << Exact(relax.force_tolerance);
@@ -191,6 +198,10 @@ RealizationResult ParseSummaryYaml(const std::string& text,
       Field<int64_t>(root, "gradient_evaluations", source);
   relax.initial_energy = Field<double>(root, "initial_energy", source);
   relax.energy = Field<double>(root, "energy", source);
+  if (root["gravity"]) {
+    result.gravity = Field<double>(root, "gravity", source);
+    relax.gravity_energy = Field<double>(root, "gravity_energy", source);
+  }
   relax.max_force = Field<double>(root, "max_force", source);
   relax.force_tolerance = Field<double>(root, "force_tolerance", source);
   relax.converged = Field<bool>(root, "converged", source);

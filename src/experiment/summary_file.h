@@ -25,6 +25,8 @@ struct RealizationResult {
   int64_t nodes = 0;
   int64_t free_nodes = 0;
   int64_t springs = 0;
+  // network.gravity, the weight g of every free node (0: none).
+  double gravity = 0.0;
   int threads = 0;
   int lbfgs_rank = 0;
   double network_build_seconds = 0.0;
@@ -34,7 +36,9 @@ struct RealizationResult {
 // summary.yaml: the fields of RealizationResult flat at the top (relax fields
 // unprefixed: minimizer, iterations, evaluations, initial_energy, energy,
 // max_force, converged, termination, wall_seconds, ...) and the Ceres time
-// split under `timing:`.
+// split under `timing:`. With gravity also `gravity` (g) and
+// `gravity_energy` (the part g sum_free y of `energy`), which a summary
+// without them (gravity 0, or written before gravity existed) reads as 0.
 std::string SummaryYaml(const RealizationResult& result);
 
 // Reads summary.yaml back (for resumed runs). Throws std::runtime_error naming

@@ -15,6 +15,7 @@ const std::vector<OptionDescriptor<NetworkOptions>>& NetworkOptionTable() {
     Option<O>("lx", [](auto& o) -> auto& { return o.lx; }, AtLeast(3), "nodes per row (periodic in x)"),
     Option<O>("ly", [](auto& o) -> auto& { return o.ly; }, AtLeast(2), "rows; row 0 is fixed to the substrate"),
     Option<O>("gamma", [](auto& o) -> auto& { return o.gamma; }, GreaterThan(0), "Rayleigh parameter of the rest lengths, P(l0) = 2 gamma l0 exp(-gamma l0^2); default 1/pi"),
+    Option<O>("gravity", [](auto& o) -> auto& { return o.gravity; }, AtLeast(0), "weight g of every free node, pulling it in -y: the energy gains g sum_free y, and initial_energy, energy and energy_per_spring include it (summary.yaml's `gravity_energy` is that part); small g only, larger folds the network through the substrate (docs/model.md, \"Weak gravity\")"),
   };
   return *kTable;
 }
@@ -49,6 +50,7 @@ Network BuildNetwork(const NetworkOptions& options, uint64_t seed) {
   network.lx = options.lx;
   network.ly = options.ly;
   network.gamma = options.gamma;
+  network.gravity = options.gravity;
   network.vacancy_concentration = options.vacancy_concentration;
   network.seed = seed;
 

@@ -26,6 +26,11 @@ struct NetworkOptions {
   // Parameter of the Rayleigh rest-length density
   // P(l0) = 2 gamma l0 exp(-gamma l0^2). Requires gamma > 0.
   double gamma = kDefaultGamma;
+  // Weak gravity (docs/model.md, "Weak gravity"): the weight g of every free
+  // node, a force in lattice units (the springs' stiffness is k = 1/l0)
+  // pulling it in -y, so that the energy gains g sum_free y_i. Fixed nodes
+  // carry none. Requires g >= 0; 0, the default, is the paper's model.
+  double gravity = 0.0;
   // Fraction c of lattice sites removed before relaxation: exactly
   // round(c lx ly) sites, uniformly at random. Requires 0 <= c < 1.
   double vacancy_concentration = 0.0;
@@ -47,6 +52,8 @@ struct Network {
   int lx = 0;
   int ly = 0;
   double gamma = kDefaultGamma;
+  // The weight g of every free node (NetworkOptions::gravity); 0: none.
+  double gravity = 0.0;
   double vacancy_concentration = 0.0;
   // The seed the network was built from (rest lengths and vacancies).
   uint64_t seed = 0;

@@ -325,6 +325,7 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
   summary.checkpoints = monitor.checkpoints_written();
 
   summary.energy = NetworkEnergy(network, *displacement, &gradient);
+  summary.gravity_energy = GravityEnergy(network, *displacement);
   summary.max_force = MaxFreeForce(network, gradient);
   summary.converged = summary.max_force < options.force_tolerance;
   if (summary.termination == Termination::kForceTolerance &&

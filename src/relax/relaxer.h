@@ -20,8 +20,9 @@ namespace gelnet {
 // MinimizerTypeToString.
 enum class MinimizerType {
   // Ceres Problem with one analytic residual block per spring,
-  // r = sqrt(k) (l - l0), minimised by Ceres' LINE_SEARCH / LBFGS: the
-  // reference implementation.
+  // r = sqrt(k) (l - l0) (with gravity also one per free node,
+  // r = sqrt(2 g h): relax/kernels/spring_cost.h, WeightCost), minimised by
+  // Ceres' LINE_SEARCH / LBFGS: the reference implementation.
   kLbfgs,
   // Ceres GradientProblemSolver / LBFGS over one fused, threaded
   // energy-and-gradient pass over all springs (relax/fused_energy.h).
@@ -541,7 +542,8 @@ struct TracePoint {
 };
 
 // What one relaxation did. Energies are totals over all springs, including
-// springs whose both ends are fixed.
+// springs whose both ends are fixed, plus with gravity the weight energy
+// g sum_free y of the free nodes (docs/model.md, "Weak gravity").
 struct RelaxSummary {
   MinimizerType minimizer = MinimizerType::kPreconditionedLbfgs;
   int64_t iterations = 0;
@@ -552,6 +554,9 @@ struct RelaxSummary {
   int64_t gradient_evaluations = 0;
   double initial_energy = 0.0;
   double energy = 0.0;
+  // The weight part of `energy`, g sum_free y at the final configuration
+  // (recomputed like max_force); 0 without gravity.
+  double gravity_energy = 0.0;
   // max_i |dE/dx_i| over the free coordinates at the final configuration,
   // recomputed by gelnet's own compensated evaluation.
   double max_force = 0.0;

@@ -30,6 +30,28 @@ double NetworkEnergy(const Network& network, const std::vector<double>& u,
       }
     }
   }
+  // Without gravity nothing is added, not even zeros: bit for bit the
+  // spring energy.
+  const double g = network.gravity;
+  if (g == 0.0) return energy.Result();
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.node_fixed[n]) continue;
+    energy.Add(WeightEnergy(g, network.ReferenceY(n)));
+    energy.Add(WeightEnergy(g, u[2 * n + 1]));
+    if (gradient != nullptr) (*gradient)[2 * n + 1] += g;
+  }
+  return energy.Result();
+}
+
+double GravityEnergy(const Network& network, const std::vector<double>& u) {
+  const double g = network.gravity;
+  if (g == 0.0) return 0.0;
+  CompensatedSum energy;
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.node_fixed[n]) continue;
+    energy.Add(WeightEnergy(g, network.ReferenceY(n)));
+    energy.Add(WeightEnergy(g, u[2 * n + 1]));
+  }
   return energy.Result();
 }
 

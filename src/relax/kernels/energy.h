@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "network/network.h"
+#include "relax/kernels/gravity_law.h"
 #include "relax/kernels/spring_law.h"
 
 namespace gelnet {
@@ -90,11 +91,19 @@ inline void NodePosition(const Network& network, int64_t n, const double* u,
   *y = network.ReferenceY(n) + u[2 * n + 1];
 }
 
-// E(u) = sum_s (1/2) k_s (|d_s| - l0_s)^2 over every spring, summed with
-// compensation. If gradient is not null it is resized to 2 num_nodes and
-// receives dE/du, with zeros on fixed nodes.
+// E(u) = sum_s (1/2) k_s (|d_s| - l0_s)^2 over every spring
+//        + g sum_{free n} (Y_n + u_n,y)         (the weight, gravity_law.h),
+// summed with compensation (the weight terms only if g = network.gravity is
+// not 0). If gradient is not null it is resized to 2 num_nodes and receives
+// dE/du: the springs' gradient plus g on the y component of every free node,
+// zeros on fixed nodes.
 double NetworkEnergy(const Network& network, const std::vector<double>& u,
                      std::vector<double>* gradient);
+
+// The weight part of NetworkEnergy: E_g(u) = g sum_{free n} (Y_n + u_n,y),
+// summed with compensation as g Y_n and g u_n,y (gravity_law.h); 0 without
+// gravity.
+double GravityEnergy(const Network& network, const std::vector<double>& u);
 
 // max |dE/du_i| over the coordinates of free nodes.
 double MaxFreeForce(const Network& network,

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <limits>
 
+#include "relax/kernels/gravity_law.h"
 #include "relax/kernels/spring_law.h"
 #include "relax/kernels/thread_pool.h"
 
@@ -50,6 +51,16 @@ FusedEnergy::FusedEnergy(const Network& network, int threads)
     }
   }
   fixed_energy_ = fixed.Result();
+  gravity_ = network.gravity;
+  if (gravity_ != 0.0) {
+    CompensatedSum weight;
+    for (int64_t n = 0; n < network.num_nodes(); ++n) {
+      if (free_index_[n] >= 0) {
+        weight.Add(WeightEnergy(gravity_, network.ReferenceY(n)));
+      }
+    }
+    weight_reference_energy_ = weight.Result();
+  }
   PartitionAmongThreads();
 }
 
@@ -134,9 +145,17 @@ CompensatedSum FusedEnergy::Evaluate(const double* x, double* gradient) const {
   pool_->Run([&](int t) {
     double* overlap = nullptr;
     if (gradient != nullptr) {
-      std::memset(
-          gradient + 2 * int64_t{node_begin_[t]}, 0,
-          sizeof(double) * 2 * int64_t{node_begin_[t + 1] - node_begin_[t]});
+      // The thread's own nodes start from the weight's gradient (0, g).
+      if (gravity_ == 0.0) {
+        std::memset(
+            gradient + 2 * int64_t{node_begin_[t]}, 0,
+            sizeof(double) * 2 * int64_t{node_begin_[t + 1] - node_begin_[t]});
+      } else {
+        for (int64_t i = node_begin_[t]; i < node_begin_[t + 1]; ++i) {
+          gradient[2 * i] = 0.0;
+          gradient[2 * i + 1] = gravity_;
+        }
+      }
       if (!thread_gradient_[t].empty()) {
         std::memset(thread_gradient_[t].data(), 0,
                     sizeof(double) * thread_gradient_[t].size());
@@ -162,6 +181,9 @@ CompensatedSum FusedEnergy::Evaluate(const double* x, double* gradient) const {
         gradient[i + 1] += gy;
       }
     }
+    if (gravity_ != 0.0) {
+      energy.Add(WeightRange(x, node_begin_[t], node_begin_[t + 1]));
+    }
     thread_energy_[t] = energy;
   });
   if (gradient != nullptr) {
@@ -175,8 +197,26 @@ CompensatedSum FusedEnergy::Evaluate(const double* x, double* gradient) const {
   }
   CompensatedSum total;
   total.Add(fixed_energy_);
+  if (gravity_ != 0.0) total.Add(weight_reference_energy_);
   for (int t = 0; t < t_count; ++t) total.Add(thread_energy_[t]);
   return total;
+}
+
+CompensatedSum FusedEnergy::WeightRange(const double* x, int64_t begin,
+                                        int64_t end) const {
+  // E = sum_n g x_n,y, in plain block sums added with compensation, as the
+  // springs' (the terms are small: displacements, not heights).
+  CompensatedSum energy;
+  constexpr int64_t kBlock = 256;
+  for (int64_t block = begin; block < end; block += kBlock) {
+    const int64_t block_end = std::min(end, block + kBlock);
+    double block_energy = 0.0;
+    for (int64_t i = block; i < block_end; ++i) {
+      block_energy += WeightEnergy(gravity_, x[2 * i + 1]);
+    }
+    energy.Add(block_energy);
+  }
+  return energy;
 }
 
 CompensatedSum FusedEnergy::SpringRange(const double* x, double* g,

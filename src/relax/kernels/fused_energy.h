@@ -20,11 +20,15 @@ class ThreadPool;
 // in node order. For every spring,
 //   d = D + x_b - x_a,  E_s = (1/2) k (|d| - l0)^2,  dE/dx_b = k (|d| - l0)
 //   d/|d|
-// (zero at |d| = 0), with x = 0 at fixed nodes. Springs between two free
-// nodes are held as SoA arrays in lattice order (a, b, orientation, l0, k:
-// 25 bytes each) and split into one contiguous chunk per thread; each thread
-// sums its energies with compensation and writes its gradient straight into
-// the output for the nodes only it touches; the springs at the start of a
+// (zero at |d| = 0), with x = 0 at fixed nodes; with gravity g =
+// network.gravity > 0, every free node n adds its weight (gravity_law.h)
+//   E_n = g (Y_n + x_n,y),  dE/dx_n,y = g,
+// the constant g sum Y_n summed once at construction (like the springs with
+// two fixed ends) and g x_n,y over each thread's node range. Springs between
+// two free nodes are held as SoA arrays in lattice order (a, b, orientation,
+// l0, k: 25 bytes each) and split into one contiguous chunk per thread; each
+// thread sums its energies with compensation and writes its gradient straight
+// into the output for the nodes only it touches; the springs at the start of a
 // chunk that share nodes with earlier chunks (about one lattice row) go to a
 // small private buffer added after the pass in thread order, so the result
 // is deterministic for a given thread count and each evaluation touches the
@@ -44,7 +48,8 @@ class FusedEnergy {
   void FromParameters(const double* x, std::vector<double>* u) const;
 
   // E(x) summed with compensation (every spring, the two-fixed-end ones
-  // included); gradient (num_parameters values) if not null.
+  // included, and the free nodes' weight); gradient (num_parameters values)
+  // if not null.
   CompensatedSum Evaluate(const double* x, double* gradient) const;
 
  private:
@@ -53,6 +58,8 @@ class FusedEnergy {
   // (indexed by parameter) if not null.
   CompensatedSum SpringRange(const double* x, double* g, int64_t begin,
                              int64_t end) const;
+  // g sum x_n,y over the free nodes [begin, end) (parameter-node indices).
+  CompensatedSum WeightRange(const double* x, int64_t begin, int64_t end) const;
 
   int64_t num_free_ = 0;
   // Parameter-node index of every node, -1 for fixed nodes.
@@ -69,6 +76,9 @@ class FusedEnergy {
   std::vector<double> single_dx_, single_dy_, single_rest_length_,
       single_stiffness_;
   double fixed_energy_ = 0.0;
+  // The weight g of every free node, and g sum_n Y_n over them.
+  double gravity_ = 0.0;
+  double weight_reference_energy_ = 0.0;
   std::unique_ptr<ThreadPool> pool_;
   // Chunk boundaries into the two-free spring arrays, one chunk per thread,
   // and within chunk t the first spring that writes straight to the output.

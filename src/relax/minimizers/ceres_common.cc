@@ -61,6 +61,11 @@ void RunSegments(const RelaxOptions& options, ConvergenceMonitor* monitor,
     const bool stalled = !callback->met() &&
                          !callback->function_tolerance_met() &&
                          last.termination_type != ceres::NO_CONVERGENCE;
+    // Nodes that sank to their weight floors: hang new floors (the next
+    // segment's re-reference) and go on.
+    if (stalled && last.weight_floor_reached && last.iterations > 0) {
+      continue;
+    }
     // The max force fluctuates from iteration to iteration; a segment counts
     // as progress if it reached a lower force than any earlier segment.
     const double lowest = callback->lowest_max_force();

@@ -149,6 +149,9 @@ struct SegmentResult {
   double linear_solver_seconds = 0.0;
   ceres::TerminationType termination_type = ceres::FAILURE;
   std::string message;
+  // The residual problem with gravity: a weight residual's floor was
+  // reached in the segment (SpringProblem::FinishSegment).
+  bool weight_floor_reached = false;
 };
 
 // One ceres::Solve of a GradientProblem from *x (throws std::invalid_argument
@@ -160,9 +163,12 @@ SegmentResult SolveGradientSegment(
 // Runs segments until the force criterion or the function tolerance holds,
 // an iteration or time limit ends the run, or a stall (Ceres ended by itself
 // before the criterion) does not lower the lowest max force seen: then up to
-// options.max_restarts restarts. `solve(max_iterations, max_seconds)`
-// re-references the energy, calls callback->StartSegment and ceres::Solve.
-// Fills the minimiser fields of *summary.
+// options.max_restarts restarts. A stalled segment that reached a weight
+// floor after at least one iteration is no stall but the end of the floors'
+// reach: the next segment follows without counting as a restart.
+// `solve(max_iterations, max_seconds)` re-references the energy, calls
+// callback->StartSegment and ceres::Solve. Fills the minimiser fields of
+// *summary.
 void RunSegments(const RelaxOptions& options, ConvergenceMonitor* monitor,
                  ForceToleranceCallback* callback,
                  const std::function<SegmentResult(int max_iterations,

@@ -50,6 +50,8 @@ void RelaxWithCeresProblem(const Network& network, const RelaxOptions& options,
   solver_options.num_threads = options.threads;
   ForceToleranceCallback callback(monitor);
   solver_options.callbacks.push_back(&callback);
+  // With gravity: the last iterate is kept (spring_problem.h).
+  spring_problem.AttachTo(&solver_options);
   // The parameter blocks are *u itself, current in the callbacks
   // (update_state_every_iteration).
   monitor->set_checkpoint_capture([&](RelaxCheckpoint* checkpoint) {
@@ -69,7 +71,10 @@ void RelaxWithCeresProblem(const Network& network, const RelaxOptions& options,
                               spring_problem.ResetReference());
         solver_options.max_num_iterations = max_iterations;
         solver_options.max_solver_time_in_seconds = max_seconds;
-        return SolveSegment(solver_options, spring_problem.problem());
+        SegmentResult result =
+            SolveSegment(solver_options, spring_problem.problem());
+        spring_problem.FinishSegment(&result);
+        return result;
       },
       summary);
 }

@@ -1,11 +1,17 @@
 #include "relax/minimizers/spring_problem.h"
 
+#include <algorithm>
+
 #include "relax/kernels/energy.h"
 
 namespace gelnet {
 
+double SpringProblem::WeightMargin(const Network& network) {
+  return std::max(1.0, (network.ly - 1) * kRowHeight);
+}
+
 SpringProblem::SpringProblem(const Network& network, std::vector<double>* u)
-    : network_(network) {
+    : network_(network), u_(u) {
   int64_t num_two_free = 0;
   int64_t num_one_free = 0;
   for (int64_t s = 0; s < network.num_springs(); ++s) {
@@ -14,11 +20,18 @@ SpringProblem::SpringProblem(const Network& network, std::vector<double>* u)
     num_two_free += free_ends == 2;
     num_one_free += free_ends == 1;
   }
+  if (network.gravity != 0.0) {
+    for (int64_t n = 0; n < network.num_nodes(); ++n) {
+      if (!network.node_fixed[n]) weight_nodes_.push_back(n);
+    }
+  }
+  const int64_t num_weights = static_cast<int64_t>(weight_nodes_.size());
   spring_costs_ = std::make_unique<SpringCost[]>(num_two_free);
   fixed_end_costs_ = std::make_unique<FixedEndSpringCost[]>(num_one_free);
-  references_ =
-      std::make_unique<ReferencedEnergyLoss[]>(num_two_free + num_one_free);
-  blocks_.reserve(num_two_free + num_one_free);
+  weight_costs_ = std::make_unique<WeightCost[]>(num_weights);
+  references_ = std::make_unique<ReferencedEnergyLoss[]>(
+      num_two_free + num_one_free + num_weights);
+  blocks_.reserve(num_two_free + num_one_free + num_weights);
   fixed_energy_ = FixedSpringEnergy(network);
 
   ceres::Problem::Options problem_options;
@@ -59,17 +72,59 @@ SpringProblem::SpringProblem(const Network& network, std::vector<double>* u)
       blocks_.push_back({cost, {free_end, nullptr}});
     }
   }
+  num_spring_blocks_ = blocks_.size();
+  const double margin = WeightMargin(network);
+  for (int64_t i = 0; i < num_weights; ++i) {
+    double* node = displacement + 2 * weight_nodes_[i];
+    WeightCost* cost = &weight_costs_[i];
+    cost->Set(network.gravity, margin, &weight_floor_reached_);
+    problem_->AddResidualBlock(cost, &references_[blocks_.size()], node);
+    blocks_.push_back({cost, {node, nullptr}});
+  }
+}
+
+void SpringProblem::AttachTo(ceres::Solver::Options* solver_options) {
+  if (weight_nodes_.empty()) return;
+  keeper_ = std::make_unique<IterateKeeper>(u_);
+  solver_options->update_state_every_iteration = true;
+  solver_options->callbacks.push_back(keeper_.get());
+}
+
+void SpringProblem::FinishSegment(SegmentResult* result) {
+  if (weight_nodes_.empty()) return;
+  const bool usable = result->termination_type == ceres::CONVERGENCE ||
+                      result->termination_type == ceres::NO_CONVERGENCE ||
+                      result->termination_type == ceres::USER_SUCCESS;
+  // Copied, not swapped: the parameter blocks point into *u's storage.
+  if (!usable && keeper_->iterate().size() == u_->size()) {
+    std::copy(keeper_->iterate().begin(), keeper_->iterate().end(),
+              u_->begin());
+  }
+  keeper_->iterate().clear();
+  result->weight_floor_reached = weight_floor_reached_.exchange(false);
 }
 
 double SpringProblem::ResetReference() {
   CompensatedSum reference_energy;
   reference_energy.Add(fixed_energy_);
-  for (size_t i = 0; i < blocks_.size(); ++i) {
+  for (size_t i = 0; i < num_spring_blocks_; ++i) {
     double residual;
     blocks_[i].cost->Evaluate(blocks_[i].parameters, &residual, nullptr);
     references_[i].set_reference(residual * residual);
     reference_energy.Add(0.5 * residual * residual);
   }
+  if (weight_nodes_.empty()) return reference_energy.Result();
+  // The weight residuals: floors hung M below the current heights (r^2 = 2 g
+  // M here), their constant removed by the loss; the energy is the exact
+  // weight, not (1/2) r^2.
+  for (size_t w = 0; w < weight_nodes_.size(); ++w) {
+    const size_t i = num_spring_blocks_ + w;
+    weight_costs_[w].set_reference((*u_)[2 * weight_nodes_[w] + 1]);
+    double residual;
+    blocks_[i].cost->Evaluate(blocks_[i].parameters, &residual, nullptr);
+    references_[i].set_reference(residual * residual);
+  }
+  reference_energy.Add(GravityEnergy(network_, *u_));
   return reference_energy.Result();
 }
 

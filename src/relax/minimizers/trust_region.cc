@@ -35,6 +35,8 @@ void RelaxWithTrustRegion(const Network& network, const RelaxOptions& options,
   solver_options.minimizer_progress_to_stdout = false;
   ForceToleranceCallback callback(monitor);
   solver_options.callbacks.push_back(&callback);
+  // With gravity: the last iterate is kept (spring_problem.h).
+  spring_problem.AttachTo(&solver_options);
   double linear_solver_seconds = 0.0;
   RunSegments(
       options, monitor, &callback,
@@ -43,8 +45,9 @@ void RelaxWithTrustRegion(const Network& network, const RelaxOptions& options,
                               spring_problem.ResetReference());
         solver_options.max_num_iterations = max_iterations;
         solver_options.max_solver_time_in_seconds = max_seconds;
-        const SegmentResult result =
+        SegmentResult result =
             SolveSegment(solver_options, spring_problem.problem());
+        spring_problem.FinishSegment(&result);
         linear_solver_seconds += result.linear_solver_seconds;
         return result;
       },
