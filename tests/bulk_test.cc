@@ -250,6 +250,28 @@ TEST(Bulk, PerfectLatticeInAnInteriorBandHasHandCountedRatio) {
   EXPECT_DOUBLE_EQ(lifted[0].mean_count, 63.0 / 12.0);
 }
 
+// A network folded over itself (y reflected: row 12 now lies below row 4,
+// as under a gravity strong enough to pull it through the substrate) has no
+// band: every box side gets no boxes and R = NaN instead of an error.
+TEST(Bulk, FoldedNetworkHasNoBandAndNaNRatios) {
+  const Network network = Lattice(8, 16);
+  std::vector<double> position = ReferencePositions(network);
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    position[2 * n + 1] = -position[2 * n + 1];
+  }
+  BulkOptions options;
+  options.min_box = 1.0;
+  options.max_box = 4.0;
+  options.boxes_per_octave = 1;
+  const std::vector<DensityFluctuation> result =
+      DensityFluctuations(network, position, options);
+  ASSERT_EQ(result.size(), 3u);
+  for (const DensityFluctuation& point : result) {
+    EXPECT_EQ(point.boxes, 0);
+    EXPECT_TRUE(std::isnan(point.ratio));
+  }
+}
+
 TEST(Bulk, BandFollowsAUniformlyContractedNetwork) {
   // Contracting every y by 0.8 (as full relaxation roughly does) moves the
   // band edges with the rows, so the band holds the same rows 4 .. 11; the

@@ -244,6 +244,23 @@ std::vector<DensityFluctuation> DensityFluctuations(
   const double y_bottom =
       RelaxedRowHeight(layers, options.band_bottom * network.ly);
   const double y_top = RelaxedRowHeight(layers, options.band_top * network.ly);
+  if (!(y_top > y_bottom) || !std::isfinite(y_bottom) ||
+      !std::isfinite(y_top)) {
+    // No band: the rows have folded over each other (a network collapsed
+    // under network.gravity, say, whose upper rows hang below its lower
+    // ones). Every box side then fits no box: R = NaN, as for a band too
+    // thin for a side, so that the run and its ensemble go on.
+    std::vector<DensityFluctuation> result;
+    for (const double side : BoxSides(options)) {
+      DensityFluctuation empty;
+      empty.box_size = side;
+      empty.mean_count = kNaN;
+      empty.variance = kNaN;
+      empty.ratio = kNaN;
+      result.push_back(empty);
+    }
+    return result;
+  }
   std::vector<double> x;
   std::vector<double> y;
   for (int64_t node = 0; node < network.num_nodes(); ++node) {
