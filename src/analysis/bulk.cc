@@ -36,6 +36,16 @@ std::vector<double> BoxSides(const BulkOptions& options) {
 }
 
 // x mod width in [0, width) (also y mod the period of a periodic bulk).
+// A box side that fits no box: no boxes, R = NaN.
+DensityFluctuation NoBoxes(double side) {
+  DensityFluctuation empty;
+  empty.box_size = side;
+  empty.mean_count = kNaN;
+  empty.variance = kNaN;
+  empty.ratio = kNaN;
+  return empty;
+}
+
 double WrapX(double x, double width) {
   double wrapped = std::fmod(x, width);
   if (wrapped < 0.0) wrapped += width;
@@ -142,12 +152,7 @@ std::vector<DensityFluctuation> DensityFluctuationsOfPoints(
     if (across < 1.0 || up < 1.0) {
       // No box fits: keep the row (every realisation of an ensemble has the
       // same box sides), with no boxes and R = NaN.
-      DensityFluctuation empty;
-      empty.box_size = side;
-      empty.mean_count = kNaN;
-      empty.variance = kNaN;
-      empty.ratio = kNaN;
-      result.push_back(empty);
+      result.push_back(NoBoxes(side));
       continue;
     }
     if (across * up > static_cast<double>(kMaxBoxes)) {
@@ -251,14 +256,7 @@ std::vector<DensityFluctuation> DensityFluctuations(
     // ones). Every box side then fits no box: R = NaN, as for a band too
     // thin for a side, so that the run and its ensemble go on.
     std::vector<DensityFluctuation> result;
-    for (const double side : BoxSides(options)) {
-      DensityFluctuation empty;
-      empty.box_size = side;
-      empty.mean_count = kNaN;
-      empty.variance = kNaN;
-      empty.ratio = kNaN;
-      result.push_back(empty);
-    }
+    for (const double side : BoxSides(options)) result.push_back(NoBoxes(side));
     return result;
   }
   std::vector<double> x;
