@@ -10,15 +10,15 @@
 #include "experiment/files.h"
 
 namespace gelnet {
-namespace {
-
-std::string Number(double value) {
+std::string CsvNumber(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.17g", value);
   return buffer;
 }
+
+namespace {
 
 // "0.5", "1", "2.5": the q in column names.
 std::string QName(double q) {
@@ -38,7 +38,7 @@ std::string Table(const std::vector<std::string>& header,
   const size_t rows = columns.empty() ? 0 : columns.front()->size();
   for (size_t r = 0; r < rows; ++r) {
     for (size_t c = 0; c < columns.size(); ++c) {
-      csv << (c ? "," : "") << Number((*columns[c])[r]);
+      csv << (c ? "," : "") << CsvNumber((*columns[c])[r]);
     }
     csv << '\n';
   }
@@ -324,12 +324,12 @@ void WriteTopLevelTables(const std::string& out_dir,
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const ConcentrationSummary& row : rows) {
     const EnsembleAnalysis& e = row.ensemble;
-    const std::string prefix = Number(row.vacancy_concentration) + "," +
+    const std::string prefix = CsvNumber(row.vacancy_concentration) + "," +
                                std::to_string(e.realizations);
     hurst << prefix;
     for (size_t i = 0; i < q.size(); ++i) {
       hurst << ","
-            << Number(HurstAt(e.hurst, static_cast<int>(i), kTableLength));
+            << CsvNumber(HurstAt(e.hurst, static_cast<int>(i), kTableLength));
     }
     for (size_t i = 0; i < q.size(); ++i) {
       double error = nan;
@@ -340,7 +340,7 @@ void WriteTopLevelTables(const std::string& out_dir,
           }
         }
       }
-      hurst << "," << Number(error);
+      hurst << "," << CsvNumber(error);
     }
     hurst << '\n';
     // An ensemble without errors (one profile, gelnet analyze PROFILE.csv)
@@ -348,17 +348,17 @@ void WriteTopLevelTables(const std::string& out_dir,
     auto error_at = [nan](const std::vector<double>& errors, size_t i) {
       return i < errors.size() ? errors[i] : nan;
     };
-    saturation << prefix << "," << Number(e.width_saturation);
-    for (double value : e.saturation) saturation << "," << Number(value);
-    saturation << "," << Number(e.width_saturation_error);
+    saturation << prefix << "," << CsvNumber(e.width_saturation);
+    for (double value : e.saturation) saturation << "," << CsvNumber(value);
+    saturation << "," << CsvNumber(e.width_saturation_error);
     for (size_t i = 0; i < q.size(); ++i) {
-      saturation << "," << Number(error_at(e.saturation_error, i));
+      saturation << "," << CsvNumber(error_at(e.saturation_error, i));
     }
     saturation << '\n';
     crossover << prefix;
-    for (double value : e.crossover) crossover << "," << Number(value);
+    for (double value : e.crossover) crossover << "," << CsvNumber(value);
     for (size_t i = 0; i < q.size(); ++i) {
-      crossover << "," << Number(error_at(e.crossover_error, i));
+      crossover << "," << CsvNumber(error_at(e.crossover_error, i));
     }
     crossover << '\n';
   }

@@ -30,6 +30,10 @@
 
 namespace gelnet {
 
+// A number as the CSV files write it: 17 significant digits (reads back
+// exactly), nan and inf as NumPy reads them.
+std::string CsvNumber(double value);
+
 // A numeric CSV table: column names and rows.
 struct CsvTable {
   std::vector<std::string> columns;

@@ -43,16 +43,6 @@ std::string Quoted(const std::string& text) {
   return quoted + "\"";
 }
 
-// A number of a CSV file: 17 significant digits (reads back exactly), nan
-// and inf as NumPy reads them.
-std::string CsvNumber(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-  return buffer;
-}
-
 bool SameDirectory(const std::string& a, const std::string& b) {
   std::error_code error;
   const std::filesystem::path pa = std::filesystem::weakly_canonical(a, error);
