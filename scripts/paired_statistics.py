@@ -20,7 +20,10 @@ REFERENCE with its standard error over the networks (the energy in per cent
 of the reference's), the reference's mean, and whether |mean| <= 2 standard
 errors ("consistent with zero" at about 95%; differences below 1e-5 per cent
 of the energy or 1e-6 in the others, the same minimum to round-off, count as
-zero). --csv writes one row per (run,
+zero). REFERENCE (or a RUN) may also be CSV#NAME: the rows of run NAME in a
+--networks-csv file written earlier (data/relax_vacancies/*_networks.csv),
+so that a new variant is compared with a stored reference without rerunning
+it. --csv writes one row per (run,
 concentration, statistic); --networks-csv one row per network and run with
 every statistic.
 """
@@ -74,8 +77,25 @@ def network_statistics(directory, lag, gelnet, cache):
     return stats
 
 
+def load_networks_csv(spec):
+    """{(concentration dir, realisation dir): statistics} of CSV#NAME."""
+    path, name = spec.rsplit("#", 1)
+    runs = {}
+    for row in read_rows(path):
+        if row["run"] != name:
+            continue
+        key = ("c" + row["concentration"], "r" + row["realization"])
+        runs[key] = {k: float(v) for k, v in row.items()
+                     if k not in ("run", "concentration", "realization")}
+    if not runs:
+        sys.exit(f"paired_statistics.py: no rows of run {name} in {path}")
+    return runs
+
+
 def load(spec, lag, gelnet, cache):
     """{(concentration dir, realisation dir): statistics} of a run."""
+    if ".csv#" in spec:
+        return load_networks_csv(spec)
     runs = {}
     for directory in spec.split(","):
         found = glob.glob(os.path.join(directory, "c*", "r*", "summary.yaml"))

@@ -17,6 +17,7 @@ add_library(gelnet_relax
   minimizers/gradient.cc
   minimizers/trust_region.cc
   minimizers/fire.cc
+  minimizers/gradient_flow.cc
   minimizers/preconditioned_lbfgs.cc
   minimizers/newton.cc
   minimizers/more_thuente.cc

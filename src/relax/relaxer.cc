@@ -232,6 +232,7 @@ bool MinimizerSupportsCheckpoints(MinimizerType minimizer) {
     case MinimizerType::kNonlinearCg:
     case MinimizerType::kFire:
     case MinimizerType::kPreconditionedLbfgs:
+    case MinimizerType::kGradientFlow:
       return true;
     default:
       return false;

@@ -51,6 +51,11 @@ enum class MinimizerType {
   // LBFGS) on the fused energy, capped at RelaxOptions::paper.max_evaluations
   // energy-and-gradient evaluations (relax/minimizers/paper_lbfgs.h).
   kPaperLbfgs,
+  // Overdamped dynamics dx/dt = -grad E (one friction per coordinate)
+  // integrated by backward Euler with adaptive steps, each step a proximal
+  // subproblem solved by L-BFGS preconditioned by the clipped Hessian plus
+  // the step's 1/h (RelaxOptions::flow, relax/minimizers/gradient_flow.h).
+  kGradientFlow,
 };
 
 // The preconditioner of preconditioned_lbfgs.
@@ -331,6 +336,31 @@ struct NewtonOptions {
   double max_step = 0.25;
 };
 
+// Minimizer gradient_flow: backward Euler on dx/dt = -grad E,
+//   x_{n+1} = argmin_x E(x) + |x - x_n|^2 / (2 h_n),
+// with h_n chosen so that the local error of each step stays near
+// error_tolerance (relax/minimizers/gradient_flow.h).
+struct GradientFlowOptions {
+  // The first step h_0, in the time units of the dynamics (k = 1 / l0 per
+  // spring, unit friction). The error control corrects a poor choice within
+  // a few steps. Requires > 0.
+  double initial_time_step = 0.02;
+  // Local error per step, max over the free coordinates, in lattice
+  // spacings: h_n^2 / (h_n + h_{n-1}) max_i |v_n,i - v_{n-1},i| with
+  // v_n = (x_n - x_{n-1}) / h_n. A step more than twice over is repeated
+  // with a smaller h. Requires > 0.
+  double error_tolerance = 1e-2;
+  // Largest growth of h from one step to the next. Requires > 1.
+  double max_step_growth = 4.0;
+  // Each step's subproblem is solved until max_i |dE/dx_i + (x_i - x_n,i) /
+  // h_n| is below this times error_tolerance / h_n (its error in x is then
+  // at most this fraction of the tolerance), or below a tenth of
+  // force_tolerance. Requires > 0 and < 1.
+  double subproblem_tolerance = 0.1;
+  // Ceres max_num_iterations of one step's subproblem. Requires >= 1.
+  int max_subproblem_iterations = 1000;
+};
+
 // Minimizer paper_lbfgs: the relaxation the paper ran (Buendia, Mitchell and
 // Rikvold 2002: "the L-BFGS subroutine ... must be called about 3 x 10^4
 // times"), with the settings of Liu and Nocedal's LBFGS code. The line-search
@@ -519,6 +549,7 @@ struct RelaxOptions {
   PaperLbfgsOptions paper;
   PreconditionerOptions preconditioned;
   NewtonOptions newton;
+  GradientFlowOptions flow;
   DisplayOptions display;
 
   // Every key within its bounds (RelaxOptionTable()) and the cross-key
@@ -599,6 +630,11 @@ struct RelaxSummary {
   // found in floppy parts (-1: not analysed), and the time it took.
   int64_t floppy_nodes = -1;
   double rigidity_seconds = 0.0;
+  // gradient_flow: accepted and repeated steps, and the time of the
+  // dynamics reached (the sum of the accepted h_n).
+  int64_t flow_steps = 0;
+  int64_t flow_rejected_steps = 0;
+  double flow_time = 0.0;
   // preconditioned_lbfgs: one entry per refresh of the preconditioner
   // after the first factorisation: iteration, total energy at the end of
   // the segment before it and at the start of the segment after it, and

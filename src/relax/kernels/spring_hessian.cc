@@ -124,4 +124,11 @@ void SpringHessian::Assemble(const double* x, HessianKind kind,
   }
 }
 
+void SpringHessian::AddToDiagonal(double shift) {
+  for (int64_t n = 0; n < num_free_; ++n) {
+    values_[diagonal00_[n]] += shift;
+    values_[diagonal01_[n] + 1] += shift;
+  }
+}
+
 }  // namespace gelnet

@@ -46,6 +46,9 @@ class SpringHessian {
                 const std::vector<uint8_t>* shifted = nullptr,
                 double unshifted_relative_shift = 0.0);
 
+  // Adds `shift` (absolute) to every diagonal entry.
+  void AddToDiagonal(double shift);
+
   // The mean diagonal entry of the last Assemble() before its shift.
   double mean_diagonal() const { return mean_diagonal_; }
 

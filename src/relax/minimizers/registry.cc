@@ -2,6 +2,7 @@
 
 #include "relax/minimizers/fire.h"
 #include "relax/minimizers/gradient.h"
+#include "relax/minimizers/gradient_flow.h"
 #include "relax/minimizers/lbfgs.h"
 #include "relax/minimizers/newton.h"
 #include "relax/minimizers/paper_lbfgs.h"
@@ -31,6 +32,8 @@ const std::vector<MinimizerEntry>& MinimizerTable() {
      "Newton steps on the shifted full Hessian with a backtracking line search"},
     {MinimizerType::kPaperLbfgs, "paper_lbfgs", RelaxWithPaperLbfgs,
      "the paper's protocol: Liu-Nocedal L-BFGS (m 5, More-Thuente line search), at most 3e4 evaluations"},
+    {MinimizerType::kGradientFlow, "gradient_flow", RelaxWithGradientFlow,
+     "backward Euler on the overdamped dynamics dx/dt = -dE/dx with adaptive steps, each a preconditioned proximal subproblem"},
   };
   // clang-format on
   return *kTable;
