@@ -225,6 +225,9 @@ RealizationResult SampleResult() {
   result.relax.factor_nonzeros = 123456789012;
   result.relax.linear_solver_seconds = 0.75;
   result.relax.solve_seconds = 1.0 / 3.0;
+  result.relax.flow_steps = 1234;
+  result.relax.flow_rejected_steps = 56;
+  result.relax.flow_time = 1.0 / 9.0 * 1e6;
   result.relax.refreshes.push_back({1200, 1.0 / 7.0, 1.0 / 7.0, 9.5e-3});
   result.relax.refreshes.push_back({2400, 0.1 + 0.7, 0.8, 9.9e-5});
   return result;
@@ -261,6 +264,9 @@ TEST(SummaryFile, RoundTripsEveryFieldExactly) {
   EXPECT_EQ(read.relax.linear_solver_seconds,
             result.relax.linear_solver_seconds);
   EXPECT_EQ(read.relax.solve_seconds, result.relax.solve_seconds);
+  EXPECT_EQ(read.relax.flow_steps, result.relax.flow_steps);
+  EXPECT_EQ(read.relax.flow_rejected_steps, result.relax.flow_rejected_steps);
+  EXPECT_EQ(read.relax.flow_time, result.relax.flow_time);
   ASSERT_EQ(read.relax.refreshes.size(), result.relax.refreshes.size());
   for (size_t i = 0; i < result.relax.refreshes.size(); ++i) {
     EXPECT_EQ(read.relax.refreshes[i].iteration,

@@ -1,6 +1,7 @@
 // Tests of Relax(): one body per behaviour, run over every minimiser.
 #include "relax/relaxer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -32,8 +33,9 @@ struct IndependentState {
   double max_force = 0.0;
 };
 
-IndependentState EvaluateIndependently(const Network& network,
-                                       const std::vector<double>& u) {
+IndependentState EvaluateIndependently(
+    const Network& network, const std::vector<double>& u,
+    std::vector<double>* gradient_out = nullptr) {
   IndependentState state;
   std::vector<long double> gradient(2 * network.num_nodes(), 0.0L);
   for (int64_t s = 0; s < network.num_springs(); ++s) {
@@ -66,6 +68,14 @@ IndependentState EvaluateIndependently(const Network& network,
     gradient[2 * n + 1] += network.gravity;
   }
   state.energy += state.gravity_energy;
+  if (gradient_out != nullptr) {
+    gradient_out->assign(gradient.size(), 0.0);
+    for (int64_t n = 0; n < network.num_nodes(); ++n) {
+      if (network.node_fixed[n]) continue;
+      (*gradient_out)[2 * n] = static_cast<double>(gradient[2 * n]);
+      (*gradient_out)[2 * n + 1] = static_cast<double>(gradient[2 * n + 1]);
+    }
+  }
   for (int64_t n = 0; n < network.num_nodes(); ++n) {
     if (network.node_fixed[n]) continue;
     state.max_force = std::max(
@@ -929,6 +939,64 @@ TEST(PaperLbfgs, FirstStepIsAlongTheSteepestDescentDirection) {
   }
   // Anti-parallel: cos(u, g) = -1.
   EXPECT_NEAR(ug / std::sqrt(uu * gg), -1.0, 1e-6);
+}
+
+// The largest distance between the nodes of two configurations.
+double LargestNodeDistance(const std::vector<double>& u,
+                           const std::vector<double>& v) {
+  double largest = 0.0;
+  for (size_t i = 0; i + 1 < u.size(); i += 2) {
+    largest = std::max(largest, std::hypot(u[i] - v[i], u[i + 1] - v[i + 1]));
+  }
+  return largest;
+}
+
+TEST(GradientFlow, EndsWhereTheOverdampedDynamicsEnds) {
+  // A network with floppy parts has flat valleys of minima, and where a
+  // relaxation ends along them depends on its path. gradient_flow follows
+  // du/dt = -dE/du: its end point must be that of the dynamics integrated
+  // independently here by explicit Euler with a step far below the
+  // stiffest mode's 2 / lambda_max (lambda_max <= 4 max_n sum_s k_s at
+  // node n), on the independent force field.
+  const Network network = MakeNetwork(8, 6, 0.35, 4);
+  std::vector<double> node_stiffness(network.num_nodes(), 0.0);
+  for (int64_t s = 0; s < network.num_springs(); ++s) {
+    node_stiffness[network.spring_a[s]] += network.stiffness[s];
+    node_stiffness[network.spring_b[s]] += network.stiffness[s];
+  }
+  const double lambda_max =
+      4.0 * *std::max_element(node_stiffness.begin(), node_stiffness.end());
+  const double dt = 0.1 / lambda_max;
+  std::vector<double> euler(2 * network.num_nodes(), 0.0), gradient;
+  int64_t steps = 0;
+  while (EvaluateIndependently(network, euler, &gradient).max_force > 1e-9 &&
+         steps < 20000000) {
+    for (size_t i = 0; i < euler.size(); ++i) euler[i] -= dt * gradient[i];
+    ++steps;
+  }
+  ASSERT_LT(EvaluateIndependently(network, euler).max_force, 1e-9);
+
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kGradientFlow;
+  options.display.quiet = true;
+  options.threads = 1;
+  // The subproblems' line searches stall near max force 4e-9 here.
+  options.force_tolerance = 1e-8;
+  options.flow.error_tolerance = 1e-4;
+  std::vector<double> flow;
+  const RelaxSummary flow_summary = Relax(network, options, &flow);
+  ASSERT_TRUE(flow_summary.converged) << flow_summary.termination_message;
+  EXPECT_LT(LargestNodeDistance(flow, euler), 1e-2) << steps << " Euler steps";
+
+  // The network does have a path-dependent end: the floor preconditioner,
+  // which moves floppy parts as a whole, ends elsewhere.
+  options.minimizer = MinimizerType::kPreconditionedLbfgs;
+  options.preconditioned.with_vacancies.shift = 1e-6;
+  options.preconditioned.with_vacancies.shift_scope = ShiftScope::kAll;
+  options.preconditioned.with_vacancies.warmup_iterations = 0;
+  std::vector<double> floor;
+  ASSERT_TRUE(Relax(network, options, &floor).converged);
+  EXPECT_GT(LargestNodeDistance(floor, euler), 0.1);
 }
 
 TEST(RelaxStatistical, EveryMinimizerReachesTheSameEnergyPerSpringWithinNoise) {

@@ -114,6 +114,11 @@ std::string SummaryYaml(const RealizationResult& result) {
   out << YAML::Key << "floppy_nodes" << YAML::Value << relax.floppy_nodes;
   out << YAML::Key << "rigidity_seconds" << YAML::Value
       << Exact(relax.rigidity_seconds);
+  // gradient_flow's steps (zeros for the other minimisers).
+  out << YAML::Key << "flow_steps" << YAML::Value << relax.flow_steps;
+  out << YAML::Key << "flow_rejected_steps" << YAML::Value
+      << relax.flow_rejected_steps;
+  out << YAML::Key << "flow_time" << YAML::Value << Exact(relax.flow_time);
   out << YAML::Key << "refreshes" << YAML::Value << YAML::BeginSeq;
   for (const RelaxSummary::Refresh& refresh : relax.refreshes) {
     out << YAML::Flow << YAML::BeginMap;
@@ -257,6 +262,13 @@ RealizationResult ParseSummaryYaml(const std::string& text,
     if (work["floppy_nodes"]) {
       relax.floppy_nodes = Field<int64_t>(work, "floppy_nodes", source);
       relax.rigidity_seconds = Field<double>(work, "rigidity_seconds", source);
+    }
+    // Written since gradient_flow; older summaries: zeros.
+    if (work["flow_steps"]) {
+      relax.flow_steps = Field<int64_t>(work, "flow_steps", source);
+      relax.flow_rejected_steps =
+          Field<int64_t>(work, "flow_rejected_steps", source);
+      relax.flow_time = Field<double>(work, "flow_time", source);
     }
     const YAML::Node refreshes = work["refreshes"];
     if (!refreshes || !refreshes.IsSequence()) {

@@ -359,6 +359,7 @@ struct GradientFlowOptions {
   double subproblem_tolerance = 0.1;
   // Ceres max_num_iterations of one step's subproblem. Requires >= 1.
   int max_subproblem_iterations = 1000;
+
 };
 
 // Minimizer paper_lbfgs: the relaxation the paper ran (Buendia, Mitchell and

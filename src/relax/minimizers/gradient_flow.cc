@@ -103,6 +103,12 @@ class ProximalEnergy {
     *energy_change = last_energy_change_;
   }
 
+  double EnergyChangeAt(const double* z) const {
+    double force, residual, energy_change;
+    StateAt(z, &force, &residual, &energy_change);
+    return energy_change;
+  }
+
   double solve_seconds() const { return solve_seconds_; }
 
  private:
@@ -182,8 +188,11 @@ class StepCallback final : public ceres::IterationCallback {
 constexpr double kRefactorWeightRatio = 2.0;
 constexpr int64_t kRefactorIterations = 30;
 // The run has stalled (at the precision floor) when this many steps in a
-// row, accepted or repeated, have not lowered the lowest max force.
+// row, accepted or repeated, have neither lowered the lowest max force nor
+// the energy by more than kStallEnergy of it (the max force of a flow need
+// not fall while it drifts along a valley; its energy always does).
 constexpr int kStallSteps = 100;
+constexpr double kStallEnergy = 1e-13;
 
 }  // namespace
 
@@ -300,7 +309,9 @@ void RelaxWithGradientFlow(const Network& network, const RelaxOptions& options,
           total.minimizer_other_seconds += part.minimizer_other_seconds;
           last_step_iterations = part.iterations;
           function.ToDisplacements(z.data(), x_new.data());
-          if (force_callback.lowest_max_force() < lowest_force) {
+          const double energy_drop = -function.EnergyChangeAt(z.data());
+          if (force_callback.lowest_max_force() < lowest_force ||
+              energy_drop > kStallEnergy * std::fabs(anchor_energy)) {
             lowest_force = force_callback.lowest_max_force();
             steps_without_progress = 0;
           } else if (++steps_without_progress >= kStallSteps) {
