@@ -23,7 +23,9 @@ of the energy or 1e-6 in the others, the same minimum to round-off, count as
 zero). REFERENCE (or a RUN) may also be CSV#NAME: the rows of run NAME in a
 --networks-csv file written earlier (data/relax_vacancies/*_networks.csv),
 so that a new variant is compared with a stored reference without rerunning
-it. --csv writes one row per (run,
+it. A REFERENCE of several specs joined by "+" (e.g. CSV#lbfgs+CSV#fused_lbfgs)
+is their network-by-network mean: two runs of the same algorithm that differ
+only in rounding, whose end points differ where the landscape is flat. --csv writes one row per (run,
 concentration, statistic); --networks-csv one row per network and run with
 every statistic.
 """
@@ -94,6 +96,12 @@ def load_networks_csv(spec):
 
 def load(spec, lag, gelnet, cache):
     """{(concentration dir, realisation dir): statistics} of a run."""
+    if "+" in spec:
+        parts = [load(part, lag, gelnet, cache) for part in spec.split("+")]
+        keys = set(parts[0]).intersection(*parts[1:])
+        return {key: {statistic: sum(part[key][statistic] for part in parts) / len(parts)
+                      for statistic in parts[0][key]}
+                for key in keys}
     if ".csv#" in spec:
         return load_networks_csv(spec)
     runs = {}
