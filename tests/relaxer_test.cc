@@ -547,9 +547,9 @@ INSTANTIATE_TEST_SUITE_P(Minimizers, RelaxEveryMinimizer,
                          });
 
 TEST(MinimizerTable, HasOneRowPerMinimizerTypeWithDistinctNames) {
-  // The enum is dense from kLbfgs to kPaperLbfgs: every value has exactly one
+  // The enum is dense from kLbfgs to kGradientFlow: every value has exactly one
   // row (with a function), and names convert both ways through the table.
-  const int last = static_cast<int>(MinimizerType::kPaperLbfgs);
+  const int last = static_cast<int>(MinimizerType::kGradientFlow);
   ASSERT_EQ(MinimizerTable().size(), static_cast<size_t>(last + 1));
   std::vector<std::string> seen;
   for (int value = 0; value <= last; ++value) {
@@ -1002,7 +1002,8 @@ TEST(GradientFlow, EndsWhereTheOverdampedDynamicsEnds) {
 TEST(RelaxStatistical, EveryMinimizerReachesTheSameEnergyPerSpringWithinNoise) {
   // Different minimisers stop in different nearby minima of a frustrated
   // network; over three 12 x 10 networks their mean energies per spring
-  // agree within 5% (measured: 0.0510 to 0.0521, L-BFGS highest).
+  // agree within 5% (measured: 0.0509 to 0.0523, gradient_flow lowest,
+  // preconditioned_lbfgs highest).
   const std::vector<std::string> names = MinimizerTypeNames();
   std::vector<double> mean(names.size(), 0.0);
   for (int seed = 1; seed <= 3; ++seed) {
