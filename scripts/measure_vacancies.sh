@@ -55,6 +55,9 @@ variant_sets() {
     floppy_warmup_1e-3) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioned_vacancy_warmup_iterations=0 relax.preconditioned_warmup_force=1e-3" ;;
     floppy_warmup_1e-4) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioned_vacancy_warmup_iterations=0 relax.preconditioned_warmup_force=1e-4" ;;
     gradient_flow) echo "relax.minimizer=gradient_flow" ;;
+    # The floppy shift raised to 1e-1: agrees with plain L-BFGS about as
+    # well as plain L-BFGS of rank 10 does (docs/performance.md).
+    floppy_shift_1e-1) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner_vacancy_shift=1e-1" ;;
     custom) echo "" ;;
     *) echo "unknown variant $1" >&2; exit 2 ;;
   esac
