@@ -5,10 +5,12 @@
 #define GELNET_RELAX_MINIMIZERS_CERES_COMMON_H_
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <string>
 
+#include "ceres/first_order_function.h"
 #include "ceres/gradient_problem.h"
 #include "ceres/gradient_problem_solver.h"
 #include "ceres/iteration_callback.h"
@@ -135,6 +137,27 @@ void SetLineSearchOptions(const RelaxOptions& options,
   ceres_options->logging_type = ceres::SILENT;
   ceres_options->minimizer_progress_to_stdout = false;
 }
+
+// The Ceres face of a function object with num_parameters() and
+// Evaluate(z, cost, gradient) (gradient may be null): a non-finite cost is
+// reported to Ceres as a failed evaluation.
+template <typename Function>
+class CeresFirstOrderFunction final : public ceres::FirstOrderFunction {
+ public:
+  explicit CeresFirstOrderFunction(const Function* function)
+      : function_(function) {}
+  bool Evaluate(const double* z, double* cost,
+                double* gradient) const override {
+    function_->Evaluate(z, cost, gradient);
+    return std::isfinite(*cost);
+  }
+  int NumParameters() const override {
+    return static_cast<int>(function_->num_parameters());
+  }
+
+ private:
+  const Function* function_;
+};
 
 // What one ceres::Solve of a segment reports back to the restart loop.
 struct SegmentResult {

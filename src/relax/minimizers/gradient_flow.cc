@@ -9,7 +9,6 @@
 #include <memory>
 #include <string>
 
-#include "ceres/first_order_function.h"
 #include "ceres/gradient_problem.h"
 #include "ceres/gradient_problem_solver.h"
 #include "relax/kernels/fused_energy.h"
@@ -124,23 +123,6 @@ class ProximalEnergy {
   mutable double solve_seconds_ = 0.0;
 };
 
-class CeresProximalEnergy final : public ceres::FirstOrderFunction {
- public:
-  explicit CeresProximalEnergy(const ProximalEnergy* function)
-      : function_(function) {}
-  bool Evaluate(const double* z, double* cost,
-                double* gradient) const override {
-    function_->Evaluate(z, cost, gradient);
-    return std::isfinite(*cost);
-  }
-  int NumParameters() const override {
-    return static_cast<int>(function_->num_parameters());
-  }
-
- private:
-  const ProximalEnergy* function_;
-};
-
 // Reports the true energy and max force of every subproblem iteration to the
 // shared force criterion, and ends the subproblem once its own max force is
 // below the step's target. Requires update_state_every_iteration.
@@ -216,7 +198,8 @@ void RelaxWithGradientFlow(const Network& network, const RelaxOptions& options,
                         options.preconditioned.precision, options.threads);
   double factorization_seconds = SecondsSince(analysis_start);
   ProximalEnergy function(&energy, &factor);
-  ceres::GradientProblem problem(new CeresProximalEnergy(&function));
+  ceres::GradientProblem problem(
+      new CeresFirstOrderFunction<ProximalEnergy>(&function));
 
   ceres::GradientProblemSolver::Options solver_options;
   SetLineSearchOptions(options, ceres::LBFGS, &solver_options);

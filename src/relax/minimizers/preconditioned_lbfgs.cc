@@ -7,7 +7,6 @@
 #include <cstring>
 #include <functional>
 
-#include "ceres/first_order_function.h"
 #include "ceres/gradient_problem.h"
 #include "ceres/gradient_problem_solver.h"
 #include "relax/linalg/sparse_cholesky.h"
@@ -22,24 +21,6 @@ using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
-// The Ceres face of PreconditionedEnergy.
-class CeresPreconditionedEnergy final : public ceres::FirstOrderFunction {
- public:
-  explicit CeresPreconditionedEnergy(const PreconditionedEnergy* function)
-      : function_(function) {}
-  bool Evaluate(const double* z, double* cost,
-                double* gradient) const override {
-    function_->Evaluate(z, cost, gradient);
-    return std::isfinite(*cost);
-  }
-  int NumParameters() const override {
-    return static_cast<int>(function_->num_parameters());
-  }
-
- private:
-  const PreconditionedEnergy* function_;
-};
 
 // Reports the TRUE max force (of grad_x E, not grad_z f) to the shared
 // force-criterion callback, and ends a segment when the refresh rule asks
@@ -221,7 +202,8 @@ void RelaxWithPreconditionedLbfgs(
       make_preconditioner(network, options);
   PreconditionedEnergy function(&energy, preconditioner.get());
   // The problem owns its (thin) function.
-  ceres::GradientProblem problem(new CeresPreconditionedEnergy(&function));
+  ceres::GradientProblem problem(
+      new CeresFirstOrderFunction<PreconditionedEnergy>(&function));
 
   ceres::GradientProblemSolver::Options solver_options;
   SetLineSearchOptions(options, ceres::LBFGS, &solver_options);
