@@ -1112,6 +1112,80 @@ TEST(PreconditionedLbfgs, WarmupRunsPlainLbfgsForItsIterationsFirst) {
   }
 }
 
+TEST(PreconditionedLbfgs, AResumedRunFinishesItsWarmupAndCountsIt) {
+  const Network network = MakeNetwork(24, 16, 0.2, 5);
+  ASSERT_GT(network.vacancies, 0);
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kPreconditionedLbfgs;
+  options.display.quiet = true;
+  options.display.trace_every_iteration = true;
+  options.checkpoint_seconds = 1e-9;  // a checkpoint at every iteration
+  const auto relax_with_checkpoints =
+      [&](std::vector<RelaxCheckpoint>* checkpoints) {
+        std::vector<double> u;
+        return Relax(network, options, &u, nullptr, nullptr,
+                     [checkpoints](const RelaxCheckpoint& checkpoint) {
+                       checkpoints->push_back(checkpoint);
+                     });
+      };
+  const auto resume_from = [&](const RelaxCheckpoint& checkpoint) {
+    RelaxOptions resumed = options;
+    resumed.checkpoint_seconds = 0.0;
+    std::vector<double> u;
+    return Relax(network, resumed, &u, nullptr, &checkpoint);
+  };
+  const auto at_iteration = [](const std::vector<RelaxCheckpoint>& all,
+                               int64_t iteration) {
+    for (const RelaxCheckpoint& checkpoint : all) {
+      if (checkpoint.iterations == iteration) return checkpoint;
+    }
+    ADD_FAILURE() << "no checkpoint at iteration " << iteration;
+    return RelaxCheckpoint();
+  };
+
+  // A warm-up of 40 iterations, killed after 15 and after 60.
+  options.preconditioned.with_vacancies.warmup_iterations = 40;
+  std::vector<RelaxCheckpoint> checkpoints;
+  const RelaxSummary full = relax_with_checkpoints(&checkpoints);
+  ASSERT_TRUE(full.converged) << full.BriefReport();
+  ASSERT_EQ(full.warmup_iterations, 40);
+  const RelaxCheckpoint in_warmup = at_iteration(checkpoints, 15);
+  EXPECT_EQ(in_warmup.state_integers, (std::vector<int64_t>{0, 0}));
+  const RelaxSummary from_warmup = resume_from(in_warmup);
+  EXPECT_TRUE(from_warmup.converged) << from_warmup.BriefReport();
+  EXPECT_EQ(from_warmup.warmup_iterations, 40);
+  const RelaxCheckpoint after_warmup = at_iteration(checkpoints, 60);
+  EXPECT_EQ(after_warmup.state_integers, (std::vector<int64_t>{1, 40}));
+  const RelaxSummary from_after = resume_from(after_warmup);
+  EXPECT_TRUE(from_after.converged) << from_after.BriefReport();
+  EXPECT_EQ(from_after.warmup_iterations, 40);
+  EXPECT_GE(from_after.factorizations, 1);
+
+  // A warm-up to a max force of 1e-2, killed half-way through it: the
+  // resumed run goes on with plain L-BFGS until the force is below 1e-2.
+  options.preconditioned.with_vacancies.warmup_iterations = 0;
+  options.preconditioned.warmup_force = 1e-2;
+  checkpoints.clear();
+  const RelaxSummary by_force = relax_with_checkpoints(&checkpoints);
+  ASSERT_TRUE(by_force.converged) << by_force.BriefReport();
+  ASSERT_GT(by_force.warmup_iterations, 10);
+  const RelaxCheckpoint half_way =
+      at_iteration(checkpoints, by_force.warmup_iterations / 2);
+  const RelaxSummary resumed = resume_from(half_way);
+  EXPECT_TRUE(resumed.converged) << resumed.BriefReport();
+  EXPECT_GT(resumed.warmup_iterations, half_way.iterations);
+  EXPECT_LT(resumed.warmup_iterations, resumed.iterations);
+  for (const TracePoint& point : resumed.trace) {
+    if (point.iteration > half_way.iterations &&
+        point.iteration < resumed.warmup_iterations) {
+      EXPECT_GE(point.max_force, 1e-2) << "iteration " << point.iteration;
+    }
+    if (point.iteration == resumed.warmup_iterations) {
+      EXPECT_LT(point.max_force, 1e-2);
+    }
+  }
+}
+
 TEST(PreconditionedLbfgs, AWarmupToConvergenceIsPlainFusedLbfgs) {
   const Network network = MakeNetwork(24, 16, 0.0, 6);
   RelaxOptions options;

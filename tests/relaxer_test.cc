@@ -345,6 +345,17 @@ TEST_P(RelaxEveryMinimizer, ResumedFromACheckpointMeetsTheSameCriterion) {
   // the trace's energy at that iteration.
   EXPECT_NEAR(NetworkEnergy(network, middle.displacement, nullptr),
               middle.trace.back().energy, 1e-9 * full.initial_energy);
+  // Each checkpoint counts the evaluations made up to it, those of the
+  // segment it interrupts included: the last one, taken at the iteration
+  // that met the criterion, holds all of the run's.
+  for (size_t i = 1; i < checkpoints.size(); ++i) {
+    ASSERT_GE(checkpoints[i].evaluations, checkpoints[i - 1].evaluations)
+        << "checkpoint " << i;
+    ASSERT_GE(checkpoints[i].evaluations, checkpoints[i].iterations)
+        << "checkpoint " << i;
+  }
+  EXPECT_EQ(checkpoints.back().iterations, full.iterations);
+  EXPECT_EQ(checkpoints.back().evaluations, full.evaluations);
 
   options.checkpoint_seconds = 0.0;
   std::vector<double> u_resumed(u_full.size(), 0.0);
@@ -355,6 +366,7 @@ TEST_P(RelaxEveryMinimizer, ResumedFromACheckpointMeetsTheSameCriterion) {
   EXPECT_TRUE(resumed.resumed);
   EXPECT_EQ(resumed.resumed_at_iteration, middle.iterations);
   EXPECT_GT(resumed.iterations, middle.iterations);
+  EXPECT_GT(resumed.evaluations, middle.evaluations);
   EXPECT_EQ(resumed.initial_energy, full.initial_energy);
   EXPECT_GE(resumed.wall_seconds, middle.wall_seconds);
   EXPECT_EQ(resumed.trace.front().iteration, 0);

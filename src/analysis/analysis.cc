@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "analysis/synthetic.h"
+#include "util/clock.h"
 
 namespace gelnet {
 namespace {
@@ -174,7 +175,7 @@ NetworkAnalysis AnalyzeNetwork(const Network& network,
                                const AnalysisOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   NetworkAnalysis analysis;
   analysis.has_surface = !network.periodic_y;
   if (analysis.has_surface) {
@@ -184,9 +185,7 @@ NetworkAnalysis AnalyzeNetwork(const Network& network,
   }
   analysis.bulk = DensityFluctuations(network, position, options.bulk);
   analysis.layers = LayerProfile(network, position);
-  analysis.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
+  analysis.seconds = SecondsSince(start);
   return analysis;
 }
 

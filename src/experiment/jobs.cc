@@ -20,19 +20,14 @@
 #include "experiment/files.h"
 #include "experiment/runner.h"
 #include "experiment/tasks.h"
+#include "util/clock.h"
 
 namespace gelnet {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 volatile sig_atomic_t g_stop_signal = 0;
 
 void OnStopSignal(int signal) { g_stop_signal = signal; }
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 std::string Duration(double seconds) {
   char text[32];

@@ -17,6 +17,7 @@
 #include "network/network.h"
 #include "relax/kernels/energy.h"
 #include "relax/relaxer.h"
+#include "util/clock.h"
 
 namespace gelnet {
 namespace {
@@ -267,12 +268,9 @@ RunReport RunExperiment(const ExperimentConfig& config,
 
     NetworkOptions network_options = config.network;
     network_options.vacancy_concentration = c;
-    const auto build_start = std::chrono::steady_clock::now();
+    const auto build_start = Clock::now();
     const Network network = BuildNetwork(network_options, result.seed);
-    result.network_build_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                      build_start)
-            .count();
+    result.network_build_seconds = SecondsSince(build_start);
     result.vacancies = network.vacancies;
     result.discarded_nodes = network.discarded_nodes;
     result.nodes = network.num_nodes();

@@ -80,6 +80,7 @@ bool ConvergenceMonitor::Observe(int64_t session_iteration, double energy,
       session_seconds - last_checkpoint_seconds_ >= checkpoint_seconds_) {
     RelaxCheckpoint checkpoint = base_;
     capture_(&checkpoint);
+    if (!outer_state_.empty()) checkpoint.state_integers = outer_state_;
     checkpoint.iterations = iteration;
     checkpoint.evaluations += base_.evaluations;
     checkpoint.restarts += base_.restarts;

@@ -69,6 +69,13 @@ class ConvergenceMonitor {
   void set_checkpoint_capture(CheckpointCapture capture) {
     capture_ = std::move(capture);
   }
+  // Integers that a minimiser running another one inside it
+  // (preconditioned_lbfgs's plain warm-up) puts into every checkpoint's
+  // state_integers, after the inner minimiser's capture: which phase the
+  // run is in, and what the resumed run needs of the phases before.
+  void set_checkpoint_outer_state(std::vector<int64_t> state_integers) {
+    outer_state_ = std::move(state_integers);
+  }
   int checkpoints_written() const { return checkpoints_written_; }
 
  private:
@@ -100,6 +107,7 @@ class ConvergenceMonitor {
   double last_checkpoint_seconds_ = 0.0;
   CheckpointSink sink_;
   CheckpointCapture capture_;
+  std::vector<int64_t> outer_state_;
   RelaxCheckpoint base_;
   int checkpoints_written_ = 0;
   const RelaxCheckpoint* resumed_from_ = nullptr;

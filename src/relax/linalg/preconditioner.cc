@@ -5,17 +5,9 @@
 
 #include "network/rigidity.h"
 #include "relax/linalg/sparse_cholesky.h"
+#include "util/clock.h"
 
 namespace gelnet {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-}  // namespace
 
 CholeskyPreconditioner::CholeskyPreconditioner(const Network& network,
                                                const RelaxOptions& options)

@@ -11,6 +11,7 @@
 #include "cholmod.h"
 #include "relax/kernels/thread_pool.h"
 #include "relax/linalg/supernodal_kernels.h"
+#include "util/clock.h"
 
 namespace gelnet {
 
@@ -40,11 +41,6 @@ namespace {
 
 using Index = SuiteSparse_long;
 
-double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
 }  // namespace
 
 SparseCholesky::SparseCholesky(const SpringHessian& matrix,
@@ -53,7 +49,7 @@ SparseCholesky::SparseCholesky(const SpringHessian& matrix,
     : cholmod_(std::make_unique<Cholmod>()),
       precision_(precision),
       size_(matrix.size()) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   cholmod_common& c = cholmod_->common;
   c.supernodal = CHOLMOD_SUPERNODAL;
   c.final_asis = 1;
@@ -96,7 +92,7 @@ SparseCholesky::SparseCholesky(const SpringHessian& matrix,
     inverse_diagonal_float_.assign(size_, 0.0f);
   }
   if (threads >= 2) pool_ = std::make_unique<ThreadPool>(2);
-  analysis_seconds_ = Seconds(start);
+  analysis_seconds_ = SecondsSince(start);
 }
 
 SparseCholesky::~SparseCholesky() = default;

@@ -29,15 +29,24 @@ class ForceToleranceCallback final : public ceres::IterationCallback {
   explicit ForceToleranceCallback(ConvergenceMonitor* monitor)
       : monitor_(monitor) {}
 
-  // A new ceres::Solve starts after `iterations` earlier iterations, with the
-  // energy referenced so that E = Ceres cost + reference_energy.
-  void StartSegment(int64_t iterations, double reference_energy) {
+  // A new ceres::Solve starts after `iterations` earlier iterations and
+  // `evaluations` earlier energy evaluations (Ceres' counts of the solves
+  // before), with the energy referenced so that E = Ceres cost +
+  // reference_energy.
+  void StartSegment(int64_t iterations, int64_t evaluations,
+                    double reference_energy) {
     iteration_offset_ = iterations;
+    evaluations_ = evaluations;
     reference_energy_ = reference_energy;
   }
 
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& iteration) override {
+    // Ceres evaluates once before iteration 0 and then only in the line
+    // search, whose count each iteration reports.
+    evaluations_ += iteration.iteration == 0
+                        ? 1
+                        : iteration.line_search_function_evaluations;
     lowest_max_force_ =
         std::min(lowest_max_force_, iteration.gradient_max_norm);
     if (monitor_->Observe(
@@ -59,6 +68,12 @@ class ForceToleranceCallback final : public ceres::IterationCallback {
   bool function_tolerance_met() const {
     return monitor_->function_tolerance_met();
   }
+  // The energy evaluations so far: those before the segment and those of
+  // the segment, counted as they happen (Ceres' own counts arrive only when
+  // a solve ends), for a checkpoint taken inside a segment. (A solve that
+  // Ceres ends itself may evaluate once more after its last iteration; that
+  // is in the next segment's `evaluations`.)
+  int64_t evaluations() const { return evaluations_; }
   // The lowest max force seen so far, over all segments.
   double lowest_max_force() const { return lowest_max_force_; }
 
@@ -67,6 +82,7 @@ class ForceToleranceCallback final : public ceres::IterationCallback {
   int64_t iteration_offset_ = 0;
   double reference_energy_ = 0.0;
   double lowest_max_force_ = std::numeric_limits<double>::infinity();
+  int64_t evaluations_ = 0;
   bool met_ = false;
 };
 

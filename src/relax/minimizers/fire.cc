@@ -8,15 +8,10 @@
 #include <vector>
 
 #include "relax/kernels/fused_energy.h"
+#include "util/clock.h"
 
 namespace gelnet {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 std::string Sentence(const char* format, double a, double b) {
   char buffer[256];

@@ -66,14 +66,14 @@ void RelaxWithGradientProblem(const Network& network,
   // x is current in the callbacks (update_state_every_iteration).
   monitor->set_checkpoint_capture([&](RelaxCheckpoint* checkpoint) {
     energy.FromParameters(x.data(), &checkpoint->displacement);
-    checkpoint->evaluations = summary->evaluations;
+    checkpoint->evaluations = callback.evaluations();
     checkpoint->restarts = summary->restarts;
   });
 
   RunSegments(
       options, monitor, &callback,
       [&](int max_iterations, double max_seconds) {
-        callback.StartSegment(summary->iterations,
+        callback.StartSegment(summary->iterations, summary->evaluations,
                               function->ResetReference(x.data()));
         solver_options.max_num_iterations = max_iterations;
         solver_options.max_solver_time_in_seconds = max_seconds;

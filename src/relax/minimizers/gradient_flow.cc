@@ -15,15 +15,10 @@
 #include "relax/kernels/spring_hessian.h"
 #include "relax/linalg/sparse_cholesky.h"
 #include "relax/minimizers/ceres_common.h"
+#include "util/clock.h"
 
 namespace gelnet {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // A step's subproblem in the coordinates of P's Cholesky factor: with anchor
 // a = x_n, weight w = 1 / h_n and M = P_perm' L^-T,
@@ -212,7 +207,7 @@ void RelaxWithGradientFlow(const Network& network, const RelaxOptions& options,
   monitor->set_checkpoint_capture([&](RelaxCheckpoint* checkpoint) {
     function.ToDisplacements(z.data(), x_checkpoint.data());
     energy.FromParameters(x_checkpoint.data(), &checkpoint->displacement);
-    checkpoint->evaluations = summary->evaluations;
+    checkpoint->evaluations = force_callback.evaluations();
     checkpoint->restarts = summary->restarts;
   });
 
@@ -274,6 +269,7 @@ void RelaxWithGradientFlow(const Network& network, const RelaxOptions& options,
           const double anchor_energy = function.SetAnchor(x.data(), weight);
           std::fill(z.begin(), z.end(), 0.0);
           force_callback.StartSegment(summary->iterations + total.iterations,
+                                      summary->evaluations + total.evaluations,
                                       anchor_energy);
           callback.StartStep(
               std::max(flow.subproblem_tolerance * flow.error_tolerance / h,

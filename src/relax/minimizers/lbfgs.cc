@@ -56,7 +56,7 @@ void RelaxWithCeresProblem(const Network& network, const RelaxOptions& options,
   // (update_state_every_iteration).
   monitor->set_checkpoint_capture([&](RelaxCheckpoint* checkpoint) {
     checkpoint->displacement = *u;
-    checkpoint->evaluations = summary->evaluations;
+    checkpoint->evaluations = callback.evaluations();
     checkpoint->restarts = summary->restarts;
   });
 
@@ -67,7 +67,7 @@ void RelaxWithCeresProblem(const Network& network, const RelaxOptions& options,
   RunSegments(
       options, monitor, &callback,
       [&](int max_iterations, double max_seconds) {
-        callback.StartSegment(summary->iterations,
+        callback.StartSegment(summary->iterations, summary->evaluations,
                               spring_problem.ResetReference());
         solver_options.max_num_iterations = max_iterations;
         solver_options.max_solver_time_in_seconds = max_seconds;

@@ -8,15 +8,10 @@
 #include "relax/kernels/fused_energy.h"
 #include "relax/kernels/spring_hessian.h"
 #include "relax/linalg/sparse_cholesky.h"
+#include "util/clock.h"
 
 namespace gelnet {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 double MaxAbs(const std::vector<double>& v) {
   double m = 0.0;

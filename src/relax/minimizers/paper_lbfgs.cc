@@ -11,15 +11,10 @@
 
 #include "relax/kernels/fused_energy.h"
 #include "relax/minimizers/more_thuente.h"
+#include "util/clock.h"
 
 namespace gelnet {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // a'b with four partial sums in a fixed order (deterministic).
 double Dot(const double* a, const double* b, int64_t n) {

@@ -12,15 +12,10 @@
 #include "relax/linalg/sparse_cholesky.h"
 #include "relax/minimizers/ceres_common.h"
 #include "relax/minimizers/gradient.h"
+#include "util/clock.h"
 
 namespace gelnet {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Reports the TRUE max force (of grad_x E, not grad_z f) to the shared
 // force-criterion callback, and ends a segment when the refresh rule asks
@@ -169,31 +164,58 @@ void RelaxWithPreconditionedLbfgs(
   // network: intact or with_vacancies, chosen once here.
   const PreconditionerOptions::PerNetwork& per_network =
       options.preconditioned.ForNetwork(network);
-  // A resumed run (from a checkpoint) does not repeat the warm-up.
-  if (monitor->resumed_from() == nullptr &&
-      (options.preconditioned.warmup_force > options.force_tolerance ||
-       per_network.warmup_iterations > 0)) {
+  // Checkpoints carry {phase, warm-up iterations} in state_integers
+  // ({kInWarmUp, 0}; or {kPreconditioned, the warm-up's
+  // iterations}), so that a run killed in the warm-up finishes it when
+  // resumed and one killed after it reports its length. A checkpoint
+  // without them (written before they were) counts as after the warm-up.
+  enum Phase : int64_t { kInWarmUp = 0, kPreconditioned = 1 };
+  const RelaxCheckpoint* resumed = monitor->resumed_from();
+  const bool resumed_in_warmup = resumed != nullptr &&
+                                 resumed->state_integers.size() == 2 &&
+                                 resumed->state_integers[0] == kInWarmUp;
+  const int64_t resumed_iterations =
+      resumed != nullptr ? resumed->iterations : 0;
+  const bool wants_warmup =
+      options.preconditioned.warmup_force > options.force_tolerance ||
+      per_network.warmup_iterations > 0;
+  if (resumed != nullptr && !resumed_in_warmup &&
+      resumed->state_integers.size() == 2) {
+    summary->warmup_iterations = resumed->state_integers[1];
+  }
+  if (wants_warmup && (resumed == nullptr || resumed_in_warmup) &&
+      !(per_network.warmup_iterations > 0 &&
+        per_network.warmup_iterations <= resumed_iterations)) {
     // Plain L-BFGS first, with the same monitor (clock, trace, progress).
     RelaxOptions warmup = options;
     warmup.minimizer = MinimizerType::kFusedLbfgs;
     warmup.force_tolerance =
         std::max(options.preconditioned.warmup_force, options.force_tolerance);
     if (per_network.warmup_iterations > 0) {
-      warmup.max_iterations =
-          std::min(options.max_iterations, per_network.warmup_iterations);
+      // options.max_iterations already excludes the earlier sessions'.
+      warmup.max_iterations = static_cast<int>(std::min<int64_t>(
+          options.max_iterations,
+          per_network.warmup_iterations - resumed_iterations));
     }
     // RunSegments adds its counts and times to *summary; the preconditioned
     // segments below add theirs and overwrite the termination.
     monitor->set_force_tolerance(warmup.force_tolerance);
+    monitor->set_checkpoint_outer_state({kInWarmUp, 0});
     RelaxWithGradientProblem(network, warmup, monitor, u, summary);
     monitor->set_force_tolerance(options.force_tolerance);
-    summary->warmup_iterations = summary->iterations;
+    summary->warmup_iterations = resumed_iterations + summary->iterations;
     if (summary->termination == Termination::kForceTolerance &&
         warmup.force_tolerance <= options.force_tolerance) {
+      monitor->set_checkpoint_outer_state({});
       summary->termination_message += " [converged in the plain warm-up]";
       return;
     }
+  } else if (resumed_in_warmup) {
+    // The warm-up's iteration budget was used up before the checkpoint.
+    summary->warmup_iterations = per_network.warmup_iterations;
   }
+  monitor->set_checkpoint_outer_state(
+      {kPreconditioned, summary->warmup_iterations});
   const FusedEnergy energy(network, options.threads);
   const int64_t n = energy.num_parameters();
   std::vector<double> x(n), z(n, 0.0);
@@ -218,7 +240,7 @@ void RelaxWithPreconditionedLbfgs(
   monitor->set_checkpoint_capture([&](RelaxCheckpoint* checkpoint) {
     function.ToDisplacements(z.data(), x_checkpoint.data());
     energy.FromParameters(x_checkpoint.data(), &checkpoint->displacement);
-    checkpoint->evaluations = summary->evaluations;
+    checkpoint->evaluations = force_callback.evaluations();
     checkpoint->restarts = summary->restarts;
   });
 
@@ -245,6 +267,7 @@ void RelaxWithPreconditionedLbfgs(
           const double reference = function.Rebase(x.data());
           std::fill(z.begin(), z.end(), 0.0);
           force_callback.StartSegment(summary->iterations + total.iterations,
+                                      summary->evaluations + total.evaluations,
                                       reference);
           callback.StartSegment(reference);
           const double seconds_left =
@@ -288,6 +311,7 @@ void RelaxWithPreconditionedLbfgs(
       },
       summary);
   energy.FromParameters(x.data(), u);
+  monitor->set_checkpoint_outer_state({});
   summary->factorizations = preconditioner->factorizations();
   summary->full_factorizations = preconditioner->full_factorizations();
   summary->factor_nonzeros = preconditioner->factor_nonzeros();

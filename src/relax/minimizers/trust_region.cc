@@ -41,7 +41,7 @@ void RelaxWithTrustRegion(const Network& network, const RelaxOptions& options,
   RunSegments(
       options, monitor, &callback,
       [&](int max_iterations, double max_seconds) {
-        callback.StartSegment(summary->iterations,
+        callback.StartSegment(summary->iterations, summary->evaluations,
                               spring_problem.ResetReference());
         solver_options.max_num_iterations = max_iterations;
         solver_options.max_solver_time_in_seconds = max_seconds;
