@@ -72,7 +72,9 @@ class ForceToleranceCallback final : public ceres::IterationCallback {
   // the segment, counted as they happen (Ceres' own counts arrive only when
   // a solve ends), for a checkpoint taken inside a segment. (A solve that
   // Ceres ends itself may evaluate once more after its last iteration; that
-  // is in the next segment's `evaluations`.)
+  // is in the next segment's `evaluations`. Trust-region iterations report
+  // no line search and are not counted here: trust_region writes no
+  // checkpoints.)
   int64_t evaluations() const { return evaluations_; }
   // The lowest max force seen so far, over all segments.
   double lowest_max_force() const { return lowest_max_force_; }
