@@ -171,21 +171,27 @@ void RelaxWithPreconditionedLbfgs(
   // without them (written before they were) counts as after the warm-up.
   enum Phase : int64_t { kInWarmUp = 0, kPreconditioned = 1 };
   const RelaxCheckpoint* resumed = monitor->resumed_from();
-  const bool resumed_in_warmup = resumed != nullptr &&
-                                 resumed->state_integers.size() == 2 &&
-                                 resumed->state_integers[0] == kInWarmUp;
-  const int64_t resumed_iterations =
-      resumed != nullptr ? resumed->iterations : 0;
-  const bool wants_warmup =
+  // Iterations the warm-up did in earlier sessions, and whether it goes on.
+  int64_t warmup_done = 0;
+  bool in_warmup =
       options.preconditioned.warmup_force > options.force_tolerance ||
       per_network.warmup_iterations > 0;
-  if (resumed != nullptr && !resumed_in_warmup &&
-      resumed->state_integers.size() == 2) {
-    summary->warmup_iterations = resumed->state_integers[1];
+  if (resumed != nullptr) {
+    const std::vector<int64_t>& state = resumed->state_integers;
+    if (state.size() == 2 && state[0] == kInWarmUp) {
+      warmup_done = resumed->iterations;
+    } else {
+      in_warmup = false;
+      if (state.size() == 2) summary->warmup_iterations = state[1];
+    }
   }
-  if (wants_warmup && (resumed == nullptr || resumed_in_warmup) &&
-      !(per_network.warmup_iterations > 0 &&
-        per_network.warmup_iterations <= resumed_iterations)) {
+  if (in_warmup && per_network.warmup_iterations > 0 &&
+      warmup_done >= per_network.warmup_iterations) {
+    // Its iteration budget was used up before the checkpoint.
+    in_warmup = false;
+    summary->warmup_iterations = per_network.warmup_iterations;
+  }
+  if (in_warmup) {
     // Plain L-BFGS first, with the same monitor (clock, trace, progress).
     RelaxOptions warmup = options;
     warmup.minimizer = MinimizerType::kFusedLbfgs;
@@ -194,8 +200,7 @@ void RelaxWithPreconditionedLbfgs(
     if (per_network.warmup_iterations > 0) {
       // options.max_iterations already excludes the earlier sessions'.
       warmup.max_iterations = static_cast<int>(std::min<int64_t>(
-          options.max_iterations,
-          per_network.warmup_iterations - resumed_iterations));
+          options.max_iterations, per_network.warmup_iterations - warmup_done));
     }
     // RunSegments adds its counts and times to *summary; the preconditioned
     // segments below add theirs and overwrite the termination.
@@ -203,16 +208,13 @@ void RelaxWithPreconditionedLbfgs(
     monitor->set_checkpoint_outer_state({kInWarmUp, 0});
     RelaxWithGradientProblem(network, warmup, monitor, u, summary);
     monitor->set_force_tolerance(options.force_tolerance);
-    summary->warmup_iterations = resumed_iterations + summary->iterations;
+    summary->warmup_iterations = warmup_done + summary->iterations;
     if (summary->termination == Termination::kForceTolerance &&
         warmup.force_tolerance <= options.force_tolerance) {
       monitor->set_checkpoint_outer_state({});
       summary->termination_message += " [converged in the plain warm-up]";
       return;
     }
-  } else if (resumed_in_warmup) {
-    // The warm-up's iteration budget was used up before the checkpoint.
-    summary->warmup_iterations = per_network.warmup_iterations;
   }
   monitor->set_checkpoint_outer_state(
       {kPreconditioned, summary->warmup_iterations});
