@@ -123,12 +123,12 @@ set_tests_properties(regression.compare_tables_self_test PROPERTIES LABELS "regr
 target_compile_definitions(config_test PRIVATE GELNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(io_test PRIVATE GELNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The README's key table is generated: it must equal `gelnet options
-# --markdown` (the diff is printed; scripts/update_options_table.sh --write
-# regenerates it).
+# The key table of docs/options.md is generated: it must equal `gelnet
+# options --markdown` (the diff is printed; scripts/update_options_table.sh
+# --write regenerates it).
 add_test(NAME docs.options_table
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/update_options_table.sh
-                 $<TARGET_FILE:gelnet> ${PROJECT_SOURCE_DIR}/README.md)
+                 $<TARGET_FILE:gelnet> ${PROJECT_SOURCE_DIR}/docs/options.md)
 set_tests_properties(docs.options_table PROPERTIES LABELS "docs" TIMEOUT 60)
 
 # scripts/figures.py: the numbers it plots for hand-made inputs, the PNG files
