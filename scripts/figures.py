@@ -24,6 +24,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+try:
+    import yaml  # noqa: E402
+except ImportError:
+    sys.exit("figures.py: error: needs PyYAML (Debian's python3-yaml; bash scripts/setup.sh installs it)")
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from network_drawing import draw_network, load_network  # noqa: E402
 
@@ -203,31 +208,52 @@ def offsets(ranges, gap=0.1):
 # --------------------------------------------------------------------------
 # Directories
 # --------------------------------------------------------------------------
-def parse_simple_yaml(path):
-    """The scalar and flow-list entries of a block YAML file such as
-    config.yaml, as {"network.lx": "64", ...} (strings; comments dropped)."""
-    entries, stack = {}, []
+def flatten(mapping, prefix=""):
+    """A nested mapping as {"network.lx": 64, "analysis.tips": [], ...}: the
+    keys joined by dots, the values as YAML gives them (lists stay lists)."""
+    entries = {}
+    for key, value in mapping.items():
+        full = f"{prefix}{key}"
+        if isinstance(value, dict) and value:
+            entries.update(flatten(value, full + "."))
+        else:
+            entries[full] = value
+    return entries
+
+
+def read_yaml(path):
+    """The entries of a YAML file such as config.yaml or synthetic.yaml,
+    flattened to dotted keys (see flatten). Raises DataError naming the file
+    and the line for malformed YAML, and the file for one that is not a
+    mapping."""
     try:
-        lines = Path(path).read_text().splitlines()
+        text = Path(path).read_text()
     except (OSError, UnicodeDecodeError) as error:
         raise DataError(f"{path}: cannot read: {error}") from None
-    for number, line in enumerate(lines, start=1):
-        text = line.split(" #")[0].rstrip() if not line.lstrip().startswith("#") else ""
-        if not text.strip():
-            continue
-        indent = len(text) - len(text.lstrip())
-        if ":" not in text:
-            raise DataError(f"{path}:{number}: not a 'key: value' line: {line.strip()}")
-        key, value = text.strip().split(":", 1)
-        while stack and stack[-1][0] >= indent:
-            stack.pop()
-        full = ".".join([k for _, k in stack] + [key.strip()])
-        value = value.strip()
-        if value:
-            entries[full] = value.strip('"')
-        else:
-            stack.append((indent, key.strip()))
-    return entries
+    try:
+        document = yaml.safe_load(text)
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f"{path}:{mark.line + 1}" if mark is not None else str(path)
+        problem = getattr(error, "problem", None)
+        context = getattr(error, "context", None)
+        start = getattr(error, "context_mark", None)
+        if context and start is not None and mark is not None and start.line != mark.line:
+            context += f" that starts on line {start.line + 1}"
+        message = ", ".join(part for part in (problem, context) if part) if problem else str(error)
+        raise DataError(f"{where}: not valid YAML: {message}") from None
+    if document is None:
+        return {}
+    if not isinstance(document, dict):
+        raise DataError(f"{path}: not a YAML mapping of keys (a {type(document).__name__})")
+    return flatten(document)
+
+
+def as_text(value):
+    """A config value for a label: a list as its items joined by commas."""
+    if isinstance(value, (list, tuple)):
+        return ", ".join(str(item) for item in value)
+    return str(value)
 
 
 def concentration_dirs(run):
@@ -275,7 +301,7 @@ class Run:
     def config(self):
         if self._config is None:
             file = self.path / "config.yaml"
-            self._config = parse_simple_yaml(file) if file.is_file() else {}
+            self._config = read_yaml(file) if file.is_file() else {}
         return self._config
 
     @property
@@ -311,14 +337,14 @@ class Run:
             if n:
                 return n
         value = self.config.get("network.realizations")
-        return int(float(value)) if value else None
+        return int(float(value)) if value not in (None, "") else None
 
     def jump_threshold(self):
         """analysis.remove_jumps_threshold of config.yaml, or None when the
         directory has none (`gelnet analyze` into another directory writes
         one since it records its settings; older results have none)."""
         value = self.config.get("analysis.remove_jumps_threshold")
-        return float(value) if value else None
+        return float(value) if value not in (None, "") else None
 
     def describe(self):
         """One line: lattice size, realisations, minimiser, jump removal."""
@@ -336,10 +362,11 @@ class Run:
                 parts.append(f"{'/'.join(map(str, counts))} realisations per c")
         minimizer = self.config.get("relax.minimizer")
         if minimizer:
-            parts.append(minimizer)
+            parts.append(as_text(minimizer))
         if (self.jump_threshold() or 0) > 0:
             parts.append(f"jumps > {self.jump_threshold():g} removed")
         name = self.config.get("name")
+        name = as_text(name) if name is not None else None
         label = f"{self.path.name}" + (f" ({name})" if name and name != self.path.name else "")
         return label + (": " + ", ".join(parts) if parts else "")
 
@@ -644,7 +671,7 @@ def fig_layers(studies, out, written):
                            required=("row", "y_reference", "y_mean"))
         row, reference, mean = table["row"], table["y_reference"], table["y_mean"]
         keep = (reference > 0) & np.isfinite(mean)
-        minimizer = run.config.get("relax.minimizer", "?")
+        minimizer = as_text(run.config.get("relax.minimizer", "?"))
         ax.plot(row[keep], mean[keep] / reference[keep],
                 label=f"{run.path.name} ({minimizer}, {run.realizations(0.0)} realisations)")
     size = runs[0].size()
@@ -793,7 +820,7 @@ def fig08a_synthetic(studies, out, written):
         row[1].set_title(f"{label}: H_q", fontsize=9)
         row[0].legend(fontsize=7, ncol=2)
     record = root / "synthetic.yaml"
-    settings = parse_simple_yaml(record) if record.is_file() else {}
+    settings = read_yaml(record) if record.is_file() else {}
     if settings.get("realizations"):
         ensemble = (f"averages over {settings['realizations']} realisations, H = {settings.get('hurst')}, "
                     f"{settings.get('jump-density')} jumps per unit length")

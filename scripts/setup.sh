@@ -20,8 +20,10 @@ packages=(
   libgwyddion20-dev libglib2.0-dev  # .gwy height images (src/experiment/gwyddion.cc)
   libgtest-dev          # tests
   libbenchmark-dev      # benchmarks/
-  python3-numpy python3-h5py python3-matplotlib  # scripts/ and the CLI test
-  time                  # /usr/bin/time for scripts/measure_baseline.sh
+  python3-numpy python3-h5py python3-matplotlib  # scripts/, benchmarks/studies/ and the CLI test
+  python3-yaml          # config.yaml and summary.yaml in scripts/ and benchmarks/studies/ (yaml.safe_load)
+  python3-pytest        # the Python tests
+  time                  # /usr/bin/time for the measurements in benchmarks/studies/
   libopenblas0-pthread  # faster BLAS for CHOLMOD (README, "Preconditioned L-BFGS")
 )
 

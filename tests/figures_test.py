@@ -7,6 +7,7 @@ built by hand, the skipped-figure messages and the malformed-file error.
 """
 import io
 import math
+import re
 import struct
 import subprocess
 import sys
@@ -94,7 +95,8 @@ def write_run(d, cs=(0.0, 0.4), lx=8, ly=6, realizations=2, network=True, thresh
         "name: test  # a comment\nseed: 1\nnetwork:\n"
         f"  lx: {lx}\n  ly: {ly}\n  vacancy_concentrations: [{', '.join(map(str, cs))}]\n"
         f"  realizations: {realizations}\nrelax:\n  minimizer: lbfgs\n"
-        f"analysis:\n  q: [0.5, 1, 2]\n  remove_jumps_threshold: {threshold}\n")
+        f"analysis:\n  q: [0.5, 1, 2]\n  remove_jumps_threshold: {threshold}\n"
+        "  tips:\n    []\noutput:\n  network: true\n")  # tips: as the runner writes an empty list
     write_csv(d / "runs.csv", ["vacancy_concentration", "realization", "lx", "ly", "minimizer", "termination"],
               [[c, r, lx, ly, "lbfgs", "force_tolerance"] for c in cs for r in range(realizations)])
     hq = [f"H_{q_name(q)}" for q in QS]
@@ -200,14 +202,50 @@ class Numbers(unittest.TestCase):
     def test_yaml_entries_nested_keys_and_comments(self):
         with tempfile.TemporaryDirectory() as tmp:
             write_run(Path(tmp), cs=(0.0,), network=False, threshold=0.05)
-            entries = figures.parse_simple_yaml(Path(tmp) / "config.yaml")
-            self.assertEqual(entries["name"], "test")
-            self.assertEqual(entries["network.lx"], "8")
-            self.assertEqual(entries["analysis.remove_jumps_threshold"], "0.05")
+            entries = figures.read_yaml(Path(tmp) / "config.yaml")
+            self.assertEqual(entries["name"], "test")  # the comment after it dropped
+            self.assertEqual(entries["network.lx"], 8)
+            self.assertEqual(entries["network.vacancy_concentrations"], [0.0])
+            self.assertEqual(entries["analysis.q"], [0.5, 1, 2])
+            self.assertEqual(entries["analysis.remove_jumps_threshold"], 0.05)
+            self.assertEqual(entries["analysis.tips"], [])  # block-style "tips:\n    []"
+            self.assertIs(entries["output.network"], True)
+            self.assertNotIn("network", entries)  # only the leaves, by dotted keys
             run = figures.Run(tmp)
             self.assertEqual(run.size(), (8, 6))
             self.assertEqual(run.realizations(0.0), 2)
             self.assertEqual(run.jump_threshold(), 0.05)
+
+    def test_yaml_deeper_nesting_lists_and_empty_maps(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            file = Path(tmp) / "config.yaml"
+            file.write_text("# a header comment\nrelax:\n  minimizer: [lbfgs, fused_lbfgs]\n"
+                            "analysis:\n  tip:\n    shape: none  # no tip\n    file: \"\"\n"
+                            "  image: {}\n  tips: [{shape: parabolic, radius: 2}]\n")
+            entries = figures.read_yaml(file)
+            self.assertEqual(entries, {"relax.minimizer": ["lbfgs", "fused_lbfgs"],
+                                       "analysis.tip.shape": "none", "analysis.tip.file": "",
+                                       "analysis.image": {},
+                                       "analysis.tips": [{"shape": "parabolic", "radius": 2}]})
+            self.assertEqual(figures.as_text(entries["relax.minimizer"]), "lbfgs, fused_lbfgs")
+            file.write_text("")
+            self.assertEqual(figures.read_yaml(file), {})
+
+    def test_malformed_yaml_names_the_file_and_line(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            file = Path(tmp) / "config.yaml"
+            file.write_text("name: t\nnetwork:\n  lx: 8\n  ly: [6\nrelax:\n  minimizer: lbfgs\n")
+            with self.assertRaises(figures.DataError) as caught:
+                figures.read_yaml(file)
+            self.assertRegex(str(caught.exception), rf"^{re.escape(str(file))}:5: not valid YAML: ")
+            file.write_text("name: t\nnetwork:\n  lx: 8\n ly: 6\n")  # bad indentation
+            with self.assertRaises(figures.DataError) as caught:
+                figures.read_yaml(file)
+            self.assertRegex(str(caught.exception), rf"^{re.escape(str(file))}:4: not valid YAML: ")
+            file.write_text("- a\n- b\n")
+            with self.assertRaises(figures.DataError) as caught:
+                figures.read_yaml(file)
+            self.assertIn(f"{file}: not a YAML mapping", str(caught.exception))
 
 
 class Networks(unittest.TestCase):
@@ -380,6 +418,14 @@ class Command(unittest.TestCase):
         result = run_script(self.dir / "run")
         self.assertEqual(result.returncode, 1)
         self.assertIn(f"figures.py: error: {bad}:", result.stderr)
+
+    def test_malformed_config_yaml_fails_naming_the_file_and_line(self):
+        write_run(self.dir / "run", cs=(0.0, 0.4), network=False)
+        config = self.dir / "run" / "config.yaml"
+        config.write_text(config.read_text().replace("  ly: 6", "  ly: [6", 1))
+        result = run_script(self.dir / "run", "--subset", "default")
+        self.assertEqual(result.returncode, 1)
+        self.assertRegex(result.stderr, rf"figures.py: error: {re.escape(str(config))}:\d+: not valid YAML: ")
 
     def test_not_a_results_directory_fails(self):
         result = run_script(self.dir)
