@@ -44,6 +44,8 @@ import math
 import os
 import sys
 
+import yaml
+
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 
 
@@ -79,10 +81,22 @@ def find_row(rows, c):
 
 
 def read_lx(run_dir):
-    for line in open(os.path.join(run_dir, "config.yaml")):
-        if line.strip().startswith("lx:"):
-            return float(line.split(":")[1])
-    sys.exit(f"check_table1.py: {run_dir}/config.yaml has no network.lx")
+    """network.lx of the run's config.yaml."""
+    path = os.path.join(run_dir, "config.yaml")
+    try:
+        with open(path) as f:
+            config = yaml.safe_load(f)
+    except OSError as e:
+        sys.exit(f"check_table1.py: cannot read {path}: {e.strerror}")
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"{path}:{mark.line + 1}" if mark is not None else path
+        sys.exit(f"check_table1.py: {where}: not valid YAML: {getattr(e, 'problem', None) or e}")
+    network = config.get("network") if isinstance(config, dict) else None
+    lx = network.get("lx") if isinstance(network, dict) else None
+    if isinstance(lx, bool) or not isinstance(lx, (int, float)):
+        sys.exit(f"check_table1.py: {path} has no numeric network.lx")
+    return float(lx)
 
 
 def q_names(row, prefix):

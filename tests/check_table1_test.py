@@ -4,6 +4,7 @@ known-differences rule (new and stale), the trend checks, bad input.
 
     /usr/bin/python3 tests/check_table1_test.py [-v]
 """
+import csv
 import subprocess
 import tempfile
 import unittest
@@ -43,7 +44,8 @@ class CheckTable1(unittest.TestCase):
               ["vacancy_concentration", "realizations"] + [f"lx_{q}" for q in QS] +
               [f"err_lx_{q}" for q in QS],
               [[c, 10] + [lx[c]] * 3 + [0.5] * 3 for c in CS])
-        (run / "config.yaml").write_text("name: t\nnetwork:\n  lx: 64\n  ly: 48\n")
+        (run / "config.yaml").write_text("name: t  # a comment\nnetwork:\n  lx: 64\n  ly: 48\n"
+                                         "analysis:\n  tips:\n    []\n")
         write(root / "paper.csv", ["vacancy_concentration"] + [f"H_{q}" for q in QS],
               [[c] + PAPER[c] for c in CS])
         write(root / "known.csv", ["vacancy_concentration", "q", "reason"],
@@ -65,9 +67,10 @@ class CheckTable1(unittest.TestCase):
             code, out = self.check(root, self.make(root, hurst))
             self.assertEqual(code, 0, out)
             self.assertIn("all checks hold", out)
-            report = (root / "report.csv").read_text().splitlines()
-            row = [r for r in report if r.startswith("0.4,2,")][0].split(",")
-            self.assertAlmostEqual(float(row[5]), 0.02 / (0.01 * (1 + 64 / 1024) ** 0.5), 9)
+            with open(root / "report.csv", newline="") as f:
+                row = [r for r in csv.DictReader(f)
+                       if float(r["vacancy_concentration"]) == 0.4 and r["q"] == "2"][0]
+            self.assertAlmostEqual(float(row["z"]), 0.02 / (0.01 * (1 + 64 / 1024) ** 0.5), 9)
 
     def test_a_new_disagreement_fails_naming_the_cell(self):
         with tempfile.TemporaryDirectory() as d:
@@ -120,6 +123,20 @@ class CheckTable1(unittest.TestCase):
             code, out = self.check(root, run)
             self.assertNotEqual(code, 0)
             self.assertIn("hurst_table.csv:2: column H_1: not a number: 'x'", out)
+
+
+    def test_a_malformed_config_names_file_and_line(self):
+        with tempfile.TemporaryDirectory() as d:
+            root = Path(d)
+            run = self.make(root)
+            (run / "config.yaml").write_text("name: t\nnetwork:\n  lx: [64\n  ly: 48\n")
+            code, out = self.check(root, run)
+            self.assertNotEqual(code, 0)
+            self.assertRegex(out, r"config\.yaml:4: not valid YAML: ")
+            (run / "config.yaml").write_text("name: t\nnetwork:\n  ly: 48\n")
+            code, out = self.check(root, run)
+            self.assertNotEqual(code, 0)
+            self.assertIn("config.yaml has no numeric network.lx", out)
 
 
 if __name__ == "__main__":
