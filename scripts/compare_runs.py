@@ -8,15 +8,19 @@ restructuring, a faster kernel) leaves them bit-identical: run the same
 configs with both binaries on one thread into BEFORE_DIR and AFTER_DIR and
 compare. Every file of BEFORE_DIR must exist in AFTER_DIR with the same
 content, except
-  - lines holding times or the commit (`*_seconds`, `gelnet_commit`, ...)
-    and times inside summary.yaml's termination_message ("0.42 s");
-  - summary.yaml's `preconditioner:` map if BEFORE_DIR predates it;
+  - in YAML files (read with PyYAML, every scalar kept as the text written),
+    the keys holding times or the commit (`*_seconds`, `gelnet_commit`,
+    `date`, `command`, at any depth) and times inside summary.yaml's
+    termination_message ("0.42 s");
+  - summary.yaml's `checksum` (of the text, times included) and
+    `checkpoints.written` (checkpoints are written by the wall clock), and
+    its `preconditioner` map if BEFORE_DIR predates it;
   - trace.csv, whose points are sampled by elapsed time as well as by
     iteration (reported, not counted);
   - runs.csv and comparison.csv, whose columns hold wall times: they are
     compared without those columns (and ms_per_iteration);
   - *.log files.
-network.h5 datasets are compared exactly. Exit status 1 on any difference.
+network.h5 datasets are compared exactly, every other file byte for byte. Exit status 1 on any difference.
 """
 import csv
 import os
@@ -25,8 +29,9 @@ import sys
 
 import h5py
 import numpy as np
+import yaml
 
-TIMING = re.compile(r"^\s*(gelnet_commit|[a-z_]*seconds|date|command)\s*:")
+TIMING = re.compile(r"gelnet_commit|[a-z_]*seconds|date|command")
 SECONDS = re.compile(r"[0-9.]+ s\b")
 
 
@@ -55,14 +60,54 @@ def csv_without_times(path):
     return [[row[i] for i in keep if i < len(row)] for row in rows]
 
 
-def text_lines(path, name):
-    lines = [l for l in open(path, errors="replace") if not TIMING.match(l)]
-    if name == "summary.yaml":
-        lines = [SECONDS.sub("", l) for l in lines]
-        cut = next((i for i, l in enumerate(lines) if l.startswith("preconditioner:")), None)
-        if cut is not None:
-            lines = lines[:cut]
-    return lines
+def without_times(node):
+    """A YAML document without the keys that hold times (TIMING), at any depth."""
+    if isinstance(node, dict):
+        return {key: without_times(value) for key, value in node.items()
+                if not TIMING.fullmatch(str(key))}
+    if isinstance(node, list):
+        return [without_times(value) for value in node]
+    return node
+
+
+def yaml_entries(path, name):
+    """The YAML file's document for comparison: every scalar as its text
+    (yaml.BaseLoader), without times; for summary.yaml also without the
+    checksum, the count of checkpoints written and times in the message."""
+    try:
+        with open(path) as f:
+            document = yaml.load(f, Loader=yaml.BaseLoader)
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f"{path}:{mark.line + 1}" if mark is not None else path
+        sys.exit(f"compare_runs.py: {where}: not valid YAML: {getattr(error, 'problem', None) or error}")
+    document = without_times(document)
+    if name == "summary.yaml" and isinstance(document, dict):
+        document.pop("checksum", None)
+        if isinstance(document.get("checkpoints"), dict):
+            document["checkpoints"].pop("written", None)
+        if isinstance(document.get("termination_message"), str):
+            document["termination_message"] = SECONDS.sub("", document["termination_message"])
+    return document
+
+
+def first_difference(x, y, path=""):
+    """The dotted key of the first difference of two documents, and the two values."""
+    if isinstance(x, dict) and isinstance(y, dict):
+        for key in list(x) + [k for k in y if k not in x]:
+            if key not in x or key not in y:
+                return f"{path}{key}", x.get(key, "(absent)"), y.get(key, "(absent)")
+            found = first_difference(x[key], y[key], f"{path}{key}.")
+            if found:
+                return found
+        return None
+    if isinstance(x, list) and isinstance(y, list) and len(x) == len(y):
+        for i, (a, b) in enumerate(zip(x, y)):
+            found = first_difference(a, b, f"{path}{i}.")
+            if found:
+                return found
+        return None
+    return None if x == y else (path.rstrip("."), x, y)
 
 
 def main():
@@ -89,18 +134,22 @@ def main():
                 if csv_without_times(a) != csv_without_times(b):
                     print("differs", a)
                     differences += 1
-            else:
-                la = text_lines(a, name)
-                lb = text_lines(b, os.path.basename(b))
-                if name == "summary.yaml":
-                    lb = lb[: len(la)] if len(lb) > len(la) and lb[len(la)].startswith("preconditioner:") else lb
-                if la != lb:
+            elif name.endswith((".yaml", ".yml")):
+                ya, yb = yaml_entries(a, name), yaml_entries(b, name)
+                if name == "summary.yaml" and isinstance(ya, dict) and isinstance(yb, dict) \
+                        and "preconditioner" not in ya:
+                    yb.pop("preconditioner", None)
+                found = first_difference(ya, yb)
+                if found:
                     print("differs", a)
                     differences += 1
-                    for x, y in zip(la, lb):
-                        if x != y:
-                            print("   ", x.rstrip()[:150], "\n  >", y.rstrip()[:150])
-                            break
+                    key, x, y = found
+                    print(f"    {key}: {str(x)[:150]}\n  > {key}: {str(y)[:150]}")
+            else:
+                with open(a, "rb") as fa, open(b, "rb") as fb:
+                    if fa.read() != fb.read():
+                        print("differs", a)
+                        differences += 1
     print(f"{files} files, {differences} differences")
     return 1 if differences else 0
 
