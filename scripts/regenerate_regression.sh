@@ -76,7 +76,10 @@ for minimizer in "${minimizers[@]}"; do
   for table in hurst_table.csv saturation.csv crossover.csv runs.csv; do
     cp "${out}/${table}" "${stored}/${table}"
   done
-  seed="$(sed -n 's/^seed: *//p' "${out}/config.yaml")"
+  seed="$(/usr/bin/python3 -c '
+import sys, yaml
+with open(sys.argv[1]) as f:
+    print(yaml.load(f, Loader=yaml.BaseLoader)["seed"])' "${out}/config.yaml")"
   {
     echo "# How the tables in this directory were made"
     echo "# (scripts/regenerate_regression.sh; checked by ctest -L regression)."

@@ -103,13 +103,20 @@ run_sizes() {
   done
 }
 run_synthetic() {
-  # key: value lines of synthetic.yaml -> --key value
-  local flags=()
-  while IFS= read -r line; do
-    line=${line%%#*}
-    [[ $line =~ ^([a-z-]+):[[:space:]]*([^[:space:]]+) ]] || continue
-    flags+=("--${BASH_REMATCH[1]}" "${BASH_REMATCH[2]}")
-  done < "$configs/synthetic.yaml"
+  # Each key of synthetic.yaml -> --key value (read with PyYAML; every value
+  # as written, one line each).
+  local text flags=()
+  text=$("$python" -c '
+import sys, yaml
+with open(sys.argv[1]) as f:
+    settings = yaml.load(f, Loader=yaml.BaseLoader) or {}
+if not isinstance(settings, dict) or not all(isinstance(v, str) and "\n" not in v for v in settings.values()):
+    sys.exit(sys.argv[1] + ": expected one line `option: value` per gelnet synthetic option")
+for key, value in settings.items():
+    print("--" + key)
+    print(value)
+' "$configs/synthetic.yaml")
+  mapfile -t flags <<< "$text"
   "$gelnet" synthetic --out "$out/synthetic" "${flags[@]}"
 }
 run_nojumps() {
@@ -184,7 +191,12 @@ EOF
     echo "configs: config/paper/$( case $study in sizes) echo "sizes$suffix/*.yaml" ;; synthetic) echo synthetic.yaml ;; nojumps) echo "table1$suffix.yaml (analysis.remove_jumps_threshold: $nojumps_threshold)" ;; layers) echo "layers.yaml (layers/converged: --set relax.minimizer=preconditioned_lbfgs)" ;; converged) echo "table1$suffix.yaml --set relax.minimizer=preconditioned_lbfgs" ;; *) echo "$study$suffix.yaml" ;; esac)"
     echo "stored_at_commit: $commit"
     echo "gelnet: $("$gelnet" --version)   # the binary of this call"
-    echo "relaxed_by: [$(find "$from" -name summary.yaml -exec sed -n 's/^gelnet_commit: //p' {} + | sort -u | paste -sd, -)]   # gelnet_commit of the summaries"
+    echo "relaxed_by: [$(find "$from" -name summary.yaml -exec "$python" -c '
+import sys, yaml
+for path in sys.argv[1:]:
+    with open(path) as f:
+        print(yaml.load(f, Loader=yaml.BaseLoader).get("gelnet_commit", "unknown"))
+' {} + | sort -u | paste -sd, -)]   # gelnet_commit of the summaries"
     echo "stored_utc: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
     echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
     echo "relaxation_wall_seconds: $relax_seconds   # sum of runs.csv wall_seconds (the relaxations, including earlier resumed sessions)"
