@@ -471,9 +471,9 @@ for c in (0.0, 0.2):
     assert abs(ea - eb) <= 1e-3 * ea, (c, ea, eb)
 PY
 then pass "compare: same seeds, same energies, loads in NumPy"; else fail "compare: same seeds, same energies, loads in NumPy"; fi
-$py "$(dirname "$0")/../scripts/plot_comparison.py" "$work/cmp" -o "$work/cmp.png" > /dev/null 2>&1
+$py "$(dirname "$0")/../benchmarks/studies/plot_comparison.py" "$work/cmp" -o "$work/cmp.png" > /dev/null 2>&1
 [ -s "$work/cmp.png" ] && pass "plot_comparison.py writes a PNG" || fail "plot_comparison.py writes a PNG"
-$py "$(dirname "$0")/../scripts/time_to_energy.py" "$work/cmp" --gaps 1e-2 -o "$work/tte.csv" > "$work/tte.log" 2>&1
+$py "$(dirname "$0")/../benchmarks/studies/time_to_energy.py" "$work/cmp" --gaps 1e-2 -o "$work/tte.csv" > "$work/tte.log" 2>&1
 # The reference reaches its own final energy (gap 1e-2) in every realisation,
 # at ratio 1 to itself.
 grep -Eq "^fused_lbfgs +0.000 +1e-02 +2/2 .* 1.0$" "$work/tte.log" && [ -s "$work/tte.csv" ] \
@@ -481,7 +481,7 @@ grep -Eq "^fused_lbfgs +0.000 +1e-02 +2/2 .* 1.0$" "$work/tte.log" && [ -s "$wor
   || { fail "time_to_energy.py: the reference reaches its own energy at ratio 1"; cat "$work/tte.log"; }
 # paired_energies.py: a run against itself differs by exactly 0 in every
 # network; fused_lbfgs against lbfgs by less than 0.1% (same minima).
-$py "$(dirname "$0")/../scripts/paired_energies.py" "$work/cmp/lbfgs" "$work/cmp/lbfgs" "$work/cmp/fused_lbfgs" \
+$py "$(dirname "$0")/../benchmarks/studies/paired_energies.py" "$work/cmp/lbfgs" "$work/cmp/lbfgs" "$work/cmp/fused_lbfgs" \
   --csv "$work/paired.csv" > "$work/paired.log" 2>&1
 if grep -Eq "lbfgs +c=0.200: \+0.00% \+- 0.00%, higher in 0/2, converged 2/2" "$work/paired.log" && $py - "$work/paired.csv" <<'PY'
 import sys, numpy as np
@@ -505,10 +505,10 @@ then pass "paired_energies.py: zero against itself, < 0.1% fused vs reference"; 
   done
   echo "pcl,1024,768,false,10,1"; echo "jacobi,128,96,true,100000,1"
   echo "pcl_nostall,64,48,true,120,1"; } > "$work/growth.csv"
-$py "$(dirname "$0")/../scripts/iteration_growth.py" "$work/growth.csv" > "$work/growth.log" 2>&1
+$py "$(dirname "$0")/../benchmarks/studies/iteration_growth.py" "$work/growth.csv" > "$work/growth.log" 2>&1
 grep -Eq "^growth per doubling: 1\.500 \+- 0\.05[01] \(8 runs, 4 sizes\)" "$work/growth.log" \
   && grep -Eq "^ +64 +2 +110 " "$work/growth.log" \
-  && $py "$(dirname "$0")/../scripts/iteration_growth.py" "$work/growth.csv" --variant pcl,pcl_nostall \
+  && $py "$(dirname "$0")/../benchmarks/studies/iteration_growth.py" "$work/growth.csv" --variant pcl,pcl_nostall \
      > "$work/growth_override.log" 2>&1 \
   && grep -Eq "^ +64 +2 +120 " "$work/growth_override.log" \
   && pass "iteration_growth.py: 100 * 1.5^k fits to 1.5 per doubling; a later variant replaces a run" \

@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """Growth of iterations per doubling of the linear size, from the CSVs of
-scripts/measure_preconditioned.sh.
+benchmarks/studies/measure_preconditioned.sh.
 
 Least-squares fit of log2(iterations) = a + b log2(lx) over every converged
 run of one variant (every network of every size counts once), reported as
 the growth factor 2^b per doubling with its standard error, and the
 geometric mean and range of the iterations per size.
 
-    /usr/bin/python3 scripts/iteration_growth.py CSV [CSV ...] [--variant pcl]
+    /usr/bin/python3 benchmarks/studies/iteration_growth.py CSV [CSV ...] [--variant pcl]
         [--min-lx 64] [--max-lx 1024]
 
 --variant takes a comma list: a run of a later variant replaces the run of

@@ -4,11 +4,13 @@
 # About 30 minutes on a 2-core machine, half of it for three networks at the
 # paper's size, 1024 x 768 (PAPER_SIZE=0 skips those).
 #
-#   bash scripts/paper_check.sh [OUT] [GELNET]
+#   bash benchmarks/studies/paper_check.sh [OUT] [GELNET]
 set -euo pipefail
+usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
+case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
 out=${1:-results/paper_check}
 g=${2:-build/gelnet}
-config=$(cd "$(dirname "$0")/.." && pwd)/config/default.yaml
+config=$(cd "$(dirname "$0")/../.." && pwd)/config/default.yaml
 zero="network.vacancy_concentrations=[0.0]"
 "$g" run "$config" -q --out "$out/64x48_c0_8real" --set name=p1 --set network.realizations=8 --set "$zero" --set output.network=false
 "$g" run "$config" -q --out "$out/64x48_c0_8real_500iter" --set name=p2 --set network.realizations=8 --set "$zero" --set relax.max_iterations=500 --set output.network=false

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Where relaxation protocols end at one vacancy concentration, as a picture.
 
-    /usr/bin/python3 scripts/protocol_plot.py [--c 0.400] [--out PNG]
+    /usr/bin/python3 benchmarks/studies/protocol_plot.py [--c 0.400] [--out PNG]
 
 Reads data/relax_vacancies/paired_64x48_protocols.csv and paired_64x48.csv,
 and data/reproduction/protocol/64x48/protocol_table.csv (paired differences from plain L-BFGS, `fused_lbfgs`, stopped at max force
@@ -21,7 +21,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data",
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data",
                     "relax_vacancies")
 
 # (label, file, run) of the protocols drawn beside the reference's path.

@@ -1,12 +1,12 @@
 #!/usr/bin/python3
 """Side-by-side statistics of the relaxation protocols on paired networks.
 
-    /usr/bin/python3 scripts/protocol_table.py OUT STORED_NETWORKS_CSV
+    /usr/bin/python3 benchmarks/studies/protocol_table.py OUT STORED_NETWORKS_CSV
         [--csv OUT.csv] [--markdown OUT.md]
 
-OUT is a scripts/protocol_study.sh directory (OUT/protocol_networks.csv with
+OUT is a benchmarks/studies/protocol_study.sh directory (OUT/protocol_networks.csv with
 the runs OUT/paper and OUT/paper_converged, and their run directories);
-STORED_NETWORKS_CSV a scripts/paired_vacancies.sh networks file of the same
+STORED_NETWORKS_CSV a benchmarks/studies/paired_vacancies.sh networks file of the same
 networks (data/relax_vacancies/paired_LXxLY_networks.csv) with the runs
 fused_lbfgs (plain Ceres L-BFGS to convergence, the reference of issue 12)
 and floor_0.1_floppy_shift_1e-2 (preconditioned_lbfgs with its defaults, the

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Recovery of known exponents from synthetic images (scripts/afm_recovery.sh).
+"""Recovery of known exponents from synthetic images (benchmarks/studies/afm_recovery.sh).
 
-    /usr/bin/python3 scripts/afm_recovery.py WORK_DIR OUT_DIR
+    /usr/bin/python3 benchmarks/studies/afm_recovery.py WORK_DIR OUT_DIR
 
 For each H and each case (raw: no levelling; levelled: the default per-row
 line subtraction; steps: with terrace steps, no levelling), at each midpoint
@@ -31,6 +31,9 @@ def read_csv(path):
 
 
 def main():
+    if len(sys.argv) != 3 or sys.argv[1] in ("-h", "--help"):
+        print(__doc__.strip().split("\n\n")[1], file=sys.stderr)
+        sys.exit(0 if sys.argv[1:2] in (["-h"], ["--help"]) else 2)
     work, out = sys.argv[1], sys.argv[2]
     os.makedirs(out, exist_ok=True)
     rows = []

@@ -6,16 +6,18 @@
 # factorisations, nnz(L), time in CHOLMOD's factorisations and in the
 # triangular solves, peak resident memory.
 #
-#   bash scripts/measure_preconditioned.sh [CSV] [GELNET] [VARIANT:SIZES ...]
+#   bash benchmarks/studies/measure_preconditioned.sh [CSV] [GELNET] [VARIANT:SIZES ...]
 #
 # VARIANT is one of the names below, SIZES a comma list of LXxLY, e.g.
-#   bash scripts/measure_preconditioned.sh data/preconditioned.csv build/gelnet \
+#   bash benchmarks/studies/measure_preconditioned.sh data/preconditioned.csv build/gelnet \
 #     pcl:64x48,128x96,256x192,512x384,1024x768 jacobi:64x48,128x96
 # SEED=N sets the experiment seed (default: the config's, 12345); it is the
 # last column. Default: every variant at the sizes where it finishes in minutes. Each run
 # is capped by relax.max_wall_seconds (MAX_WALL, default 900 s). The
 # 1024 x 768 run takes about 5-10 minutes and 3-4 GB; run one at a time.
 set -euo pipefail
+usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
+case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
 csv=${1:-data/preconditioned_lbfgs_$(date -u +%Y-%m-%d).csv}
 gelnet=${2:-build/gelnet}
 shift $(( $# > 2 ? 2 : $# )) || true
@@ -28,7 +30,7 @@ specs=("$@")
   newton:64x48,128x96
   fused_lbfgs:64x48,128x96)
 max_wall=${MAX_WALL:-900}
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 config=$root/config/default.yaml
 work=${WORK:-/tmp/gelnet_measure_preconditioned}
 mkdir -p "$work" "$(dirname "$csv")"

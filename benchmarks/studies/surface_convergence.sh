@@ -8,21 +8,24 @@
 # root-mean-square difference of the surface heights from the converged run,
 # to OUT/surface_convergence.csv.
 #
-#   bash scripts/surface_convergence.sh OUT LXxLY C SEED N [N ...]
-#   e.g. bash scripts/surface_convergence.sh /tmp/sc 256x192 0.3 1 \
+#   bash benchmarks/studies/surface_convergence.sh OUT LXxLY C SEED N [N ...]
+#   e.g. bash benchmarks/studies/surface_convergence.sh /tmp/sc 256x192 0.3 1 \
 #          100 300 1000 2000
 #
 # The converged run (max_iterations unlimited) is added. EXTRA_SETS adds
 # key=value overrides (e.g. relax.minimizer=fused_lbfgs). Env: GELNET,
 # THREADS (1).
 set -euo pipefail
+usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
+case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
+[ $# -ge 5 ] || { usage >&2; exit 2; }
 out=$1
 size=$2
 c=$3
 seed=$4
 shift 4
 counts=("$@")
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 gelnet=${GELNET:-$root/build/gelnet}
 lx=${size%x*}
 ly=${size#*x}

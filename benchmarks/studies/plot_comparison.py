@@ -2,7 +2,7 @@
 """Plots max force and energy against wall time for every minimiser of a
 `gelnet compare` directory (realisation r000 of each concentration).
 
-    /usr/bin/python3 scripts/plot_comparison.py COMPARE_DIR [-o comparison.png]
+    /usr/bin/python3 benchmarks/studies/plot_comparison.py COMPARE_DIR [-o comparison.png]
 """
 import argparse
 import glob

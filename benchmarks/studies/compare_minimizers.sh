@@ -4,18 +4,20 @@
 # each run capped at MAX_SECONDS of wall time) and collects the rows into
 # OUT/minimizers.csv. The README's table comes from it.
 #
-#   bash scripts/compare_minimizers.sh [OUT] [MAX_SECONDS] [SIZES...]
+#   bash benchmarks/studies/compare_minimizers.sh [OUT] [MAX_SECONDS] [SIZES...]
 #
 # SIZES default: 64x48 128x96 256x192 512x384. MINIMIZERS (environment,
 # comma-separated) restricts the minimisers; a size written as
 # 256x192:lbfgs,fused_lbfgs restricts them for that size only.
 set -euo pipefail
+usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
+case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
 out=${1:-results/minimizers}
 cap=${2:-600}
 shift $(( $# > 2 ? 2 : $# )) || true
 sizes=("$@")
 [ ${#sizes[@]} -gt 0 ] || sizes=(64x48 128x96 256x192 512x384)
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 gelnet=${GELNET:-$root/build/gelnet}
 mkdir -p "$out"
 table="$out/minimizers.csv"

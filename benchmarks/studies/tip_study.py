@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The tip study's tables and figure from a tip-sweep directory.
 
-    /usr/bin/python3 scripts/tip_study.py SWEEP_DIR OUT_DIR [--label NAME]
+    /usr/bin/python3 benchmarks/studies/tip_study.py SWEEP_DIR OUT_DIR [--label NAME]
 
 SWEEP_DIR is the output of a run or re-analysis with analysis.tips (it has
 tips/NN_LABEL/cC/ensemble/hurst.csv). Writes into OUT_DIR:

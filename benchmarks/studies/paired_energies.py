@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Network-by-network energy differences between gelnet run directories.
 
-    /usr/bin/python3 scripts/paired_energies.py REFERENCE RUN [RUN ...] [--csv OUT]
+    /usr/bin/python3 benchmarks/studies/paired_energies.py REFERENCE RUN [RUN ...] [--csv OUT]
 
 Each argument is a `gelnet run` output directory (or several joined by
 commas, e.g. two runs that split the concentrations). Runs of the same

@@ -4,18 +4,20 @@
 # (or where it stalls), peak memory and Ceres' split of the time. Appends one
 # row per size to OUT/baseline.csv; the README's table comes from it.
 #
-#   bash scripts/measure_baseline.sh [OUT] [GELNET] [SIZES...]
+#   bash benchmarks/studies/measure_baseline.sh [OUT] [GELNET] [SIZES...]
 #
 # SIZES are LXxLY[:MAX_ITERATIONS], default 64x48 128x96 256x192 (to force
 # 1e-6) and 512x384:300 1024x768:300 (capped). The uncapped 256x192 run takes
 # tens of minutes on a 2-core machine.
 set -euo pipefail
+usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
+case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
 out=${1:-results/baseline}
 gelnet=${2:-build/gelnet}
 shift $(( $# > 2 ? 2 : $# )) || true
 sizes=("$@")
 [ ${#sizes[@]} -gt 0 ] || sizes=(64x48 128x96 256x192 512x384:300 1024x768:300)
-config=$(cd "$(dirname "$0")/.." && pwd)/config/default.yaml
+config=$(cd "$(dirname "$0")/../.." && pwd)/config/default.yaml
 mkdir -p "$out"
 csv="$out/baseline.csv"
 [ -f "$csv" ] || echo "lx,ly,springs,threads,lbfgs_rank,iterations,evaluations,max_force,converged,termination,wall_seconds,ms_per_iteration,build_seconds,preprocessor_seconds,evaluation_seconds,line_search_seconds,minimizer_other_seconds,peak_rss_mb" > "$csv"

@@ -7,8 +7,8 @@
 # time, factorisations, nnz(L), the time in factorisations and triangular
 # solves, final max force and energy, peak resident memory, threads, commit.
 #
-#   bash scripts/measure_vacancies.sh CSV VARIANT SIZES CONCENTRATIONS SEEDS
-#   e.g. bash scripts/measure_vacancies.sh data/relax_vacancies/after.csv \
+#   bash benchmarks/studies/measure_vacancies.sh CSV VARIANT SIZES CONCENTRATIONS SEEDS
+#   e.g. bash benchmarks/studies/measure_vacancies.sh data/relax_vacancies/after.csv \
 #          default 128x96,256x192 0,0.1,0.2,0.3,0.4,0.45,0.47,0.49,0.495 1,2,3
 #
 # VARIANT names the settings (below); EXTRA_SETS="key=value ..." adds more.
@@ -18,12 +18,15 @@
 # run stopped by it is recorded with converged false), WORK (scratch
 # directory, /tmp/gelnet_measure_vacancies).
 set -euo pipefail
+usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
+case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
+[ $# -ge 5 ] || { usage >&2; exit 2; }
 csv=$1
 variant=$2
 IFS=, read -ra sizes <<< "$3"
 IFS=, read -ra concentrations <<< "$4"
 IFS=, read -ra seeds <<< "$5"
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 gelnet=${GELNET:-$root/build/gelnet}
 threads=${THREADS:-2}
 max_wall=${MAX_WALL:-1800}

@@ -5,13 +5,16 @@ against c (cost_1thread.csv), and the paired differences from fused_lbfgs of
 each statistic named on the command line, with the mean iterations
 (paired_64x48.csv).
 
-    /usr/bin/python3 scripts/vacancy_tables.py H_2 w_sat
+    /usr/bin/python3 benchmarks/studies/vacancy_tables.py H_2 w_sat
 """
 import csv
 import os
 import statistics
 import sys
-D = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "relax_vacancies") + os.sep
+if any(arg.startswith("-") for arg in sys.argv[1:]):
+    print(__doc__.strip().split("\n\n")[1], file=sys.stderr)
+    sys.exit(0 if sys.argv[1:] in (["-h"], ["--help"]) else 2)
+D = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "relax_vacancies") + os.sep
 rows = list(csv.DictReader(open(D + "cost_1thread.csv")))
 cs = ["0", "0.1", "0.2", "0.3", "0.4", "0.45", "0.47", "0.49", "0.495"]
 def cell(rs):

@@ -4,11 +4,11 @@
 # relaxes the same REALIZATIONS networks of config/default.yaml at one size
 # with fused_lbfgs (the reference: plain L-BFGS from the lattice start, rank
 # 20) and with each VARIANT, analysis on, then compares them network by
-# network (scripts/paired_statistics.py) into OUT/paired_statistics.csv and
+# network (benchmarks/studies/paired_statistics.py) into OUT/paired_statistics.csv and
 # OUT/paired_networks.csv.
 #
-#   bash scripts/paired_vacancies.sh OUT LXxLY [VARIANT=SETS ...]
-#   e.g. bash scripts/paired_vacancies.sh /tmp/paired64 64x48 \
+#   bash benchmarks/studies/paired_vacancies.sh OUT LXxLY [VARIANT=SETS ...]
+#   e.g. bash benchmarks/studies/paired_vacancies.sh /tmp/paired64 64x48 \
 #          default=relax.minimizer=preconditioned_lbfgs \
 #          nowarmup=relax.minimizer=preconditioned_lbfgs,relax.preconditioned_vacancy_warmup_iterations=0
 #
@@ -16,18 +16,21 @@
 # default minimiser with its defaults. Every run is a `gelnet run` that skips
 # finished tasks, so an interrupted comparison resumes (with the same binary:
 # one with other keys writes another config.yaml and `gelnet run` refuses
-# the directory, so then use a new OUT or scripts/paired_statistics.py
+# the directory, so then use a new OUT or benchmarks/studies/paired_statistics.py
 # directly). Env: REALIZATIONS
 # (16), CONCENTRATIONS (the nine of Table I), GELNET (build/gelnet), MAX_WALL
 # per network (600 s). The reference runs beside the variants (which run one
 # after another), one thread each.
 set -euo pipefail
+usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
+case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
+[ $# -ge 2 ] || { usage >&2; exit 2; }
 out=$1
 size=$2
 shift 2
 variants=("$@")
 [ ${#variants[@]} -gt 0 ] || variants=(default=relax.minimizer=preconditioned_lbfgs)
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 gelnet=${GELNET:-$root/build/gelnet}
 lx=${size%x*}
 ly=${size#*x}
@@ -60,6 +63,6 @@ for spec in "${variants[@]}"; do
   names+=("$out/$name")
 done
 wait "$reference_pid"
-/usr/bin/python3 "$root/scripts/paired_statistics.py" "$out/fused_lbfgs" \
+/usr/bin/python3 "$root/benchmarks/studies/paired_statistics.py" "$out/fused_lbfgs" \
   "${names[@]}" --gelnet "$gelnet" --csv "$out/paired_statistics.csv" \
   --networks-csv "$out/paired_networks.csv"

@@ -7,13 +7,15 @@
 #   - every image analysed from all three files, whose results must be
 #     identical byte for byte (the script stops otherwise);
 #   - the same surfaces with terrace steps.
-# Then scripts/afm_recovery.py compares H_q(L) with the generator's exact
+# Then benchmarks/studies/afm_recovery.py compares H_q(L) with the generator's exact
 # expectation and writes data/afm/recovery.{csv,md}.
 #
-#   bash scripts/afm_recovery.sh [WORK_DIR]     (default /tmp/gelnet_afm_recovery)
+#   bash benchmarks/studies/afm_recovery.sh [WORK_DIR]     (default /tmp/gelnet_afm_recovery)
 # Env: GELNET (build/gelnet), IMAGES (8).
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
+case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
+root=$(cd "$(dirname "$0")/../.." && pwd)
 gelnet=${GELNET:-$root/build/gelnet}
 work=${1:-/tmp/gelnet_afm_recovery}
 images=${IMAGES:-8}
@@ -45,11 +47,11 @@ for hurst in 0.3 0.5 0.8; do
   done
   echo "afm_recovery: H = $hurst done ($(( $(date +%s) - start )) s)"
 done
-/usr/bin/python3 "$root/scripts/afm_recovery.py" "$work" "$root/data/afm"
+/usr/bin/python3 "$root/benchmarks/studies/afm_recovery.py" "$work" "$root/data/afm"
 {
   echo "# data/afm: how each file was made"
   echo
-  echo "- \`recovery.csv\`, \`recovery.md\`: \`bash scripts/afm_recovery.sh\`"
+  echo "- \`recovery.csv\`, \`recovery.md\`: \`bash benchmarks/studies/afm_recovery.sh\`"
   echo "  (IMAGES=$images, seeds 1..$images, 256 x 256 pixels, $("$gelnet" --version),"
   echo "  $(date -u +%Y-%m-%d), $(( $(date +%s) - start )) s on the 2-core machine)"
 } > "$root/data/afm/PROVENANCE.md"

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Network-by-network differences of the surface statistics between runs.
 
-    /usr/bin/python3 scripts/paired_statistics.py REFERENCE RUN [RUN ...]
+    /usr/bin/python3 benchmarks/studies/paired_statistics.py REFERENCE RUN [RUN ...]
         [--csv OUT] [--networks-csv OUT] [--gelnet build/gelnet] [--L 0.0884]
 
 Each argument is a `gelnet run` output directory of the same config and seed
@@ -127,7 +127,7 @@ def main():
     parser.add_argument("--csv", help="summary rows (run, concentration, statistic)")
     parser.add_argument("--networks-csv", help="one row per network and run")
     parser.add_argument("--gelnet", default=os.path.join(
-        os.path.dirname(os.path.abspath(__file__)), "..", "build", "gelnet"))
+        os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "gelnet"))
     parser.add_argument("--L", type=float, default=2 ** -3.5,
                         help="lag of H_q (default 2^-3.5)")
     args = parser.parse_args()

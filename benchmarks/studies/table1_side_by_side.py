@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Table I side by side: the paper's and gelnet's, as a markdown table.
 
-    /usr/bin/python3 scripts/table1_side_by_side.py LABEL=HURST_TABLE.csv ...
+    /usr/bin/python3 benchmarks/studies/table1_side_by_side.py LABEL=HURST_TABLE.csv ...
         [--paper data/paper/table1.csv] [--digits 3]
 
 Each LABEL=FILE is a hurst_table.csv (with err_H_q columns); for every
@@ -15,7 +15,7 @@ import math
 import os
 import sys
 
-ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 
 
 def read(path):

@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
 # The protocol question (docs/reproduction.md, "Which minimum"): relaxes the
-# paired networks of scripts/paired_vacancies.sh (config/default.yaml's seed,
+# paired networks of benchmarks/studies/paired_vacancies.sh (config/default.yaml's seed,
 # one size, REALIZATIONS networks at each of CONCENTRATIONS) with the paper's
 # protocol (paper_lbfgs, at most 3e4 evaluations) and with the same
 # Liu-Nocedal L-BFGS run to convergence (paper_max_evaluations 0), analysis
 # on, then writes OUT/protocol_networks.csv (one row per network and run,
-# scripts/paired_statistics.py) for scripts/protocol_table.py.
+# benchmarks/studies/paired_statistics.py) for benchmarks/studies/protocol_table.py.
 #
-#   bash scripts/protocol_study.sh OUT LXxLY [--store]
+#   bash benchmarks/studies/protocol_study.sh OUT LXxLY [--store]
 #
 # With data/relax_vacancies/paired_LXxLY_networks.csv present (the same
 # networks relaxed by fused_lbfgs and the fast path in issue 12's study),
-# scripts/protocol_table.py then writes OUT/protocol_table.{csv,md}: all four
+# benchmarks/studies/protocol_table.py then writes OUT/protocol_table.{csv,md}: all four
 # protocols side by side. --store copies the compact results (those tables,
 # the per-network CSV, each run's config.yaml, runs.csv, top-level tables and
 # ensemble curves) with a PROVENANCE.yaml into
@@ -21,10 +21,13 @@
 # Env: REALIZATIONS (16), CONCENTRATIONS (the nine of Table I), GELNET
 # (build/gelnet), MAX_WALL per network (900 s), THREADS (1).
 set -euo pipefail
+usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
+case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
+[ $# -ge 2 ] || { usage >&2; exit 2; }
 out=$1
 size=$2
 store=${3:-}
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 gelnet=${GELNET:-$root/build/gelnet}
 lx=${size%x*}
 ly=${size#*x}
@@ -50,13 +53,13 @@ run() {
 }
 run paper relax.minimizer=paper_lbfgs
 run paper_converged relax.minimizer=paper_lbfgs relax.paper_max_evaluations=0
-/usr/bin/python3 "$root/scripts/paired_statistics.py" "$out/paper_converged" \
+/usr/bin/python3 "$root/benchmarks/studies/paired_statistics.py" "$out/paper_converged" \
   "$out/paper" --gelnet "$gelnet" --networks-csv "$out/protocol_networks.csv" \
   --csv "$out/protocol_paired.csv" > "$out/protocol_paired.txt"
 echo "wrote $out/protocol_networks.csv, $out/protocol_paired.csv"
 stored_networks=$root/data/relax_vacancies/paired_${size}_networks.csv
 if [ -f "$stored_networks" ]; then
-  /usr/bin/python3 "$root/scripts/protocol_table.py" "$out" "$stored_networks" \
+  /usr/bin/python3 "$root/benchmarks/studies/protocol_table.py" "$out" "$stored_networks" \
     --csv "$out/protocol_table.csv" --markdown "$out/protocol_table.md" > "$out/protocol_table.txt"
   echo "wrote $out/protocol_table.{csv,md,txt}"
 fi
@@ -74,7 +77,7 @@ if [ "$store" = --store ]; then
     done
   done
   {
-    echo "command: bash scripts/protocol_study.sh OUT $size --store"
+    echo "command: bash benchmarks/studies/protocol_study.sh OUT $size --store"
     echo "env: REALIZATIONS=${REALIZATIONS:-16} CONCENTRATIONS=$concentrations MAX_WALL=${MAX_WALL:-900} THREADS=${THREADS:-1}"
     echo "config: config/default.yaml (seed 12345) with the overrides of the script"
     echo "stored_at_commit: $(git -C "$root" rev-parse HEAD)"

@@ -4,7 +4,7 @@ needs to come within a relative gap of the final energy the reference
 minimiser reached on the same network: the paper's "equivalent final
 energies" made a number.
 
-    /usr/bin/python3 scripts/time_to_energy.py COMPARE_DIR [--gaps 1e-2,1e-3,1e-4]
+    /usr/bin/python3 benchmarks/studies/time_to_energy.py COMPARE_DIR [--gaps 1e-2,1e-3,1e-4]
         [-o time_to_energy.csv]
 
 For every network (concentration c, realisation r) E_ref is the final energy

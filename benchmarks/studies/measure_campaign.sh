@@ -2,7 +2,7 @@
 # Measures the campaign machinery (docs/campaigns.md) and appends rows to a
 # CSV (resumes: a (measurement, variant, run) row already there is skipped):
 #
-#   bash scripts/measure_campaign.sh data/campaigns/measurements.csv [RUNS]
+#   bash benchmarks/studies/measure_campaign.sh data/campaigns/measurements.csv [RUNS]
 #
 #   sweep_16   a 16-task sweep (128 x 96, c = 0, 0.2, 0.4, 0.49, 4 each,
 #              default minimiser, max force 1e-6) run by `gelnet run --jobs 1`
@@ -13,7 +13,10 @@
 #
 # Wall times by /usr/bin/time. Env: GELNET (build/gelnet).
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
+case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
+[ $# -ge 1 ] || { usage >&2; exit 2; }
+root=$(cd "$(dirname "$0")/../.." && pwd)
 gelnet=${GELNET:-$root/build/gelnet}
 csv=${1:?usage: measure_campaign.sh OUT.csv [RUNS]}
 runs=${2:-2}
