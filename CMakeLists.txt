@@ -51,7 +51,7 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 
 # Gwyddion's libraries (.gwy files and its tip morphology, seen only by
-# src/experiment/gwyddion.cc), found directly: gwyddion.pc would pull in GTK.
+# src/io/gwyddion.cc), found directly: gwyddion.pc would pull in GTK.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GELNET_GLIB glib-2.0 gobject-2.0)
 if(NOT GELNET_GLIB_FOUND)
@@ -71,13 +71,16 @@ if(NOT GWYDDION_INCLUDE_DIR OR NOT GWYDDION_CONFIG_INCLUDE_DIR
                       "package libgwyddion20-dev")
 endif()
 
-# Libraries in dependency order: util -> network -> relax -> experiment (config/io) -> cli.
-# Only gelnet_relax sees Ceres, only gelnet_experiment sees yaml-cpp, HDF5 and
-# Gwyddion.
+# Libraries in dependency order, each linking only those before it:
+#   util -> network -> relax -> analysis -> io -> experiment -> cli
+# (io: the file formats; experiment: the configuration and the orchestration).
+# Only gelnet_relax sees Ceres; HDF5 and Gwyddion only gelnet_io; yaml-cpp
+# the configuration (experiment/config.cc) and io's summary.yaml reader.
 add_subdirectory(src/util)
 add_subdirectory(src/network)
 add_subdirectory(src/relax)
 add_subdirectory(src/analysis)
+add_subdirectory(src/io)
 add_subdirectory(src/experiment)
 add_subdirectory(src/cli)
 add_subdirectory(benchmarks)

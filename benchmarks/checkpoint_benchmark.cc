@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "experiment/checkpoint_file.h"
-#include "experiment/files.h"
+#include "io/checkpoint_file.h"
+#include "io/files.h"
 
 int main(int argc, char** argv) {
   if (argc < 3) {

@@ -19,7 +19,7 @@ content, except
     iteration (reported, not counted);
   - runs.csv and comparison.csv, whose columns hold wall times: they are
     compared without those columns (and ms_per_iteration);
-  - *.log files.
+  - *.log files and the .lock files (who held a lock, and when).
 network.h5 datasets are compared exactly, every other file byte for byte. Exit status 1 on any difference.
 """
 import csv
@@ -117,7 +117,7 @@ def main():
         for name in sorted(names):
             a = os.path.join(root, name)
             b = os.path.join(after, os.path.relpath(a, before))
-            if name.endswith(".log"):
+            if name.endswith(".log") or name == ".lock":
                 continue
             files += 1
             if not os.path.exists(b):

@@ -17,7 +17,7 @@ packages=(
   libyaml-cpp-dev       # experiment files
   libhdf5-dev           # network.h5 (HDF5's C++ API)
   libcli11-dev          # command line
-  libgwyddion20-dev libglib2.0-dev  # .gwy height images (src/experiment/gwyddion.cc)
+  libgwyddion20-dev libglib2.0-dev  # .gwy height images (src/io/gwyddion.cc)
   libgtest-dev          # tests
   libbenchmark-dev      # benchmarks/
   python3-numpy python3-h5py python3-matplotlib  # scripts/, benchmarks/studies/ and the CLI test

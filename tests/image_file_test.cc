@@ -1,10 +1,10 @@
-// Tests of the image files (src/experiment/image_file.h, gwyddion.h): .npy
+// Tests of the image files (src/io/image_file.h, gwyddion.h): .npy
 // round trips and hand-made headers of every dtype, order and version; text
 // matrices with and without Gwyddion's header; .gwy through Gwyddion's
 // library, its channels, and truncated or corrupted files; one image in the
 // three formats; every input error, with the file (and line) named; and
 // analysis/tip.h's morphology against Gwyddion's (GwyddionTip).
-#include "experiment/image_file.h"
+#include "io/image_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -22,8 +22,8 @@
 #include "analysis/profile.h"
 #include "analysis/tip.h"
 #include "experiment/analyze.h"
-#include "experiment/files.h"
-#include "experiment/gwyddion.h"
+#include "io/files.h"
+#include "io/gwyddion.h"
 #include "network/random.h"
 #include "test_files.h"
 
@@ -43,15 +43,14 @@ void WriteBytes(const std::string& path, const std::string& bytes) {
   out << bytes;
 }
 
-// Runs `read`, expecting an AnalyzeInputError whose message holds every
+// Runs `read`, expecting an InputFileError whose message holds every
 // one of `parts`.
 void ExpectInputError(const std::function<void()>& read,
                       const std::vector<std::string>& parts) {
   try {
     read();
-    ADD_FAILURE() << "no AnalyzeInputError; expected one naming "
-                  << parts.front();
-  } catch (const AnalyzeInputError& e) {
+    ADD_FAILURE() << "no InputFileError; expected one naming " << parts.front();
+  } catch (const InputFileError& e) {
     const std::string message = e.what();
     for (const std::string& part : parts) {
       EXPECT_NE(message.find(part), std::string::npos)
@@ -537,7 +536,7 @@ TEST(ImageFile, GwyTruncatedOrCorruptFilesGiveACleanError) {
       EXPECT_EQ(file.image.z.size(),
                 static_cast<size_t>(file.image.nx) * file.image.ny);
       ++read_anyway;
-    } catch (const AnalyzeInputError& e) {
+    } catch (const InputFileError& e) {
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
     }
   }

@@ -12,22 +12,22 @@
 
 #include "analysis/analysis.h"
 #include "analysis/synthetic.h"
-#include "experiment/analysis_files.h"
 #include "experiment/analyze.h"
-#include "experiment/checkpoint_file.h"
 #include "experiment/collect.h"
 #include "experiment/config.h"
-#include "experiment/files.h"
-#include "experiment/network_file.h"
 #include "experiment/runner.h"
-#include "experiment/summary_file.h"
 #include "experiment/synthetic_study.h"
-#include "experiment/version.h"
 #include "gtest/gtest.h"
+#include "io/analysis_files.h"
+#include "io/checkpoint_file.h"
+#include "io/files.h"
+#include "io/network_file.h"
+#include "io/summary_file.h"
 #include "network/network.h"
 #include "network/random.h"
 #include "relax/kernels/energy.h"
 #include "test_files.h"
+#include "util/version.h"
 
 namespace gelnet {
 namespace {
@@ -761,12 +761,11 @@ TEST(ReadProfileCsv, ReadsAnEquallySpacedProfile) {
 TEST(ReadProfileCsv, RejectsUnequalSpacingTooFewPointsAndMissingColumns) {
   std::string uneven = ProfileText(64, 0.25);
   uneven.replace(uneven.find("\n5.000000,"), 10, "\n5.100000,");
-  EXPECT_THROW(ReadProfileCsv(WriteText("uneven.csv", uneven)),
-               AnalyzeInputError);
+  EXPECT_THROW(ReadProfileCsv(WriteText("uneven.csv", uneven)), InputFileError);
   EXPECT_THROW(ReadProfileCsv(WriteText("few.csv", ProfileText(8, 1.0))),
-               AnalyzeInputError);
+               InputFileError);
   EXPECT_THROW(ReadProfileCsv(WriteText("nocol.csv", "x,y\n0,1\n")),
-               AnalyzeInputError);
+               InputFileError);
 }
 
 TEST(SyntheticStudy,

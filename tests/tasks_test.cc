@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "experiment/analysis_files.h"
+#include "io/analysis_files.h"
 #include "experiment/analyze.h"
 #include "experiment/collect.h"
 #include "experiment/config.h"
-#include "experiment/files.h"
-#include "experiment/network_file.h"
+#include "io/files.h"
+#include "io/network_file.h"
 #include "experiment/runner.h"
 #include "gtest/gtest.h"
 #include "test_files.h"

@@ -23,13 +23,13 @@
 #include "experiment/collect.h"
 #include "experiment/compare.h"
 #include "experiment/config.h"
-#include "experiment/files.h"
-#include "experiment/image_file.h"
 #include "experiment/jobs.h"
 #include "experiment/runner.h"
 #include "experiment/synthetic_study.h"
 #include "experiment/tasks.h"
-#include "experiment/version.h"
+#include "io/files.h"
+#include "io/image_file.h"
+#include "util/version.h"
 
 namespace {
 
@@ -642,7 +642,7 @@ int main(int argc, char** argv) {
   } catch (const gelnet::ConfigError& e) {
     std::cerr << "gelnet: configuration error: " << e.what() << std::endl;
     return kExitBadInput;
-  } catch (const gelnet::AnalyzeInputError& e) {
+  } catch (const gelnet::InputFileError& e) {
     std::cerr << "gelnet: " << e.what() << std::endl;
     return kExitBadInput;
   } catch (const gelnet::RunSetupError& e) {

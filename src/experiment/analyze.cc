@@ -8,21 +8,19 @@
 #include <string>
 #include <system_error>
 
-#include "experiment/analysis_files.h"
 #include "experiment/config.h"
-#include "experiment/files.h"
-#include "experiment/gwyddion.h"
-#include "experiment/image_file.h"
-#include "experiment/network_file.h"
 #include "experiment/runner.h"
 #include "experiment/tasks.h"
 #include "experiment/tip_sweep.h"
-#include "experiment/version.h"
+#include "io/analysis_files.h"
+#include "io/files.h"
+#include "io/gwyddion.h"
+#include "io/image_file.h"
+#include "io/network_file.h"
+#include "util/version.h"
 
 namespace gelnet {
 namespace {
-
-constexpr int kMinimumProfilePoints = 16;
 
 // A YAML double-quoted scalar.
 std::string Quoted(const std::string& text) {
@@ -72,62 +70,6 @@ std::string AnalyzeRecordYaml(const std::string& run_dir,
   return yaml;
 }
 
-HeightProfile ReadProfileCsv(const std::string& path) {
-  CsvTable table;
-  try {
-    table = ReadCsv(path);
-  } catch (const std::runtime_error& e) {
-    throw AnalyzeInputError(e.what());
-  }
-  const int x_column = table.Column("x");
-  const int h_column = table.Column("h");
-  if (x_column < 0 || h_column < 0) {
-    throw AnalyzeInputError(path +
-                            ":1: the header must name columns 'x' and "
-                            "'h' (e.g. 'x,h'), got '" +
-                            [&] {
-                              std::string names;
-                              for (const auto& c : table.columns) {
-                                names += (names.empty() ? "" : ",") + c;
-                              }
-                              return names;
-                            }() +
-                            "'");
-  }
-  const int points = static_cast<int>(table.rows.size());
-  if (points < kMinimumProfilePoints) {
-    throw AnalyzeInputError(
-        path + ": " + std::to_string(points) + " points; at least " +
-        std::to_string(kMinimumProfilePoints) + " are needed");
-  }
-  HeightProfile profile;
-  profile.dx = table.rows[1][x_column] - table.rows[0][x_column];
-  // Data rows start at line 2 (after the header).
-  for (int m = 0; m < points; ++m) {
-    const double x = table.rows[m][x_column];
-    const double h = table.rows[m][h_column];
-    const std::string where = path + ":" + std::to_string(m + 2) + ": ";
-    if (!std::isfinite(x) || !std::isfinite(h)) {
-      throw AnalyzeInputError(where + "x and h must be finite numbers");
-    }
-    if (!(profile.dx > 0.0)) {
-      throw AnalyzeInputError(path + ":3: x must increase (spacing " +
-                              std::to_string(profile.dx) + ")");
-    }
-    const double expected = table.rows[0][x_column] + m * profile.dx;
-    if (std::fabs(x - expected) > 1e-6 * profile.dx * std::max(1, m)) {
-      char message[200];
-      std::snprintf(message, sizeof(message),
-                    "x = %.10g breaks the equal spacing dx = %.10g (expected "
-                    "%.10g)",
-                    x, profile.dx, expected);
-      throw AnalyzeInputError(where + message);
-    }
-    profile.h.push_back(h);
-  }
-  return profile;
-}
-
 AnalysisOptions FileAnalysisOptions(const std::vector<std::string>& overrides) {
   for (const std::string& assignment : overrides) {
     if (assignment.rfind("analysis.", 0) != 0) {
@@ -170,32 +112,6 @@ ProfileAnalysis AnalyzeProfileFile(const std::string& path,
   row.ensemble.width_saturation = analysis.width_saturation;
   WriteTopLevelTables(out_dir, options.scaling.q, {row});
   return analysis;
-}
-
-std::string HeightCorrelation2DCsv(const HeightCorrelation2D& correlation) {
-  std::vector<int> lags = correlation.lag_x;
-  lags.insert(lags.end(), correlation.lag_y.begin(), correlation.lag_y.end());
-  std::sort(lags.begin(), lags.end());
-  lags.erase(std::unique(lags.begin(), lags.end()), lags.end());
-  // The entry of `lag` on one axis as "L,G", or "nan,nan".
-  auto entry = [](const std::vector<int>& axis_lags,
-                  const std::vector<double>& lengths,
-                  const std::vector<double>& values, int lag) {
-    const auto found = std::find(axis_lags.begin(), axis_lags.end(), lag);
-    if (found == axis_lags.end()) return std::string("nan,nan");
-    const size_t i = static_cast<size_t>(found - axis_lags.begin());
-    return CsvNumber(lengths[i]) + "," + CsvNumber(values[i]);
-  };
-  std::string csv = "lag,L_x,G_x,L_y,G_y\n";
-  for (const int lag : lags) {
-    csv +=
-        std::to_string(lag) + "," +
-        entry(correlation.lag_x, correlation.length_x, correlation.g_x, lag) +
-        "," +
-        entry(correlation.lag_y, correlation.length_y, correlation.g_y, lag) +
-        "\n";
-  }
-  return csv;
 }
 
 std::string ImageRecordYaml(const std::string& path, const ImageFile& file,

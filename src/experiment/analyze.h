@@ -12,21 +12,20 @@
 
 #include "analysis/analysis.h"
 #include "analysis/profile.h"
-#include "experiment/image_file.h"
+#include "io/analysis_files.h"
+#include "io/files.h"
+#include "io/image_file.h"
 
 namespace gelnet {
 
 // Bad input to `gelnet analyze` (CLI exit status 2): names the file, the
 // line where there is one, and what is wrong.
-class AnalyzeInputError : public std::runtime_error {
+// A file the analysis reads (an image, a profile) that is unusable throws
+// its base, InputFileError (io/files.h).
+class AnalyzeInputError : public InputFileError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputFileError::InputFileError;
 };
-
-// Reads a CSV with header columns `x` and `h` (others ignored), equally
-// spaced x (to 1e-6 of the spacing), at least 16 points, no NaN or inf; the
-// profile is taken as periodic with period M dx. Throws AnalyzeInputError.
-HeightProfile ReadProfileCsv(const std::string& path);
 
 // The analysis options of `gelnet analyze FILE` (a profile or an image):
 // the defaults with `overrides` applied, each "analysis.KEY=VALUE" parsed as
@@ -90,11 +89,6 @@ std::string ImageRecordYaml(const std::string& path, const ImageFile& file,
                             const AnalysisOptions& options,
                             const ImageAnalysis& analysis,
                             const std::vector<std::string>& overrides);
-
-// The CSV of the 2-D height-height correlation: one row per lag of either
-// axis (ascending), columns lag,L_x,G_x,L_y,G_y, nan where an axis has no
-// such lag.
-std::string HeightCorrelation2DCsv(const HeightCorrelation2D& correlation);
 
 // Re-analyses every OUT/cC/rRRR/network.h5 of the run in run_dir (its
 // config.yaml gives the concentrations and analysis options; `overrides` are

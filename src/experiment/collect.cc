@@ -3,10 +3,10 @@
 #include <utility>
 
 #include "analysis/analysis.h"
-#include "experiment/analysis_files.h"
-#include "experiment/files.h"
-#include "experiment/summary_file.h"
 #include "experiment/tip_sweep.h"
+#include "io/analysis_files.h"
+#include "io/files.h"
+#include "io/summary_file.h"
 
 namespace gelnet {
 

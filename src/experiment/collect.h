@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "experiment/analysis_files.h"
 #include "experiment/config.h"
 #include "experiment/tasks.h"
+#include "io/analysis_files.h"
 
 namespace gelnet {
 

@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "analysis/analysis.h"
-#include "experiment/analysis_files.h"
-#include "experiment/files.h"
 #include "experiment/runner.h"
+#include "io/analysis_files.h"
+#include "io/files.h"
 
 namespace gelnet {
 namespace {

@@ -30,7 +30,7 @@
 #include <utility>
 #include <vector>
 
-#include "experiment/analysis_files.h"
+#include "io/analysis_files.h"
 #include "network/random.h"
 
 namespace gelnet {

@@ -17,9 +17,9 @@
 #include <thread>
 
 #include "experiment/collect.h"
-#include "experiment/files.h"
 #include "experiment/runner.h"
 #include "experiment/tasks.h"
+#include "io/files.h"
 #include "util/clock.h"
 
 namespace gelnet {

@@ -8,12 +8,12 @@
 #include <utility>
 
 #include "analysis/analysis.h"
-#include "experiment/analysis_files.h"
-#include "experiment/checkpoint_file.h"
 #include "experiment/collect.h"
-#include "experiment/files.h"
-#include "experiment/network_file.h"
 #include "experiment/tip_sweep.h"
+#include "io/analysis_files.h"
+#include "io/checkpoint_file.h"
+#include "io/files.h"
+#include "io/network_file.h"
 #include "network/network.h"
 #include "relax/kernels/energy.h"
 #include "relax/relaxer.h"
@@ -165,6 +165,120 @@ void PrepareRunDirectory(const ExperimentConfig& config,
   }
 }
 
+namespace {
+
+// What a task records before anything is built: its seeds, size and the
+// settings that enter summary.yaml.
+RealizationResult DescribeTask(const ExperimentConfig& config,
+                               const ExperimentTask& task) {
+  RealizationResult result;
+  result.experiment_seed = config.seed;
+  result.seed = task.seed;
+  result.vacancy_concentration = task.vacancy_concentration;
+  result.realization = task.realization;
+  result.lx = config.network.lx;
+  result.ly = config.network.ly;
+  result.threads = config.relax.threads;
+  result.lbfgs_rank = config.relax.line_search.lbfgs_rank;
+  return result;
+}
+
+// Stage 1, the network: built from the task's seed (network layer), its
+// counts recorded in *result.
+Network BuildTaskNetwork(const ExperimentConfig& config,
+                         const ExperimentTask& task, RealizationResult* result,
+                         const std::string& header, std::ostream* log) {
+  NetworkOptions network_options = config.network;
+  network_options.vacancy_concentration = task.vacancy_concentration;
+  const auto build_start = Clock::now();
+  Network network = BuildNetwork(network_options, task.seed);
+  result->network_build_seconds = SecondsSince(build_start);
+  result->vacancies = network.vacancies;
+  result->discarded_nodes = network.discarded_nodes;
+  result->nodes = network.num_nodes();
+  result->free_nodes = network.num_free_nodes();
+  result->springs = network.num_springs();
+  result->gravity = network.gravity;
+  char counts[256];
+  std::snprintf(counts, sizeof(counts),
+                "%s: seed %llu, %lld vacancies, %lld nodes discarded, "
+                "%lld nodes, %lld springs",
+                header.c_str(), static_cast<unsigned long long>(result->seed),
+                static_cast<long long>(result->vacancies),
+                static_cast<long long>(result->discarded_nodes),
+                static_cast<long long>(result->nodes),
+                static_cast<long long>(result->springs));
+  Log(log, counts);
+  return network;
+}
+
+// Stage 2, the relaxation (relax layer), continued from the task's
+// checkpoint when a killed run left a usable one; returns the displacements.
+std::vector<double> RelaxTask(const ExperimentConfig& config,
+                              const Network& network, bool overwrite,
+                              RealizationResult* result,
+                              const std::string& header, std::ostream* log,
+                              TaskCheckpoint* checkpoint) {
+  const RelaxCheckpoint* resume = checkpoint->Resume(
+      config.relax.minimizer, 2 * static_cast<size_t>(network.num_nodes()),
+      overwrite);
+  const ProgressSink progress = [log](const std::string& line) {
+    Log(log, line);
+  };
+  std::vector<double> displacement;
+  result->relax =
+      Relax(network, config.relax, &displacement, progress, resume,
+            config.relax.checkpoint_seconds > 0.0 ? checkpoint->Sink()
+                                                  : CheckpointSink());
+  Log(log, header + ": " + result->relax.BriefReport());
+  return displacement;
+}
+
+// Stages 3 and 4, the analysis (analysis layer) and the files (io layer):
+// network.h5, trace.csv, the analysis CSVs and tip sweep, and summary.yaml
+// last, whose presence marks the task complete.
+void AnalyzeAndWriteTask(const ExperimentConfig& config, const Network& network,
+                         const std::vector<double>& displacement,
+                         const std::string& task_dir,
+                         const std::string& summary_path,
+                         const RealizationResult& result,
+                         const std::string& header, std::ostream* log) {
+  if (config.output.network) {
+    WriteNetworkFile(JoinPath(task_dir, "network.h5"), network, displacement);
+  }
+  WriteFileAtomically(JoinPath(task_dir, "trace.csv"),
+                      TraceCsv(result.relax.trace));
+  if (config.analysis.enabled) {
+    const NetworkAnalysis analysis = AnalyzeNetwork(
+        network, RelaxedPositions(network, displacement), config.analysis);
+    WriteNetworkAnalysis(task_dir, analysis);
+    if (analysis.has_surface) {
+      WriteTaskTipSweep(task_dir, analysis.extracted_surface, config);
+    }
+    const int q2 = QIndex(config, 2.0);
+    char line[160];
+    if (analysis.has_surface) {
+      std::snprintf(line, sizeof(line),
+                    "%s: analysed in %.2f s, w_sat %.4g, H_2(2^-3.5) %.4f",
+                    header.c_str(), analysis.seconds,
+                    analysis.surface.width_saturation,
+                    q2 >= 0 ? HurstAt(analysis.surface.hurst, q2, kTableLength)
+                            : std::nan(""));
+    } else {
+      std::snprintf(line, sizeof(line),
+                    "%s: analysed in %.2f s (periodic bulk: no surface)",
+                    header.c_str(), analysis.seconds);
+    }
+    Log(log, line);
+  }
+  WriteFileAtomically(summary_path, SummaryYaml(result));
+}
+
+}  // namespace
+
+// The run is one pass over the tasks, each task one way through the layers:
+// config (experiment) -> task (its seed and directory) -> network ->
+// relaxation -> analysis -> files, then the shared tables (collect).
 RunReport RunExperiment(const ExperimentConfig& config,
                         const RunOptions& options) {
   const std::vector<ExperimentTask> tasks = ExperimentTasks(config);
@@ -185,19 +299,16 @@ RunReport RunExperiment(const ExperimentConfig& config,
   PrepareRunDirectory(config, options.out_dir, options.overwrite);
 
   RunReport report;
-  const ProgressSink progress = [&options](const std::string& line) {
-    Log(options.log, line);
-  };
   for (size_t position = 0; position < selected.size(); ++position) {
     const ExperimentTask& task = tasks[selected[position]];
-    const double c = task.vacancy_concentration;
-    const int r = task.realization;
     ++report.tasks;
     const std::string task_dir = JoinPath(options.out_dir, task.directory);
     const std::string summary_path = TaskSummaryPath(options.out_dir, task);
+    const std::string lock_path = TaskLockPath(options.out_dir, task);
     char header[128];
     std::snprintf(header, sizeof(header), "[%d/%d] c=%.3f r=%03d",
-                  task.index + 1, num_tasks, c, r);
+                  task.index + 1, num_tasks, task.vacancy_concentration,
+                  task.realization);
     // A full run writes a concentration's ensemble and the tables when it
     // has passed that concentration's last task.
     const bool last_of_concentration =
@@ -240,13 +351,12 @@ RunReport RunExperiment(const ExperimentConfig& config,
       continue;
     }
     MakeDirectories(task_dir);
-    FileLock task_lock =
-        FileLock::TryAcquire(TaskLockPath(options.out_dir, task));
+    FileLock task_lock = FileLock::TryAcquire(lock_path);
     if (!task_lock.held()) {
       ++report.busy;
       Log(options.log, std::string(header) + ": being run by " +
-                           task_lock.holder() + " (" +
-                           TaskLockPath(options.out_dir, task) + "), skipped");
+                           task_lock.holder() + " (" + lock_path +
+                           "), skipped");
       continue;
     }
     // It may have finished between the check above and the lock.
@@ -256,82 +366,17 @@ RunReport RunExperiment(const ExperimentConfig& config,
       continue;
     }
 
-    RealizationResult result;
-    result.experiment_seed = config.seed;
-    result.seed = task.seed;
-    result.vacancy_concentration = c;
-    result.realization = r;
-    result.lx = config.network.lx;
-    result.ly = config.network.ly;
-    result.threads = config.relax.threads;
-    result.lbfgs_rank = config.relax.line_search.lbfgs_rank;
-
-    NetworkOptions network_options = config.network;
-    network_options.vacancy_concentration = c;
-    const auto build_start = Clock::now();
-    const Network network = BuildNetwork(network_options, result.seed);
-    result.network_build_seconds = SecondsSince(build_start);
-    result.vacancies = network.vacancies;
-    result.discarded_nodes = network.discarded_nodes;
-    result.nodes = network.num_nodes();
-    result.free_nodes = network.num_free_nodes();
-    result.springs = network.num_springs();
-    result.gravity = network.gravity;
-    char counts[256];
-    std::snprintf(counts, sizeof(counts),
-                  "%s: seed %llu, %lld vacancies, %lld nodes discarded, "
-                  "%lld nodes, %lld springs",
-                  header, static_cast<unsigned long long>(result.seed),
-                  static_cast<long long>(result.vacancies),
-                  static_cast<long long>(result.discarded_nodes),
-                  static_cast<long long>(result.nodes),
-                  static_cast<long long>(result.springs));
-    Log(options.log, counts);
-
+    RealizationResult result = DescribeTask(config, task);
+    const Network network =
+        BuildTaskNetwork(config, task, &result, header, options.log);
     TaskCheckpoint checkpoint(JoinPath(task_dir, "checkpoint.bin"),
                               CheckpointIdentity(config, task.seed), header,
                               options.log);
-    const RelaxCheckpoint* resume = checkpoint.Resume(
-        config.relax.minimizer, 2 * static_cast<size_t>(network.num_nodes()),
-        options.overwrite);
-
-    std::vector<double> displacement;
-    result.relax =
-        Relax(network, config.relax, &displacement, progress, resume,
-              config.relax.checkpoint_seconds > 0.0 ? checkpoint.Sink()
-                                                    : CheckpointSink());
-    Log(options.log, std::string(header) + ": " + result.relax.BriefReport());
-
-    if (config.output.network) {
-      WriteNetworkFile(JoinPath(task_dir, "network.h5"), network, displacement);
-    }
-    WriteFileAtomically(JoinPath(task_dir, "trace.csv"),
-                        TraceCsv(result.relax.trace));
-    if (config.analysis.enabled) {
-      const NetworkAnalysis analysis = AnalyzeNetwork(
-          network, RelaxedPositions(network, displacement), config.analysis);
-      WriteNetworkAnalysis(task_dir, analysis);
-      if (analysis.has_surface) {
-        WriteTaskTipSweep(task_dir, analysis.extracted_surface, config);
-      }
-      const int q2 = QIndex(config, 2.0);
-      char line[160];
-      if (analysis.has_surface) {
-        std::snprintf(
-            line, sizeof(line),
-            "%s: analysed in %.2f s, w_sat %.4g, H_2(2^-3.5) %.4f", header,
-            analysis.seconds, analysis.surface.width_saturation,
-            q2 >= 0 ? HurstAt(analysis.surface.hurst, q2, kTableLength)
-                    : std::nan(""));
-      } else {
-        std::snprintf(line, sizeof(line),
-                      "%s: analysed in %.2f s (periodic bulk: no surface)",
-                      header, analysis.seconds);
-      }
-      Log(options.log, line);
-    }
-    // summary.yaml last: its presence marks the task complete.
-    WriteFileAtomically(summary_path, SummaryYaml(result));
+    const std::vector<double> displacement =
+        RelaxTask(config, network, options.overwrite, &result, header,
+                  options.log, &checkpoint);
+    AnalyzeAndWriteTask(config, network, displacement, task_dir, summary_path,
+                        result, header, options.log);
     checkpoint.Remove();  // the task is complete
     report.converged += result.relax.converged ? 1 : 0;
     report.results.push_back(result);

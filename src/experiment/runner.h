@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "experiment/config.h"
-#include "experiment/summary_file.h"
 #include "experiment/tasks.h"
+#include "io/summary_file.h"
 #include "network/network.h"
 
 namespace gelnet {

@@ -8,11 +8,11 @@
 
 #include "analysis/analysis.h"
 #include "analysis/synthetic.h"
-#include "experiment/analysis_files.h"
-#include "experiment/files.h"
-#include "experiment/image_file.h"
-#include "experiment/version.h"
+#include "io/analysis_files.h"
+#include "io/files.h"
+#include "io/image_file.h"
 #include "network/random.h"
+#include "util/version.h"
 
 namespace gelnet {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "experiment/files.h"
+#include "io/files.h"
 
 namespace gelnet {
 
@@ -129,6 +129,12 @@ std::string TasksCsv(const std::vector<ExperimentTask>& tasks,
         << '\n';
   }
   return csv.str();
+}
+
+uint64_t CheckpointIdentity(const ExperimentConfig& config, uint64_t seed) {
+  const std::string resolved = ResolvedConfigYaml(ResultDefiningConfig(config));
+  return Fnv1a64(&seed, sizeof(seed),
+                 Fnv1a64(resolved.data(), resolved.size()));
 }
 
 }  // namespace gelnet

@@ -60,6 +60,12 @@ std::string TaskLockPath(const std::string& out_dir,
 
 TaskState TaskStateIn(const std::string& out_dir, const ExperimentTask& task);
 
+// What a task's checkpoint must belong to: the realisation seed and the
+// resolved configuration (the display settings and relax.checkpoint_seconds
+// aside, which may change between runs), as a 64-bit FNV-1a hash
+// (io/checkpoint_file.h refuses a checkpoint of another identity).
+uint64_t CheckpointIdentity(const ExperimentConfig& config, uint64_t seed);
+
 // `gelnet tasks`: a header line and one row per task: index,
 // vacancy_concentration, realization, seed, directory (out_dir joined), and
 // state when out_dir exists ("pending" for all otherwise).

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "experiment/analysis_files.h"
 #include "experiment/collect.h"
-#include "experiment/files.h"
+#include "io/analysis_files.h"
+#include "io/files.h"
 
 namespace gelnet {
 namespace {

@@ -1,4 +1,4 @@
-#include "experiment/network_file.h"
+#include "io/network_file.h"
 
 #include <H5Cpp.h>
 #include <sys/statvfs.h>
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "experiment/files.h"
+#include "io/files.h"
 #include "relax/kernels/energy.h"
 
 namespace gelnet {

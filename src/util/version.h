@@ -1,7 +1,7 @@
 // The version of gelnet and the git commit it was built from, recorded with
 // every result (summary.yaml) and printed by `gelnet --version`.
-#ifndef GELNET_EXPERIMENT_VERSION_H_
-#define GELNET_EXPERIMENT_VERSION_H_
+#ifndef GELNET_UTIL_VERSION_H_
+#define GELNET_UTIL_VERSION_H_
 
 namespace gelnet {
 
@@ -15,4 +15,4 @@ const char* GelnetCommit();
 
 }  // namespace gelnet
 
-#endif  // GELNET_EXPERIMENT_VERSION_H_
+#endif  // GELNET_UTIL_VERSION_H_

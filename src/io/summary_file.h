@@ -1,7 +1,7 @@
 // summary.yaml of one realisation, and OUT/runs.csv, the table of all of them
 // (io layer).
-#ifndef GELNET_EXPERIMENT_SUMMARY_FILE_H_
-#define GELNET_EXPERIMENT_SUMMARY_FILE_H_
+#ifndef GELNET_IO_SUMMARY_FILE_H_
+#define GELNET_IO_SUMMARY_FILE_H_
 
 #include <cstdint>
 #include <string>
@@ -55,4 +55,4 @@ std::string RunsCsv(const std::vector<RealizationResult>& results);
 
 }  // namespace gelnet
 
-#endif  // GELNET_EXPERIMENT_SUMMARY_FILE_H_
+#endif  // GELNET_IO_SUMMARY_FILE_H_

@@ -7,8 +7,8 @@
 // "/N/data/title"). A data field holds xres x yres values row by row (row 0
 // first), xreal x yreal its physical size, and the SI units of x, y and of
 // the values; the values are stored in the base unit (metres, not nm).
-#ifndef GELNET_EXPERIMENT_GWYDDION_H_
-#define GELNET_EXPERIMENT_GWYDDION_H_
+#ifndef GELNET_IO_GWYDDION_H_
+#define GELNET_IO_GWYDDION_H_
 
 #include <string>
 #include <vector>
@@ -36,7 +36,7 @@ struct GwyddionChannel {
 };
 
 // Reads channel `channel` of the .gwy file at `path` (-1: the lowest N).
-// Throws AnalyzeInputError (experiment/analyze.h) naming the file for an
+// Throws InputFileError (io/files.h) naming the file for an
 // unreadable file, a wrong magic (also for Gwyddion 1.x files, "GWYO"), a
 // truncated or corrupt serialization (checked before Gwyddion sees it, so
 // that it never reads past the buffer), a file without channels, a channel
@@ -46,7 +46,7 @@ GwyddionChannel ReadGwyddionFile(const std::string& path, int channel = -1);
 
 // Writes every channel (its id, title, image and units; `channels` unused)
 // into one .gwy file, with xreal = nx dx and yreal = ny dy, atomically
-// (experiment/files.h). Throws std::invalid_argument for a negative or
+// (io/files.h). Throws std::invalid_argument for a negative or
 // repeated id or an inconsistent image, std::runtime_error if the file
 // cannot be written.
 void WriteGwyddionChannels(const std::string& path,
@@ -101,4 +101,4 @@ HeightImage GwyddionTipField(const TipOptions& tip, double dx, double dy,
 
 }  // namespace gelnet
 
-#endif  // GELNET_EXPERIMENT_GWYDDION_H_
+#endif  // GELNET_IO_GWYDDION_H_

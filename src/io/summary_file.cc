@@ -1,4 +1,4 @@
-#include "experiment/summary_file.h"
+#include "io/summary_file.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "experiment/files.h"
-#include "experiment/version.h"
+#include "io/files.h"
+#include "util/version.h"
 
 namespace gelnet {
 namespace {

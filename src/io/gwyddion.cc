@@ -1,5 +1,5 @@
 // The one source that sees Gwyddion's and GLib's headers (gwyddion.h).
-#include "experiment/gwyddion.h"
+#include "io/gwyddion.h"
 
 #include <libgwyddion/gwyddion.h>
 #include <libprocess/gwyprocess.h>
@@ -15,8 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/analyze.h"
-#include "experiment/files.h"
+#include "io/files.h"
 
 namespace gelnet {
 namespace {
@@ -351,19 +350,19 @@ GwyddionChannel ReadGwyddionFile(const std::string& path, int channel) {
   try {
     content = ReadFile(path);
   } catch (const std::runtime_error& e) {
-    throw AnalyzeInputError(e.what());
+    throw InputFileError(e.what());
   }
   if (content.size() >= kMagicSize &&
       content.compare(0, kMagicSize, kOldMagic) == 0) {
-    throw AnalyzeInputError(path +
-                            ": a Gwyddion 1.x file (magic GWYO), which is not "
-                            "supported; save it again with Gwyddion 2");
+    throw InputFileError(path +
+                         ": a Gwyddion 1.x file (magic GWYO), which is not "
+                         "supported; save it again with Gwyddion 2");
   }
   if (content.size() < kMagicSize ||
       content.compare(0, kMagicSize, kMagic) != 0) {
-    throw AnalyzeInputError(path +
-                            ": not a Gwyddion file (it does not start with "
-                            "GWYP)");
+    throw InputFileError(path +
+                         ": not a Gwyddion file (it does not start with "
+                         "GWYP)");
   }
   const auto* data =
       reinterpret_cast<const unsigned char*>(content.data()) + kMagicSize;
@@ -371,8 +370,8 @@ GwyddionChannel ReadGwyddionFile(const std::string& path, int channel) {
   SerializationChecker checker(data, size);
   size_t end = 0;
   if (!checker.CheckObject(&end)) {
-    throw AnalyzeInputError(path + ": truncated or corrupt Gwyddion file (" +
-                            checker.problem() + ")");
+    throw InputFileError(path + ": truncated or corrupt Gwyddion file (" +
+                         checker.problem() + ")");
   }
 
   InitGwyddion();
@@ -387,13 +386,13 @@ GwyddionChannel ReadGwyddionFile(const std::string& path, int channel) {
   }
   const Owned<GObject> owned(object);
   if (object == nullptr || !GWY_IS_CONTAINER(object)) {
-    throw AnalyzeInputError(path + ": corrupt Gwyddion file (" +
-                            (object == nullptr
-                                 ? "Gwyddion could not read it"
-                                 : std::string("its top object is a ") +
-                                       G_OBJECT_TYPE_NAME(object) +
-                                       ", not a GwyContainer") +
-                            (log.empty() ? "" : ": " + log) + ")");
+    throw InputFileError(path + ": corrupt Gwyddion file (" +
+                         (object == nullptr
+                              ? "Gwyddion could not read it"
+                              : std::string("its top object is a ") +
+                                    G_OBJECT_TYPE_NAME(object) +
+                                    ", not a GwyContainer") +
+                         (log.empty() ? "" : ": " + log) + ")");
   }
   GwyContainer* container = GWY_CONTAINER(object);
 
@@ -414,9 +413,9 @@ GwyddionChannel ReadGwyddionFile(const std::string& path, int channel) {
   g_free(keys);
   std::sort(result.channels.begin(), result.channels.end());
   if (result.channels.empty()) {
-    throw AnalyzeInputError(path +
-                            ": no channel (no data field /N/data) in this "
-                            "Gwyddion file");
+    throw InputFileError(path +
+                         ": no channel (no data field /N/data) in this "
+                         "Gwyddion file");
   }
   if (channel < 0) channel = result.channels.front();
   if (!std::binary_search(result.channels.begin(), result.channels.end(),
@@ -425,9 +424,9 @@ GwyddionChannel ReadGwyddionFile(const std::string& path, int channel) {
     for (const int id : result.channels) {
       ids += (ids.empty() ? "" : ", ") + std::to_string(id);
     }
-    throw AnalyzeInputError(path + ": no channel " + std::to_string(channel) +
-                            " (/" + std::to_string(channel) +
-                            "/data); the file has " + ids);
+    throw InputFileError(path + ": no channel " + std::to_string(channel) +
+                         " (/" + std::to_string(channel) +
+                         "/data); the file has " + ids);
   }
   result.id = channel;
   const std::string key = "/" + std::to_string(channel) + "/data";
@@ -446,11 +445,11 @@ GwyddionChannel ReadGwyddionFile(const std::string& path, int channel) {
   const double yreal = gwy_data_field_get_yreal(field);
   if (nx < 1 || ny < 1 || !(xreal > 0.0) || !(yreal > 0.0) ||
       !std::isfinite(xreal) || !std::isfinite(yreal)) {
-    throw AnalyzeInputError(path + ": channel " + std::to_string(channel) +
-                            " has " + std::to_string(nx) + " x " +
-                            std::to_string(ny) + " pixels over " +
-                            std::to_string(xreal) + " x " +
-                            std::to_string(yreal) + "; sizes must be > 0");
+    throw InputFileError(path + ": channel " + std::to_string(channel) +
+                         " has " + std::to_string(nx) + " x " +
+                         std::to_string(ny) + " pixels over " +
+                         std::to_string(xreal) + " x " + std::to_string(yreal) +
+                         "; sizes must be > 0");
   }
   result.image.nx = nx;
   result.image.ny = ny;

@@ -1,4 +1,4 @@
-#include "experiment/files.h"
+#include "io/files.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -20,13 +20,15 @@
 //                    err_lx_0.5,...
 //   (err_ columns: jackknife over realisations, EnsembleAnalysis; nan for
 //   one realisation, and err_lx_q nan if l_x is nan without some realisation)
-#ifndef GELNET_EXPERIMENT_ANALYSIS_FILES_H_
-#define GELNET_EXPERIMENT_ANALYSIS_FILES_H_
+#ifndef GELNET_IO_ANALYSIS_FILES_H_
+#define GELNET_IO_ANALYSIS_FILES_H_
 
 #include <string>
 #include <vector>
 
 #include "analysis/analysis.h"
+#include "analysis/image.h"
+#include "analysis/profile.h"
 
 namespace gelnet {
 
@@ -87,6 +89,21 @@ void WriteTopLevelTables(const std::string& out_dir,
                          const std::vector<double>& q,
                          const std::vector<ConcentrationSummary>& rows);
 
+// The fewest points a profile read from a file may have.
+inline constexpr int kMinimumProfilePoints = 16;
+
+// Reads a height profile, the format of surface.csv: a CSV with header
+// columns `x` and `h` (others ignored), equally spaced x (to 1e-6 of the
+// spacing), at least kMinimumProfilePoints points, no NaN or inf; the
+// profile is taken as periodic with period M dx. Throws InputFileError
+// (io/files.h) naming the file and line.
+HeightProfile ReadProfileCsv(const std::string& path);
+
+// correlation_2d.csv, the 2-D height-height correlation of an image: one
+// row per lag of either axis (ascending), columns lag,L_x,G_x,L_y,G_y, nan
+// where an axis has no such lag.
+std::string HeightCorrelation2DCsv(const HeightCorrelation2D& correlation);
+
 }  // namespace gelnet
 
-#endif  // GELNET_EXPERIMENT_ANALYSIS_FILES_H_
+#endif  // GELNET_IO_ANALYSIS_FILES_H_

@@ -2,8 +2,8 @@
 // a temporary name in its final directory and renamed into place, so a run
 // killed at any moment leaves either the complete file or none (plus, at
 // worst, a stray "*.tmp").
-#ifndef GELNET_EXPERIMENT_FILES_H_
-#define GELNET_EXPERIMENT_FILES_H_
+#ifndef GELNET_IO_FILES_H_
+#define GELNET_IO_FILES_H_
 
 #include <cstddef>
 #include <cstdint>
@@ -15,6 +15,15 @@ namespace gelnet {
 // A result or checkpoint file that is truncated or whose checksum does not
 // match its content: the task it belongs to is redone.
 class CorruptFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// An input file that cannot be used as given (a measured image, a height
+// profile, a tip table): the message names the file, the line where there
+// is one, and what is wrong. The CLI maps it to exit status 2, like a bad
+// configuration.
+class InputFileError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
@@ -89,4 +98,4 @@ class FileLock {
 
 }  // namespace gelnet
 
-#endif  // GELNET_EXPERIMENT_FILES_H_
+#endif  // GELNET_IO_FILES_H_

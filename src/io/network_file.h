@@ -20,8 +20,8 @@
 //   format 1 as an optional attribute: files written before it lack it and
 //   read as gravity 0, which is what they were relaxed with, so the format
 //   name did not change.
-#ifndef GELNET_EXPERIMENT_NETWORK_FILE_H_
-#define GELNET_EXPERIMENT_NETWORK_FILE_H_
+#ifndef GELNET_IO_NETWORK_FILE_H_
+#define GELNET_IO_NETWORK_FILE_H_
 
 #include <string>
 #include <vector>
@@ -42,4 +42,4 @@ void ReadNetworkFile(const std::string& path, Network* network,
 
 }  // namespace gelnet
 
-#endif  // GELNET_EXPERIMENT_NETWORK_FILE_H_
+#endif  // GELNET_IO_NETWORK_FILE_H_

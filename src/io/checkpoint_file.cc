@@ -1,4 +1,4 @@
-#include "experiment/checkpoint_file.h"
+#include "io/checkpoint_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "experiment/files.h"
+#include "io/files.h"
 
 namespace gelnet {
 namespace {
@@ -83,12 +83,6 @@ class Reader {
 };
 
 }  // namespace
-
-uint64_t CheckpointIdentity(const ExperimentConfig& config, uint64_t seed) {
-  const std::string resolved = ResolvedConfigYaml(ResultDefiningConfig(config));
-  return Fnv1a64(&seed, sizeof(seed),
-                 Fnv1a64(resolved.data(), resolved.size()));
-}
 
 void WriteCheckpointFile(const std::string& path, uint64_t identity,
                          const RelaxCheckpoint& checkpoint) {

@@ -1,5 +1,6 @@
-#include "experiment/analysis_files.h"
+#include "io/analysis_files.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -7,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "experiment/files.h"
+#include "io/files.h"
 
 namespace gelnet {
 std::string CsvNumber(double value) {
@@ -365,6 +366,88 @@ void WriteTopLevelTables(const std::string& out_dir,
   WriteFileAtomically(JoinPath(out_dir, "hurst_table.csv"), hurst.str());
   WriteFileAtomically(JoinPath(out_dir, "saturation.csv"), saturation.str());
   WriteFileAtomically(JoinPath(out_dir, "crossover.csv"), crossover.str());
+}
+
+HeightProfile ReadProfileCsv(const std::string& path) {
+  CsvTable table;
+  try {
+    table = ReadCsv(path);
+  } catch (const std::runtime_error& e) {
+    throw InputFileError(e.what());
+  }
+  const int x_column = table.Column("x");
+  const int h_column = table.Column("h");
+  if (x_column < 0 || h_column < 0) {
+    throw InputFileError(path +
+                         ":1: the header must name columns 'x' and "
+                         "'h' (e.g. 'x,h'), got '" +
+                         [&] {
+                           std::string names;
+                           for (const auto& c : table.columns) {
+                             names += (names.empty() ? "" : ",") + c;
+                           }
+                           return names;
+                         }() +
+                         "'");
+  }
+  const int points = static_cast<int>(table.rows.size());
+  if (points < kMinimumProfilePoints) {
+    throw InputFileError(path + ": " + std::to_string(points) +
+                         " points; at least " +
+                         std::to_string(kMinimumProfilePoints) + " are needed");
+  }
+  HeightProfile profile;
+  profile.dx = table.rows[1][x_column] - table.rows[0][x_column];
+  // Data rows start at line 2 (after the header).
+  for (int m = 0; m < points; ++m) {
+    const double x = table.rows[m][x_column];
+    const double h = table.rows[m][h_column];
+    const std::string where = path + ":" + std::to_string(m + 2) + ": ";
+    if (!std::isfinite(x) || !std::isfinite(h)) {
+      throw InputFileError(where + "x and h must be finite numbers");
+    }
+    if (!(profile.dx > 0.0)) {
+      throw InputFileError(path + ":3: x must increase (spacing " +
+                           std::to_string(profile.dx) + ")");
+    }
+    const double expected = table.rows[0][x_column] + m * profile.dx;
+    if (std::fabs(x - expected) > 1e-6 * profile.dx * std::max(1, m)) {
+      char message[200];
+      std::snprintf(message, sizeof(message),
+                    "x = %.10g breaks the equal spacing dx = %.10g (expected "
+                    "%.10g)",
+                    x, profile.dx, expected);
+      throw InputFileError(where + message);
+    }
+    profile.h.push_back(h);
+  }
+  return profile;
+}
+
+std::string HeightCorrelation2DCsv(const HeightCorrelation2D& correlation) {
+  std::vector<int> lags = correlation.lag_x;
+  lags.insert(lags.end(), correlation.lag_y.begin(), correlation.lag_y.end());
+  std::sort(lags.begin(), lags.end());
+  lags.erase(std::unique(lags.begin(), lags.end()), lags.end());
+  // The entry of `lag` on one axis as "L,G", or "nan,nan".
+  auto entry = [](const std::vector<int>& axis_lags,
+                  const std::vector<double>& lengths,
+                  const std::vector<double>& values, int lag) {
+    const auto found = std::find(axis_lags.begin(), axis_lags.end(), lag);
+    if (found == axis_lags.end()) return std::string("nan,nan");
+    const size_t i = static_cast<size_t>(found - axis_lags.begin());
+    return CsvNumber(lengths[i]) + "," + CsvNumber(values[i]);
+  };
+  std::string csv = "lag,L_x,G_x,L_y,G_y\n";
+  for (const int lag : lags) {
+    csv +=
+        std::to_string(lag) + "," +
+        entry(correlation.lag_x, correlation.length_x, correlation.g_x, lag) +
+        "," +
+        entry(correlation.lag_y, correlation.length_y, correlation.g_y, lag) +
+        "\n";
+  }
+  return csv;
 }
 
 }  // namespace gelnet

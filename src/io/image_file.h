@@ -1,5 +1,5 @@
 // Measured height images (AFM scans) from files, by extension (io layer):
-//   .gwy             Gwyddion's native format (experiment/gwyddion.h): the
+//   .gwy             Gwyddion's native format (io/gwyddion.h): the
 //                    channel's values, pixel sizes and units;
 //   .npy             a NumPy array of exactly two dimensions (rows, columns),
 //                    format version 1.0, 2.0 or 3.0, dtype <f8 >f8 <f4 >f4,
@@ -18,8 +18,8 @@
 //                    without Height). The values are not scaled.
 // Rows are the fast scan axis: z[iy * nx + ix] is column ix of row iy (the
 // array's a[iy, ix], the file's line iy).
-#ifndef GELNET_EXPERIMENT_IMAGE_FILE_H_
-#define GELNET_EXPERIMENT_IMAGE_FILE_H_
+#ifndef GELNET_IO_IMAGE_FILE_H_
+#define GELNET_IO_IMAGE_FILE_H_
 
 #include <optional>
 #include <string>
@@ -61,7 +61,7 @@ struct ImageFile {
 // file's length unit: metres for .gwy and for text with a Width header) sets
 // dx = dy and overrides the file's; it is required for .npy and for text
 // without a Width header. `channel` >= 0 picks /N/data of a .gwy file (-1:
-// the lowest N; other formats have no channels). Throws AnalyzeInputError
+// the lowest N; other formats have no channels). Throws InputFileError
 // (experiment/analyze.h) naming the file, and for text the line: unreadable
 // file, unknown extension, bad magic or header, unsupported dtype, an array
 // that is not 2-D, a truncated file, non-finite values (with their row and
@@ -72,7 +72,7 @@ ImageFile ReadHeightImage(const std::string& path,
                           int channel = -1);
 
 // The format readers alone, without ReadHeightImage's rules on size and
-// pixel size (for tests and tools). Both throw AnalyzeInputError naming the
+// pixel size (for tests and tools). Both throw InputFileError naming the
 // file (and line) for what is wrong with the format, non-finite values
 // included.
 // A .npy array; dx = dy = 1.
@@ -88,7 +88,7 @@ struct TextMatrix {
 TextMatrix ReadTextMatrixFile(const std::string& path);
 
 // Writers (test data, and the images gelnet analyze writes), each through a
-// temporary file and a rename (experiment/files.h):
+// temporary file and a rename (io/files.h):
 // .npy, '<f8', C order, format 1.0, shape (ny, nx); no pixel size.
 void WriteNpy(const std::string& path, const HeightImage& image);
 // .npy, '|u1', C order, format 1.0, shape (ny, nx): a mask of nx * ny bytes.
@@ -107,4 +107,4 @@ void WriteGwy(const std::string& path, const HeightImage& image,
 
 }  // namespace gelnet
 
-#endif  // GELNET_EXPERIMENT_IMAGE_FILE_H_
+#endif  // GELNET_IO_IMAGE_FILE_H_

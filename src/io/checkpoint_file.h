@@ -9,22 +9,19 @@
 //   u64 FNV-1a 64 of every byte before it
 //
 // written to a temporary name, flushed to disk and renamed into place.
-#ifndef GELNET_EXPERIMENT_CHECKPOINT_FILE_H_
-#define GELNET_EXPERIMENT_CHECKPOINT_FILE_H_
+#ifndef GELNET_IO_CHECKPOINT_FILE_H_
+#define GELNET_IO_CHECKPOINT_FILE_H_
 
 #include <cstdint>
 #include <string>
 
-#include "experiment/config.h"
 #include "relax/relaxer.h"
 
 namespace gelnet {
 
-// What a checkpoint must belong to: the realisation seed and the resolved
-// configuration (the display settings and relax.checkpoint_seconds aside,
-// which may change between runs).
-uint64_t CheckpointIdentity(const ExperimentConfig& config, uint64_t seed);
-
+// `identity` says what the checkpoint belongs to (the experiment layer's
+// CheckpointIdentity, tasks.h: the task's seed and result-defining
+// configuration); a file of another identity is refused when read.
 void WriteCheckpointFile(const std::string& path, uint64_t identity,
                          const RelaxCheckpoint& checkpoint);
 
@@ -36,4 +33,4 @@ RelaxCheckpoint ReadCheckpointFile(const std::string& path, uint64_t identity);
 
 }  // namespace gelnet
 
-#endif  // GELNET_EXPERIMENT_CHECKPOINT_FILE_H_
+#endif  // GELNET_IO_CHECKPOINT_FILE_H_

@@ -1,4 +1,4 @@
-#include "experiment/image_file.h"
+#include "io/image_file.h"
 
 #include <algorithm>
 #include <cctype>
@@ -11,9 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "experiment/analyze.h"
-#include "experiment/files.h"
-#include "experiment/gwyddion.h"
+#include "io/files.h"
+#include "io/gwyddion.h"
 
 namespace gelnet {
 namespace {
@@ -37,7 +36,7 @@ std::string ReadWholeFile(const std::string& path) {
   try {
     return ReadFile(path);
   } catch (const std::runtime_error& e) {
-    throw AnalyzeInputError(e.what());
+    throw InputFileError(e.what());
   }
 }
 
@@ -161,8 +160,8 @@ class NpyHeaderParser {
 
  private:
   [[noreturn]] void Fail(const std::string& what) const {
-    throw AnalyzeInputError(path_ + ": bad .npy header (" + what +
-                            "): " + Trim(text_));
+    throw InputFileError(path_ + ": bad .npy header (" + what +
+                         "): " + Trim(text_));
   }
   char Peek() const { return at_ < text_.size() ? text_[at_] : '\0'; }
   void SkipSpace() {
@@ -243,9 +242,9 @@ HeightImage DecodeNpyFile(const std::string& path) {
   const std::string content = ReadWholeFile(path);
   if (content.size() < kNpyMagicSize + 4 ||
       content.compare(0, kNpyMagicSize, kNpyMagic, kNpyMagicSize) != 0) {
-    throw AnalyzeInputError(path +
-                            ": not a NumPy .npy file (it does not start with "
-                            "\\x93NUMPY)");
+    throw InputFileError(path +
+                         ": not a NumPy .npy file (it does not start with "
+                         "\\x93NUMPY)");
   }
   const auto* bytes = reinterpret_cast<const unsigned char*>(content.data());
   const int major = bytes[6];
@@ -257,22 +256,22 @@ HeightImage DecodeNpyFile(const std::string& path) {
     header_start = 10;
   } else if ((major == 2 || major == 3) && minor == 0) {
     if (content.size() < 12) {
-      throw AnalyzeInputError(path + ": truncated .npy header");
+      throw InputFileError(path + ": truncated .npy header");
     }
     header_size = bytes[8] | static_cast<size_t>(bytes[9]) << 8 |
                   static_cast<size_t>(bytes[10]) << 16 |
                   static_cast<size_t>(bytes[11]) << 24;
     header_start = 12;
   } else {
-    throw AnalyzeInputError(
-        path + ": .npy format version " + std::to_string(major) + "." +
-        std::to_string(minor) + " is not supported (1.0, 2.0 and 3.0 are)");
+    throw InputFileError(path + ": .npy format version " +
+                         std::to_string(major) + "." + std::to_string(minor) +
+                         " is not supported (1.0, 2.0 and 3.0 are)");
   }
   if (header_size > content.size() - header_start) {
-    throw AnalyzeInputError(path + ": truncated .npy header (" +
-                            std::to_string(header_size) + " bytes announced, " +
-                            std::to_string(content.size() - header_start) +
-                            " in the file)");
+    throw InputFileError(path + ": truncated .npy header (" +
+                         std::to_string(header_size) + " bytes announced, " +
+                         std::to_string(content.size() - header_start) +
+                         " in the file)");
   }
   const std::string header = content.substr(header_start, header_size);
   std::string descr;
@@ -281,12 +280,12 @@ HeightImage DecodeNpyFile(const std::string& path) {
   NpyHeaderParser(header, path).Parse(&descr, &fortran_order, &shape);
   NpyType type;
   if (!ParseNpyType(descr, &type)) {
-    throw AnalyzeInputError(path + ": unsupported dtype '" + descr +
-                            "' (supported: " + kNpyTypes + ")");
+    throw InputFileError(path + ": unsupported dtype '" + descr +
+                         "' (supported: " + kNpyTypes + ")");
   }
   if (shape.size() != 2) {
-    throw AnalyzeInputError(path + ": the array has shape " + ShapeText(shape) +
-                            "; a height image must be 2-D (rows, columns)");
+    throw InputFileError(path + ": the array has shape " + ShapeText(shape) +
+                         "; a height image must be 2-D (rows, columns)");
   }
   const int64_t rows = shape[0];
   const int64_t columns = shape[1];
@@ -295,11 +294,11 @@ HeightImage DecodeNpyFile(const std::string& path) {
       static_cast<uint64_t>(rows) * static_cast<uint64_t>(columns) * type.size;
   const uint64_t present = content.size() - data_start;
   if (present != expected) {
-    throw AnalyzeInputError(
-        path + ": " + (present < expected ? "truncated: " : "") +
-        std::to_string(present) + " bytes of data, expected " +
-        std::to_string(expected) + " for shape " + ShapeText(shape) + " of '" +
-        descr + "'");
+    throw InputFileError(path + ": " +
+                         (present < expected ? "truncated: " : "") +
+                         std::to_string(present) + " bytes of data, expected " +
+                         std::to_string(expected) + " for shape " +
+                         ShapeText(shape) + " of '" + descr + "'");
   }
   HeightImage image;
   image.nx = static_cast<int>(columns);
@@ -312,10 +311,10 @@ HeightImage DecodeNpyFile(const std::string& path) {
           fortran_order ? ix * rows + iy : iy * columns + ix;
       const double value = DecodeNpy(data + element * type.size, type);
       if (!std::isfinite(value)) {
-        throw AnalyzeInputError(
-            path + ": value " + ShortestRoundTrip(value) + " at " +
-            Where(static_cast<int>(iy), static_cast<int>(ix)) +
-            " is not finite");
+        throw InputFileError(path + ": value " + ShortestRoundTrip(value) +
+                             " at " +
+                             Where(static_cast<int>(iy), static_cast<int>(ix)) +
+                             " is not finite");
       }
       image.z[static_cast<size_t>(iy * columns + ix)] = value;
     }
@@ -361,8 +360,8 @@ double ParseLength(const std::string& text, const std::string& where,
   char* stop = nullptr;
   const double value = std::strtod(number.c_str(), &stop);
   if (stop == number.c_str() || !std::isfinite(value) || !(value > 0.0)) {
-    throw AnalyzeInputError(where + key + " '" + Trim(text) +
-                            "' is not a length > 0 (e.g. '5.000 µm')");
+    throw InputFileError(where + key + " '" + Trim(text) +
+                         "' is not a length > 0 (e.g. '5.000 µm')");
   }
   const std::string unit = Trim(stop);
   struct Prefix {
@@ -376,8 +375,8 @@ double ParseLength(const std::string& text, const std::string& where,
   for (const Prefix& prefix : kUnits) {
     if (unit == prefix.unit) return value * prefix.metres;
   }
-  throw AnalyzeInputError(where + key + " '" + Trim(text) + "': unit '" + unit +
-                          "' is not one of pm, nm, µm, um, mm, m");
+  throw InputFileError(where + key + " '" + Trim(text) + "': unit '" + unit +
+                       "' is not one of pm, nm, µm, um, mm, m");
 }
 
 // Splits a data line at ';', else at ',', else at white space.
@@ -455,7 +454,7 @@ HeightImage DecodeTextFile(const std::string& path, TextHeader* header) {
       image.nx = static_cast<int>(fields.size());
       first_data_line = line_number;
     } else if (static_cast<int>(fields.size()) != image.nx) {
-      throw AnalyzeInputError(
+      throw InputFileError(
           where + std::to_string(fields.size()) + " values, but line " +
           std::to_string(first_data_line) + " (the first row) has " +
           std::to_string(image.nx) + "; every row needs the same number");
@@ -465,14 +464,14 @@ HeightImage DecodeTextFile(const std::string& path, TextHeader* header) {
       char* stop = nullptr;
       const double value = std::strtod(field.c_str(), &stop);
       if (field.empty() || *stop != '\0') {
-        throw AnalyzeInputError(where + "'" + field + "' at " +
-                                Where(image.ny, static_cast<int>(column)) +
-                                " is not a number");
+        throw InputFileError(where + "'" + field + "' at " +
+                             Where(image.ny, static_cast<int>(column)) +
+                             " is not a number");
       }
       if (!std::isfinite(value)) {
-        throw AnalyzeInputError(where + "value '" + field + "' at " +
-                                Where(image.ny, static_cast<int>(column)) +
-                                " is not finite");
+        throw InputFileError(where + "value '" + field + "' at " +
+                             Where(image.ny, static_cast<int>(column)) +
+                             " is not finite");
       }
       image.z.push_back(value);
     }
@@ -553,13 +552,13 @@ ImageFile ReadHeightImage(const std::string& path,
   ImageFile file;
   file.format = ImageFormatOfPath(path);
   if (pixel_size && !(std::isfinite(*pixel_size) && *pixel_size > 0.0)) {
-    throw AnalyzeInputError("--pixel-size: must be a number > 0, got " +
-                            ShortestRoundTrip(*pixel_size));
+    throw InputFileError("--pixel-size: must be a number > 0, got " +
+                         ShortestRoundTrip(*pixel_size));
   }
   if (channel >= 0 && file.format != ImageFormat::kGwyddion) {
-    throw AnalyzeInputError(path +
-                            ": --channel applies to Gwyddion .gwy files "
-                            "only");
+    throw InputFileError(path +
+                         ": --channel applies to Gwyddion .gwy files "
+                         "only");
   }
   bool pixel_size_in_file = false;
   switch (file.format) {
@@ -588,25 +587,25 @@ ImageFile ReadHeightImage(const std::string& path,
       break;
     }
     case ImageFormat::kNone:
-      throw AnalyzeInputError(path +
-                              ": not an image file by its extension (.gwy, "
-                              ".npy, .txt, .asc or .dat)");
+      throw InputFileError(path +
+                           ": not an image file by its extension (.gwy, "
+                           ".npy, .txt, .asc or .dat)");
   }
   if (file.image.nx < kMinimumImageColumns ||
       file.image.ny < kMinimumImageRows) {
-    throw AnalyzeInputError(
-        path + ": " + std::to_string(file.image.nx) + " x " +
-        std::to_string(file.image.ny) +
-        " pixels (columns x rows); an image needs at least " +
-        std::to_string(kMinimumImageColumns) + " columns and " +
-        std::to_string(kMinimumImageRows) + " rows");
+    throw InputFileError(path + ": " + std::to_string(file.image.nx) + " x " +
+                         std::to_string(file.image.ny) +
+                         " pixels (columns x rows); an image needs at least " +
+                         std::to_string(kMinimumImageColumns) +
+                         " columns and " + std::to_string(kMinimumImageRows) +
+                         " rows");
   }
   for (int iy = 0; iy < file.image.ny; ++iy) {
     for (int ix = 0; ix < file.image.nx; ++ix) {
       if (!std::isfinite(file.image.at(ix, iy))) {
-        throw AnalyzeInputError(path + ": value " +
-                                ShortestRoundTrip(file.image.at(ix, iy)) +
-                                " at " + Where(iy, ix) + " is not finite");
+        throw InputFileError(path + ": value " +
+                             ShortestRoundTrip(file.image.at(ix, iy)) + " at " +
+                             Where(iy, ix) + " is not finite");
       }
     }
   }
@@ -617,7 +616,7 @@ ImageFile ReadHeightImage(const std::string& path,
   } else if (pixel_size_in_file) {
     file.pixel_size_source = "file";
   } else {
-    throw AnalyzeInputError(
+    throw InputFileError(
         path + ": the " +
         (file.format == ImageFormat::kNpy
              ? std::string(".npy format has no pixel size")
