@@ -13,6 +13,7 @@ generator's exact expectation (gelnet synthetic-image --expected: the same
 for every q). z = (mean - expected) / standard error. Writes recovery.csv
 and recovery.md into OUT_DIR.
 """
+import csv
 import glob
 import math
 import os
@@ -24,9 +25,15 @@ LAGS = [1, 2, 4, 8, 16]
 
 
 def read_csv(path):
-    with open(path) as f:
-        names = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    """Columns of a CSV file of numbers by their names as written ("H_0.5":
+    genfromtxt's own names drop the dot), each a float array."""
+    with open(path, newline="") as f:
+        rows = [row for row in csv.reader(f) if row]
+    names, body = rows[0], rows[1:]
+    try:
+        data = np.array(body, dtype=float).reshape(len(body), len(names))
+    except ValueError as error:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {path}: not a table of numbers under its header: {error}")
     return {name: data[:, i] for i, name in enumerate(names)}
 
 

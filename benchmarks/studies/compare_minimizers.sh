@@ -35,9 +35,17 @@ for entry in "${sizes[@]}"; do
     --set "network.vacancy_concentrations=[0.0]" --set network.realizations=1 \
     --set relax.max_iterations=10000000 --set relax.max_wall_seconds="$cap" \
     --set output.network=false "${select[@]}" | tail -10
-  if [ ! -f "$table" ]; then
-    head -1 "$out/$size/comparison.csv" | sed 's/^/lx,ly,/' > "$table"
-  fi
-  tail -n +2 "$out/$size/comparison.csv" | sed "s/^/$lx,$ly,/" >> "$table"
+  # comparison.csv's rows with lx and ly in front (the header once).
+  /usr/bin/python3 -c '
+import csv, os, sys
+source, table, lx, ly = sys.argv[1:]
+with open(source, newline="") as f:
+    rows = list(csv.reader(f))
+new = not os.path.exists(table)
+with open(table, "a", newline="") as f:
+    writer = csv.writer(f, lineterminator="\n")
+    if new:
+        writer.writerow(["lx", "ly"] + rows[0])
+    writer.writerows([lx, ly] + row for row in rows[1:])' "$out/$size/comparison.csv" "$table" "$lx" "$ly"
 done
 echo "written $table"

@@ -35,13 +35,11 @@ for spec in "${sizes[@]}"; do
   rss_kb=$(awk '/Maximum resident/ {print $NF}' "$dir.time")
   /usr/bin/python3 - "$dir/c0.000/r000/summary.yaml" "$rss_kb" >> "$csv" <<'PY'
 import sys
-summary = {}
-nested = {}
-for line in open(sys.argv[1]):
-    if not line.strip() or ":" not in line:
-        continue
-    key, _, value = line.strip().partition(":")
-    (nested if line.startswith("  ") else summary)[key] = value.strip().strip('"')
+import yaml
+# Every value as the text written (yaml.BaseLoader), so the CSV repeats it.
+with open(sys.argv[1]) as f:
+    summary = yaml.load(f, Loader=yaml.BaseLoader)
+nested = summary["timing"]
 it = int(summary["iterations"])
 wall = float(summary["wall_seconds"])
 row = [summary["lx"], summary["ly"], summary["springs"], summary["threads"],

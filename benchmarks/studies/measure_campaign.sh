@@ -44,7 +44,11 @@ YAML
 measure() {
   local name=$1 variant=$2 run=$3
   shift 3
-  if grep -q "^$name,$variant,$run," "$csv"; then
+  if /usr/bin/python3 -c '
+import csv, sys
+with open(sys.argv[1], newline="") as f:
+    done = any((r["measurement"], r["variant"], r["run"]) == tuple(sys.argv[2:]) for r in csv.DictReader(f))
+sys.exit(0 if done else 1)' "$csv" "$name" "$variant" "$run"; then
     echo "measure_campaign.sh: $name $variant run $run already in $csv"
     return
   fi
@@ -55,7 +59,10 @@ measure() {
   read -r wall rss < "$work/time"
   local tasks checkpoints bytes
   tasks=$(find "$work/out" -name summary.yaml | wc -l)
-  checkpoints=$(grep -h "^  written:" $(find "$work/out" -name summary.yaml) | awk '{s += $2} END {print s + 0}')
+  checkpoints=$(find "$work/out" -name summary.yaml -exec /usr/bin/python3 -c '
+import sys, yaml
+print(sum(int((yaml.safe_load(open(p)).get("checkpoints") or dict()).get("written", 0)) for p in sys.argv[1:]))' {} + |
+    awk '{s += $1} END {print s + 0}')
   bytes=$(grep -o "checkpoint_bytes [0-9]*" "$work/log" | tail -1 | cut -d' ' -f2 || true)
   echo "$name,$variant,$run,$wall,$rss,$tasks,$checkpoints,${bytes:-},$commit,$load" >> "$csv"
   echo "measure_campaign.sh: $name $variant run $run: $wall s"

@@ -84,12 +84,11 @@ for spec in "${specs[@]}"; do
     rss_kb=$(awk '/Maximum resident/ {print $NF}' "$dir.time")
     /usr/bin/python3 - "$variant" "$dir/c0.000/r000/summary.yaml" "$rss_kb" >> "$csv" <<'PY'
 import sys
-summary, nested = {}, {}
-for line in open(sys.argv[2]):
-    if not line.strip() or ":" not in line:
-        continue
-    key, _, value = line.strip().partition(":")
-    (nested if line.startswith("  ") else summary)[key] = value.strip().strip('"')
+import yaml
+# Every value as the text written (yaml.BaseLoader), so the CSV repeats it.
+with open(sys.argv[2]) as f:
+    summary = yaml.load(f, Loader=yaml.BaseLoader)
+nested = summary.get("preconditioner") or {}
 # The preconditioner's work is the summary's 'preconditioner' map (nested).
 def work(key):
     return nested.get(key, "")

@@ -72,8 +72,14 @@ for size in "${sizes[@]}"; do
   lx=${size%x*}; ly=${size#*x}
   for c in "${concentrations[@]}"; do
     for seed in "${seeds[@]}"; do
-      key=$(/usr/bin/python3 -c "import sys; print('%s,%s,%s,%g,%s' % (sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]), sys.argv[5]))" "$variant" "$lx" "$ly" "$c" "$seed")
-      if awk -F, -v k="$key" 'NR > 1 && ($1","$2","$3","($4+0)","$5) == k {found=1} END {exit !found}' "$csv"; then
+      key="$variant,$lx,$ly,$c,$seed"
+      if [ -f "$csv" ] && /usr/bin/python3 -c '
+import csv, sys
+variant, lx, ly, c, seed = sys.argv[2:]
+with open(sys.argv[1], newline="") as f:
+    rows = list(csv.reader(f))[1:]
+sys.exit(0 if any(r[:5] and (r[0], r[1], r[2], r[4]) == (variant, lx, ly, seed) and float(r[3]) == float(c)
+                  for r in rows) else 1)' "$csv" "$variant" "$lx" "$ly" "$c" "$seed"; then
         echo "== $key: already in $csv"
         continue
       fi
@@ -90,12 +96,11 @@ for size in "${sizes[@]}"; do
       summary=$(ls "$dir"/c*/r000/summary.yaml)
       /usr/bin/python3 - "$variant" "$summary" "$rss_kb" >> "$csv" <<'PY'
 import sys
-summary, nested = {}, {}
-for line in open(sys.argv[2]):
-    if not line.strip() or ":" not in line:
-        continue
-    key, _, value = line.strip().partition(":")
-    (nested if line.startswith("  ") else summary)[key] = value.strip().strip('"')
+import yaml
+# Every value as the text written (yaml.BaseLoader), so the CSV repeats it.
+with open(sys.argv[2]) as f:
+    summary = yaml.load(f, Loader=yaml.BaseLoader)
+nested = summary.get("preconditioner") or {}
 def work(key):
     return nested.get(key, "")
 it = int(summary["iterations"])

@@ -16,8 +16,24 @@ import csv
 import glob
 import math
 import os
-import re
 import sys
+
+import yaml
+
+
+def read_summary(path):
+    """A task's summary.yaml (yaml.safe_load: numbers as numbers, converged
+    as a bool)."""
+    try:
+        with open(path) as f:
+            summary = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f"{path}:{mark.line + 1}" if mark is not None else path
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {where}: {getattr(error, 'problem', None) or error}")
+    if not isinstance(summary, dict):
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {path}: not a summary (no key: value mapping)")
+    return summary
 
 
 def load(spec):
@@ -28,13 +44,8 @@ def load(spec):
         if not files:
             sys.exit(f"paired_energies.py: no c*/r*/summary.yaml under {directory}")
         for path in files:
-            summary = {}
-            for line in open(path):
-                match = re.match(r"^(\w+): (.*)$", line)
-                if match:
-                    summary[match.group(1)] = match.group(2).strip().strip('"')
             parts = path.split(os.sep)
-            runs[(parts[-3], parts[-2])] = summary
+            runs[(parts[-3], parts[-2])] = read_summary(path)
     return runs
 
 
@@ -67,8 +78,8 @@ def main():
                 "energy_difference_percent": round(mean, 4),
                 "energy_difference_error_percent": round(error, 4),
                 "higher": sum(d > 0 for d in diffs),
-                "converged": sum(run[k]["converged"] == "true" for k in keys),
-                "reference_converged": sum(reference[k]["converged"] == "true"
+                "converged": sum(run[k]["converged"] is True for k in keys),
+                "reference_converged": sum(reference[k]["converged"] is True
                                            for k in keys),
                 "mean_iterations": round(sum(int(run[k]["iterations"]) for k in keys) / n),
                 "mean_wall_seconds": round(sum(float(run[k]["wall_seconds"])

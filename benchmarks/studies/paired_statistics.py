@@ -34,18 +34,25 @@ import csv
 import glob
 import math
 import os
-import re
 import subprocess
 import sys
 import tempfile
 
+import yaml
+
 
 def read_summary(path):
-    summary = {}
-    for line in open(path):
-        match = re.match(r"^(\w+): (.*)$", line)
-        if match:
-            summary[match.group(1)] = match.group(2).strip().strip('"')
+    """A task's summary.yaml (yaml.safe_load: numbers as numbers, converged
+    as a bool)."""
+    try:
+        with open(path) as f:
+            summary = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f"{path}:{mark.line + 1}" if mark is not None else path
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {where}: {getattr(error, 'problem', None) or error}")
+    if not isinstance(summary, dict):
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {path}: not a summary (no key: value mapping)")
     return summary
 
 
@@ -60,7 +67,7 @@ def network_statistics(directory, lag, gelnet, cache):
     stats = {"energy_per_spring": float(summary["energy_per_spring"]),
              "iterations": float(summary["iterations"]),
              "wall_seconds": float(summary["wall_seconds"]),
-             "converged": 1.0 if summary["converged"] == "true" else 0.0}
+             "converged": 1.0 if summary["converged"] is True else 0.0}
     hurst = read_rows(os.path.join(directory, "hurst.csv"))
     row = min(hurst, key=lambda r: abs(math.log(float(r["L"]) / lag)))
     for key, value in row.items():

@@ -86,7 +86,10 @@ if [ "$store" = --store ]; then
     echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), shared with other jobs"
     echo "this_invocation_seconds: $((SECONDS - start_all))   # 0-few when the runs were done before"
     for name in paper paper_converged; do
-      echo "${name}_relaxation_wall_seconds: $(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_seconds") col = i } NR > 1 { s += $col } END { printf "%.1f", s }' "$out/$name/runs.csv")"
+      echo "${name}_relaxation_wall_seconds: $(/usr/bin/python3 -c '
+import csv, sys
+with open(sys.argv[1], newline="") as f:
+    print("%.1f" % sum(float(r["wall_seconds"]) for r in csv.DictReader(f)))' "$out/$name/runs.csv")"
     done
     echo "reference_networks: data/relax_vacancies/paired_${size}_networks.csv (fused_lbfgs, floor_0.1_floppy_shift_1e-2 = preconditioned_lbfgs defaults)"
   } > "$to.tmp/PROVENANCE.yaml"

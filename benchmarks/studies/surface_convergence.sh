@@ -47,7 +47,8 @@ for n in "${counts[@]}" converged; do
     --set output.network=false "${extra[@]}" > "$dir.log" 2>&1
 done
 /usr/bin/python3 - "$out" "${counts[@]}" <<'PY'
-import csv, glob, math, os, re, sys
+import csv, glob, math, os, sys
+import yaml
 out, counts = sys.argv[1], sys.argv[2:] + ["converged"]
 
 def rows(path):
@@ -55,12 +56,9 @@ def rows(path):
         return list(csv.DictReader(f))
 
 def summary(directory):
-    s = {}
-    for line in open(glob.glob(os.path.join(directory, "c*", "r000", "summary.yaml"))[0]):
-        m = re.match(r"^(\w+): (.*)$", line)
-        if m:
-            s[m.group(1)] = m.group(2).strip().strip('"')
-    return s
+    # Every value as the text written (yaml.BaseLoader), so the CSV repeats it.
+    with open(glob.glob(os.path.join(directory, "c*", "r000", "summary.yaml"))[0]) as f:
+        return yaml.load(f, Loader=yaml.BaseLoader)
 
 final = {float(r["x"]): float(r["h"]) for r in
          rows(glob.glob(os.path.join(out, "n_converged", "c*", "r000", "surface.csv"))[0])}

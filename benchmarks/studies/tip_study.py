@@ -16,10 +16,12 @@ tips/NN_LABEL/cC/ensemble/hurst.csv). Writes into OUT_DIR:
   concentration, and the spread against the tip size at each L.
 """
 import argparse
+import csv
 import glob
 import math
 import os
 import re
+import sys
 
 import numpy as np
 
@@ -28,11 +30,15 @@ LENGTH_NAMES = ["2^-3.5", "2^0.5", "2^2.5", "2^4.5"]
 
 
 def read_csv(path):
-    """Columns by their names as written ("H_0.5": genfromtxt's own names
-    drop the dot)."""
-    with open(path) as f:
-        names = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    """Columns of a CSV file of numbers by their names as written ("H_0.5":
+    genfromtxt's own names drop the dot), each a float array."""
+    with open(path, newline="") as f:
+        rows = [row for row in csv.reader(f) if row]
+    names, body = rows[0], rows[1:]
+    try:
+        data = np.array(body, dtype=float).reshape(len(body), len(names))
+    except ValueError as error:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {path}: not a table of numbers under its header: {error}")
     return {name: data[:, i] for i, name in enumerate(names)}
 
 

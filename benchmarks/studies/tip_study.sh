@@ -24,13 +24,19 @@ out_dir=$2
 label=$3
 shift 3
 
-# The tips of the study config, as one flow list for --set.
-tips=$(awk '/^  tips:/ {on = 1; next} on && /^    - / {sub(/^    - /, ""); printf "%s%s", sep, $0; sep = ", "; next} on {exit}' \
-  "$root/config/tips/tip_sweep.yaml")
+# The tips of the study config (analysis.tips), as one flow list for --set.
+tips=$(/usr/bin/python3 -c '
+import sys, yaml
+with open(sys.argv[1]) as f:
+    config = yaml.safe_load(f) or {}
+tips = (config.get("analysis") or {}).get("tips") or []
+if tips:
+    print(yaml.safe_dump(tips, default_flow_style=True, sort_keys=False, width=float("inf")).strip())
+' "$root/config/tips/tip_sweep.yaml")
 [ -n "$tips" ] || { echo "tip_study: no tips in config/tips/tip_sweep.yaml" >&2; exit 1; }
 
 start=$(date +%s)
-"$gelnet" analyze "$run_dir" --out "$out_dir" --set "analysis.tips=[$tips]" "$@"
+"$gelnet" analyze "$run_dir" --out "$out_dir" --set "analysis.tips=$tips" "$@"
 seconds=$(( $(date +%s) - start ))
 /usr/bin/python3 "$root/benchmarks/studies/tip_study.py" "$out_dir" "$root/data/tips" --label "$label"
 
