@@ -1,13 +1,11 @@
 study: table1
 variant: paper
-command: bash scripts/reproduce.sh --store table1
 configs: config/paper/table1.yaml
-stored_at_commit: 29e28191dbe47c29ec3c8edc04502d179e91a9f8
-gelnet: gelnet 0.1.0 (commit 29e28191dbe47c29ec3c8edc04502d179e91a9f8)   # the binary of this call
-relaxed_by: [29e28191dbe47c29ec3c8edc04502d179e91a9f8,4e2e0f9fa037d8309530f7188bd1bcfc662075b4]   # gelnet_commit of the summaries
-stored_utc: 2026-12-17T19:13:15Z
+command: gelnet run config/paper/table1.yaml --out results/paper/table1 --tasks I   # one task at a time (relax.threads 2), realisation-major (r0 at every c, then r1, ...); the first six networks (c0 r0-r2, c0.2/0.4/0.495 r0) were relaxed in an earlier session
+relaxed_by: [29e28191dbe47c29ec3c8edc04502d179e91a9f8, 4e2e0f9fa037d8309530f7188bd1bcfc662075b4, dc7ccd1db6f566932d2e8002a43164127fa49250]   # gelnet_commit of the summaries
+threads: [2]   # relax.threads of the summaries
+stored_utc: 2026-12-22T07:05:12Z
 machine: 2 cores, AMD EPYC
-relaxation_wall_seconds: 5177.2   # sum of runs.csv wall_seconds (the relaxations, including earlier resumed sessions)
-this_invocation_seconds: 0   # wall time of this call for the study (0 when every network was done before)
-networks_done: 6   # networks with a summary.yaml (a study still running or cut short has fewer than its config asks for)
-seeds: every network's seed is in runs.csv and its summary.yaml (derived from the config's seed)
+relaxation_wall_seconds: 6177.7   # sum of the summaries' wall_seconds (one task at a time on the two cores, often beside other work)
+networks_done: 7
+seeds: every network's seed is in runs.csv and its summary.yaml (derived from the config's seed 2002)

@@ -4,6 +4,8 @@ network:
   lx: 1024
   ly: 768
   gamma: 0.3183098861837907
+  gravity: 0
+  periodic_y: false
   vacancy_concentrations: [0, 0.1, 0.2, 0.3, 0.4, 0.45, 0.47, 0.49, 0.495]
   realizations: 10
   realizations_by_concentration: [10, 10, 10, 10, 10, 10, 10, 10, 13]
@@ -57,13 +59,18 @@ relax:
   preconditioned_warmup_iterations: 0
   preconditioned_vacancy_warmup_iterations: 300
   newton_max_step: 0.25
+  flow_initial_time_step: 0.02
+  flow_error_tolerance: 0.01
+  flow_max_step_growth: 4
+  flow_subproblem_tolerance: 0.1
+  flow_max_subproblem_iterations: 1000
   function_tolerance: 0
   parameter_tolerance: 0
   max_restarts: 20
   threads: 2
   progress_interval_seconds: 10
   trace_every_iteration: false
-  quiet: false
+  quiet: true
 analysis:
   enabled: true
   samples_per_unit: 64
@@ -78,5 +85,16 @@ analysis:
   bulk_max_box: 10
   remove_jumps_threshold: 0
   bulk_boxes_per_octave: 4
+  tip:
+    shape: none
+    radius: 1
+    half_angle: 20
+    width: 1
+    file: ""
+  image:
+    subtract_plane: false
+    row_level_order: 1
+  tips:
+    []
 output:
   network: true
