@@ -825,6 +825,59 @@ TEST(Config, RejectsStepContractionsOutOfOrder) {
               "must be > relax.max_step_contraction (0.001), got 0.0001");
 }
 
+// The fuzzer's 999999999 realisations: refused before anything runs, with
+// the number of networks it would start and the largest count that fits.
+TEST(Config, RefusesMoreNetworksThanOneExperimentRunsNamingTheCount) {
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations: [0.0, 0.3]\n"
+                      "  realizations: 999999999\n"),
+              3, "network.realizations",
+              "would start 2e+09 networks of 64 x 48; one experiment runs at "
+              "most 100000 (at most 50000 realisations here");
+  ExpectError(ErrorOf("network:\n  vacancy_concentrations: [0.0, 0.3]\n"
+                      "  realizations_by_concentration: [5, 1e10]\n"),
+              3, "network.realizations_by_concentration",
+              "more than 100000 networks over its 2 concentrations");
+  // Exactly the most is accepted.
+  const ExperimentConfig most = ParseExperimentConfig(
+      "network:\n  vacancy_concentrations: [0.0, 0.3]\n"
+      "  realizations: 50000\n",
+      kSource);
+  EXPECT_EQ(most.NumTasks(), kMaxExperimentNetworks);
+}
+
+// The fuzzer's lbfgs_rank 21474836 ended in std::bad_alloc: its history
+// (2 x rank x 2 lx ly doubles) is compared with relax.memory_limit_gb and
+// refused with the memory it needs and the largest rank that fits.
+TEST(Config, RefusesAnLbfgsHistoryLargerThanTheMemoryLimitNamingBoth) {
+  // 2 x 1000 x 6144 doubles = 98.3 MB against 0.05 GB: at most 508 fits.
+  ExpectError(ErrorOf("relax:\n  memory_limit_gb: 0.05\n"
+                      "  lbfgs_rank: 1000\n"),
+              3, "relax.lbfgs_rank",
+              "1000 keeps 2 x 1000 history vectors of 6144 doubles for a 64 x "
+              "48 network: 0.0983 GB, more than the 0.05 GB allowed "
+              "(relax.memory_limit_gb); at most 508 fits");
+  ExpectError(ErrorOf("relax:\n  memory_limit_gb: 0.05\n"
+                      "  paper_lbfgs_memory: 600\n"),
+              3, "relax.paper_lbfgs_memory", "at most 508 fits");
+  ExpectError(ErrorOf("relax:\n  memory_limit_gb: 0.05\n"
+                      "  preconditioned_lbfgs_rank: 509\n"),
+              3, "relax.preconditioned_lbfgs_rank", "at most 508 fits");
+  // 508 fits; without a limit, the machine's memory (any machine has more
+  // than the 2 x 20 x 6144 doubles of the default rank).
+  EXPECT_EQ(ParseExperimentConfig(
+                "relax:\n  memory_limit_gb: 0.05\n  lbfgs_rank: 508\n", kSource)
+                .relax.line_search.lbfgs_rank,
+            508);
+  EXPECT_EQ(ParseExperimentConfig("relax:\n  lbfgs_rank: 20\n", kSource)
+                .relax.line_search.lbfgs_rank,
+            20);
+  // It changes no result: a resumed run may raise it.
+  const ExperimentConfig raised =
+      ParseExperimentConfig("relax:\n  memory_limit_gb: 64\n", kSource);
+  EXPECT_EQ(ResolvedConfigYaml(ResultDefiningConfig(raised)),
+            ResolvedConfigYaml(ResultDefiningConfig(ExperimentConfig())));
+}
+
 // ---------------------------------------------------------------------------
 // Files.
 

@@ -9,6 +9,7 @@
 // written here: they are the in-class initialisers of the option structs.
 #include "experiment/config.h"
 
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -36,6 +38,14 @@
 namespace gelnet {
 
 namespace {
+
+// This machine's physical memory in GB (sysconf), 0 if unknown.
+double PhysicalMemoryGb() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page_size = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page_size <= 0) return 0.0;
+  return static_cast<double>(pages) * static_cast<double>(page_size) / 1e9;
+}
 
 constexpr char kOverrideSource[] = "--set";
 
@@ -393,7 +403,7 @@ std::vector<OptionDescriptor<ExperimentConfig>> NetworkKeys() {
   using C = ExperimentConfig;
   return {
     Option<C>("network.vacancy_concentrations", [](auto& c) -> auto& { return c.vacancy_concentrations; }, ClosedOpen(0, 1), "fraction c of sites removed, exactly round(c lx ly); one task per c", "number or list, each in [0, 1), distinct"),
-    Option<C>("network.realizations", [](auto& c) -> auto& { return c.realizations; }, AtLeast(1), "realisations per concentration"),
+    Option<C>("network.realizations", [](auto& c) -> auto& { return c.realizations; }, AtLeast(1), "realisations per concentration (at most 100000 networks over all concentrations: a larger ensemble is several experiments with different `seed`s)", ">= 1, networks in all <= 100000"),
     Option<C>("network.realizations_by_concentration", [](auto& c) -> auto& { return c.realizations_by_concentration; }, CountList(), "realisations of each concentration in turn, replacing `network.realizations` (the paper: 10, and 13 at c = 0.495); empty: `network.realizations` everywhere", "empty, or one integer >= 1 per concentration"),
   };
 }
@@ -994,6 +1004,8 @@ class ConfigBuilder {
                               " (one count per concentration, or none)");
       }
     }
+    ValidateNetworkCount();
+    ValidateHistoryMemory();
     for (const OptionOrder<ExperimentConfig>& order :
          ExperimentOptionOrders()) {
       if (order.Holds(*config_)) continue;
@@ -1034,6 +1046,98 @@ class ConfigBuilder {
   }
 
  private:
+  // At most kMaxExperimentNetworks networks in all: the count would
+  // otherwise overflow the task numbering long before it finished.
+  void ValidateNetworkCount() const {
+    int64_t networks = 0;
+    const size_t concentrations = config_->vacancy_concentrations.size();
+    const bool by_concentration =
+        !config_->realizations_by_concentration.empty();
+    for (size_t i = 0; i < concentrations; ++i) {
+      networks +=
+          by_concentration
+              ? static_cast<int64_t>(config_->realizations_by_concentration[i])
+              : config_->realizations;
+      if (networks > kMaxExperimentNetworks) break;
+    }
+    if (networks <= kMaxExperimentNetworks) return;
+    const std::string key = by_concentration
+                                ? "network.realizations_by_concentration"
+                                : "network.realizations";
+    const Assignment* set = FindAssignment(key);
+    char problem[512];
+    if (by_concentration) {
+      std::snprintf(problem, sizeof(problem),
+                    "asks for more than %lld networks over its %zu "
+                    "concentrations; one experiment runs at most %lld (a "
+                    "larger ensemble is several experiments with different "
+                    "`seed`s, each its own gelnet run)",
+                    static_cast<long long>(kMaxExperimentNetworks),
+                    concentrations,
+                    static_cast<long long>(kMaxExperimentNetworks));
+    } else {
+      std::snprintf(
+          problem, sizeof(problem),
+          "%d realisations at each of %zu concentration(s) would start %.3g "
+          "networks of %d x %d; one experiment runs at most %lld (at most "
+          "%lld realisations here; a larger ensemble is several experiments "
+          "with different `seed`s, each its own gelnet run)",
+          config_->realizations, concentrations,
+          static_cast<double>(config_->realizations) *
+              static_cast<double>(concentrations),
+          config_->network.lx, config_->network.ly,
+          static_cast<long long>(kMaxExperimentNetworks),
+          static_cast<long long>(kMaxExperimentNetworks /
+                                 static_cast<int64_t>(concentrations)));
+    }
+    throw ConfigError(set ? set->source : source_, set ? set->line : 0, key,
+                      problem);
+  }
+
+  // The L-BFGS histories are the largest arrays a relaxation allocates:
+  // 2 rank vectors of 2 doubles per node (s and y). A rank whose history
+  // cannot fit is refused here, naming the memory, instead of ending in
+  // std::bad_alloc once the run has started.
+  void ValidateHistoryMemory() const {
+    const double limit_gb = config_->relax.memory_limit_gb > 0.0
+                                ? config_->relax.memory_limit_gb
+                                : PhysicalMemoryGb();
+    if (!(limit_gb > 0.0)) return;  // unknown: nothing to check against
+    const double doubles_per_vector =
+        2.0 * config_->network.lx * config_->network.ly;
+    const struct {
+      const char* key;
+      int rank;
+    } histories[] = {
+        {"relax.lbfgs_rank", config_->relax.line_search.lbfgs_rank},
+        {"relax.preconditioned_lbfgs_rank",
+         config_->relax.preconditioned.lbfgs_rank},
+        {"relax.paper_lbfgs_memory", config_->relax.paper.memory},
+    };
+    for (const auto& history : histories) {
+      const double gb = 2.0 * history.rank * doubles_per_vector * 8.0 / 1e9;
+      if (gb <= limit_gb) continue;
+      const int fits = static_cast<int>(
+          std::floor(limit_gb * 1e9 / (2.0 * doubles_per_vector * 8.0)));
+      char problem[640];
+      std::snprintf(
+          problem, sizeof(problem),
+          "%d keeps 2 x %d history vectors of %.0f doubles for a %d x %d "
+          "network: %.3g GB, more than the %.3g GB allowed (%s); at most %d "
+          "fits (Ceres' default rank is 20, the paper's m 5); on a larger "
+          "node set relax.memory_limit_gb to its memory in GB",
+          history.rank, history.rank, doubles_per_vector, config_->network.lx,
+          config_->network.ly, gb, limit_gb,
+          config_->relax.memory_limit_gb > 0.0
+              ? "relax.memory_limit_gb"
+              : "this machine's physical memory; relax.memory_limit_gb 0",
+          std::max(fits, 0));
+      const Assignment* set = FindAssignment(history.key);
+      throw ConfigError(set ? set->source : source_, set ? set->line : 0,
+                        history.key, problem);
+    }
+  }
+
   struct Assignment {
     std::string source;
     int line = 0;
@@ -1211,6 +1315,7 @@ ExperimentConfig ResultDefiningConfig(const ExperimentConfig& config) {
   ExperimentConfig result = config;
   result.relax.display = DisplayOptions();
   result.relax.checkpoint_seconds = RelaxOptions().checkpoint_seconds;
+  result.relax.memory_limit_gb = RelaxOptions().memory_limit_gb;
   return result;
 }
 

@@ -123,9 +123,14 @@ std::string OptionsText();
 // back to an equal configuration.
 std::string ResolvedConfigYaml(const ExperimentConfig& config);
 
-// `config` with the settings that change no result (the display settings
-// and relax.checkpoint_seconds) set to their defaults: what a resumed run
-// and a checkpoint must agree on.
+// The most networks (tasks) one experiment may hold, over all
+// concentrations: a larger ensemble is several experiments with different
+// seeds.
+inline constexpr int64_t kMaxExperimentNetworks = 100000;
+
+// `config` with the settings that change no result (the display settings,
+// relax.checkpoint_seconds and relax.memory_limit_gb) set to their defaults:
+// what a resumed run and a checkpoint must agree on.
 ExperimentConfig ResultDefiningConfig(const ExperimentConfig& config);
 
 // The integer that identifies concentration c in derived seeds and directory

@@ -359,7 +359,6 @@ struct GradientFlowOptions {
   double subproblem_tolerance = 0.1;
   // Ceres max_num_iterations of one step's subproblem. Requires >= 1.
   int max_subproblem_iterations = 1000;
-
 };
 
 // Minimizer paper_lbfgs: the relaxation the paper ran (Buendia, Mitchell and
@@ -536,6 +535,12 @@ struct RelaxOptions {
   // internal state: a new factorisation, an empty L-BFGS memory, no
   // warm-up); not trust_region and newton. Requires >= 0.
   double checkpoint_seconds = 0.0;
+
+  // The memory (GB) the L-BFGS histories (2 x rank vectors of the
+  // parameters) may take: the configuration layer refuses a rank whose
+  // history would not fit, naming it, before anything runs. 0: the
+  // machine's physical memory. Changes no result. Requires >= 0.
+  double memory_limit_gb = 0.0;
 
   LineSearchOptions line_search;
 
