@@ -7,7 +7,8 @@
 #
 # start installs Debian's slurmctld, slurmd, slurm-client and munge when
 # missing, creates a munge key and DIR/slurm.conf (one node, localhost, the
-# machine's CPUs, partition "debug"), starts munged, slurmctld and slurmd
+# machine's CPUs, partition "debug") with a DIR/cgroup.conf that lets slurmd
+# start without a cgroup file system (containers), starts munged, slurmctld and slurmd
 # directly and waits (at most 60 s) until the node is idle. The daemons'
 # PIDs go to DIR/pids, logs to DIR/*.log. stop kills exactly those PIDs.
 set -euo pipefail
@@ -103,6 +104,16 @@ SlurmctldTimeout=30
 SlurmdTimeout=30
 NodeName=localhost NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=debug Nodes=localhost Default=YES MaxTime=INFINITE State=UP
+CONF
+# cgroup.conf beside slurm.conf: the cgroup plugin named, not autodetected.
+# slurmd 22.05 initialises its cgroup plugin even with proctrack/linuxproc
+# and task/none, and autodetection stops it ("No filesystem mounted on
+# /sys/fs/cgroup") in containers without a cgroup file system; the v1 plugin
+# named explicitly loads without one and is never used by these plugins.
+cat > "$dir/cgroup.conf" <<CONF
+CgroupPlugin=cgroup/v1
+CgroupAutomount=no
+IgnoreSystemd=yes
 CONF
 export SLURM_CONF=$dir/slurm.conf
 slurmctld -D -i -f "$SLURM_CONF" > "$dir/slurmctld.out" 2>&1 &
