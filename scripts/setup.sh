@@ -23,8 +23,9 @@ packages=(
   python3-numpy python3-h5py python3-matplotlib  # scripts/, benchmarks/studies/ and the CLI test
   python3-yaml          # config.yaml and summary.yaml in scripts/ and benchmarks/studies/ (yaml.safe_load)
   python3-pytest        # the Python tests
+  python3-markdown-it   # tests/readme_test.py reads the README's two commands
   time                  # /usr/bin/time for the measurements in benchmarks/studies/
-  libopenblas0-pthread  # faster BLAS for CHOLMOD (README, "Preconditioned L-BFGS")
+  libopenblas0-pthread  # faster BLAS for CHOLMOD (docs/performance.md, "BLAS")
 )
 
 missing=()

@@ -8,7 +8,7 @@
 # the end; the exit status is non-zero if any failed):
 #   1. scripts/setup.sh: installs missing Debian packages, builds build/.
 #   2. ctest in build/, every label (unit, cli, regression, statistical,
-#      scripts, paper, slurm).
+#      scripts, docs, readme, paper, slurm).
 #   3. build-asan (GELNET_SANITIZE=address,undefined, RelWithDebInfo): the
 #      unit test binaries only, then `ctest -L unit` with any ASan, LSan or
 #      UBSan report fatal.

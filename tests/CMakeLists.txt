@@ -143,3 +143,12 @@ set_tests_properties(scripts.figures PROPERTIES LABELS "scripts" TIMEOUT 300)
 add_test(NAME scripts.check_table1
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_table1_test.py -v)
 set_tests_properties(scripts.check_table1 PROPERTIES LABELS "scripts" TIMEOUT 120)
+
+# The README's "Two commands" as written (label "readme"): read from
+# README.md with markdown-it, the first command's part after scripts/setup.sh
+# runs in a fresh directory and must write the figures the README names; the
+# second must be what .ci/run runs. About half a minute.
+add_test(NAME readme.two_commands
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(readme.two_commands PROPERTIES LABELS "readme" TIMEOUT 900)
