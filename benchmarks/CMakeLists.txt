@@ -1,5 +1,5 @@
 # Benchmarks are built but never run by ctest: speed is measured and written
-# down in the README, not asserted.
+# down in docs/performance.md and docs/linalg_benchmarks.md, not asserted.
 add_executable(network_build_benchmark network_build_benchmark.cc)
 target_link_libraries(network_build_benchmark PRIVATE gelnet_network)
 

@@ -51,7 +51,7 @@ fi
 
 # The outputs load in Python with one line each and agree with each other.
 if $py - "$work/out" <<'PY'
-import sys, numpy as np, h5py
+import sys, numpy as np, h5py, yaml
 out = sys.argv[1]
 runs = np.genfromtxt(out + "/runs.csv", delimiter=",", names=True, dtype=None, encoding=None)
 assert runs.shape == (4,), runs.shape
@@ -62,7 +62,8 @@ assert all(runs["energy"] < runs["initial_energy"])
 seeds = set(runs["seed"]); assert len(seeds) == 4, seeds
 for row in runs:
     d = "%s/c%.3f/r%03d/" % (out, row["vacancy_concentration"], row["realization"])
-    summary = dict(l.split(": ", 1) for l in open(d + "summary.yaml") if l[0] != " " and ": " in l)
+    with open(d + "summary.yaml") as f:
+        summary = yaml.safe_load(f)
     with h5py.File(d + "network.h5", "r") as f:
         pos = f["/nodes/position"][...]; ref = f["/nodes/reference_position"][...]
         disp = f["/nodes/displacement"][...]; ij = f["/nodes/lattice_index"][...]
@@ -220,7 +221,7 @@ sleep 3
 kill -9 $pid 2> /dev/null; wait $pid 2> /dev/null
 ok=1
 for summary in $(find "$work/killed" -name summary.yaml); do
-  $py -c "import sys; d=dict(l.split(': ',1) for l in open(sys.argv[1]) if ': ' in l and l[0]!=' '); assert 'wall_seconds' in d" "$summary" || ok=0
+  $py -c "import sys, yaml; d=yaml.safe_load(open(sys.argv[1])); assert 'wall_seconds' in d" "$summary" || ok=0
 done
 for h5 in $(find "$work/killed" -name network.h5); do
   $py -c "import h5py,sys; h5py.File(sys.argv[1],'r')['/springs/stiffness'][...]" "$h5" || ok=0

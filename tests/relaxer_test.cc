@@ -122,7 +122,8 @@ TEST_P(RelaxEveryMinimizer, SmallFrustratedNetworkConvergesBelowTolerance) {
   const Network network = MakeNetwork(12, 10, 0.0, 42);
   RelaxOptions options = Options();
   // At this size function-value noise stops line searches near 2e-8 (see
-  // README, "Precision"); 1e-7 is comfortably above that floor.
+  // docs/minimizers.md, "Precision and stalls"); 1e-7 is comfortably above that
+  // floor.
   options.force_tolerance = 1e-7;
   std::vector<double> u;
   const RelaxSummary summary = Relax(network, options, &u);

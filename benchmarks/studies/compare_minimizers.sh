@@ -2,7 +2,8 @@
 # End-to-end comparison of every minimiser on the same networks, at several
 # sizes: runs `gelnet compare` per size (c = 0, one realisation, force 1e-6,
 # each run capped at MAX_SECONDS of wall time) and collects the rows into
-# OUT/minimizers.csv. The README's table comes from it.
+# OUT/minimizers.csv. The table of docs/minimizers.md, "One network per
+# size", comes from it.
 #
 #   bash benchmarks/studies/compare_minimizers.sh [OUT] [MAX_SECONDS] [SIZES...]
 #

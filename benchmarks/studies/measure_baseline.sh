@@ -2,7 +2,8 @@
 # Baseline of the reference minimiser (Ceres Problem, one residual per spring,
 # line-search L-BFGS): time per iteration, iterations to relax.force_tolerance
 # (or where it stalls), peak memory and Ceres' split of the time. Appends one
-# row per size to OUT/baseline.csv; the README's table comes from it.
+# row per size to OUT/baseline.csv; the table of docs/performance.md,
+# "Baseline: the reference minimiser", comes from it.
 #
 #   bash benchmarks/studies/measure_baseline.sh [OUT] [GELNET] [SIZES...]
 #

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# preconditioned_lbfgs and its comparison variants (README, "Preconditioned
-# L-BFGS"): relaxes one vacancy-free network per size to max force 1e-6 with
+# preconditioned_lbfgs and its comparison variants (docs/performance.md,
+# "Preconditioned L-BFGS"): relaxes one vacancy-free network per size to max force 1e-6 with
 # `gelnet run config/default.yaml --set ...` under /usr/bin/time -v and
 # appends one row per (variant, size) to CSV: iterations, wall time,
 # factorisations, nnz(L), time in CHOLMOD's factorisations and in the

@@ -53,13 +53,13 @@ variant_sets() {
     floppy) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner_vacancy_shift=1e-2 relax.preconditioner_vacancy_transverse_stiffness=0.1 relax.preconditioner_vacancy_shift_scope=floppy" ;;
     # The floppy shift after plain L-BFGS (fused_lbfgs, rank 20) to max force
     # 1e-3 or 1e-4: the cheapest settings whose minima approach plain
-    # L-BFGS's at c = 0.3-0.4 (docs/performance.md, "Plain warm-up before
-    # the floppy shift").
+    # L-BFGS's at c = 0.3-0.4 (docs/notes/2026-12-17-protocols-and-the-references-drift.md).
     floppy_warmup_1e-3) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioned_vacancy_warmup_iterations=0 relax.preconditioned_warmup_force=1e-3" ;;
     floppy_warmup_1e-4) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioned_vacancy_warmup_iterations=0 relax.preconditioned_warmup_force=1e-4" ;;
     gradient_flow) echo "relax.minimizer=gradient_flow" ;;
     # The floppy shift raised to 1e-1: agrees with plain L-BFGS about as
-    # well as plain L-BFGS of rank 10 does (docs/performance.md).
+    # well as plain L-BFGS of rank 10 does
+    # (docs/notes/2026-12-18-larger-floppy-shift.md).
     floppy_shift_1e-1) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner_vacancy_shift=1e-1" ;;
     custom) echo "" ;;
     *) echo "unknown variant $1" >&2; exit 2 ;;

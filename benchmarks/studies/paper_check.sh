@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Reproduces the comparison with the paper's Table I and bulk R(L) written in
-# the README ("Checked against the paper") and stored in data/paper_check/.
+# docs/paper_checks.md and stored in data/paper_check/.
 # About 30 minutes on a 2-core machine, half of it for three networks at the
 # paper's size, 1024 x 768 (PAPER_SIZE=0 skips those).
 #

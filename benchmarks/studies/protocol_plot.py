@@ -5,8 +5,7 @@
 
 Reads data/relax_vacancies/paired_64x48_protocols.csv and paired_64x48.csv,
 and data/reproduction/protocol/64x48/protocol_table.csv (paired differences from plain L-BFGS, `fused_lbfgs`, stopped at max force
-1e-6, on the same 16 networks of 64 x 48; docs/performance.md, "The
-overdamped dynamics, plain warm-ups, and the reference's own drift") and
+1e-6, on the same 16 networks of 64 x 48; docs/notes/2026-12-17-protocols-and-the-references-drift.md) and
 draws, for H_0.5, H_2 and w_sat, the reference's own path (the same runs
 stopped at max force 1e-3 ... 1e-7) against the stopping force, with the end
 points of the other protocols beside it. Error bars are one standard error of

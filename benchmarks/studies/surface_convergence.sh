@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # How the surface statistics converge compared with the max force
-# (docs/performance.md, "Does the surface converge before the bulk?"):
+# (docs/notes/2026-12-17-surface-convergence.md):
 # relaxes one network of config/default.yaml with relax.max_iterations = N
 # for each N given (the trajectory is deterministic, so each run is the first
 # N iterations of the same relaxation), analyses each, and writes per N the

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""The tables of docs/performance.md, "Networks with vacancies", from
+"""The tables of docs/notes/2026-12-17-vacancy-preconditioners.md ("Which
+minimum: paired statistics" and "Cost against c and size"), from
 data/relax_vacancies/: the cost of the uniform shift and of the floor
 against c (cost_1thread.csv), and the paired differences from fused_lbfgs of
 each statistic named on the command line, with the mean iterations

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Paired energies of preconditioned_lbfgs against plain L-BFGS, with and
-# without a plain warm-up (README, "Preconditioned L-BFGS", "Structure"):
+# without a plain warm-up (docs/minimizers.md, "Preconditioned minima and the plain warm-up"):
 # relaxes the same REALIZATIONS networks of config/default.yaml (c = 0 and
 # 0.3) at one size with fused_lbfgs (the reference; plain L-BFGS, the same
 # minima as lbfgs to 0.03%) and with preconditioned_lbfgs for each

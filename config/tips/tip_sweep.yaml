@@ -12,7 +12,7 @@
 # or, on that study's stored networks, the analysis alone (a minute):
 #   gelnet analyze results/paper_reduced/table1 --out results/tip_sweep \
 #     --set "analysis.tips=$(grep -A100 '^  tips:' config/tips/tip_sweep.yaml ...)"
-# (scripts/tip_study.sh does the latter and stores the tables in data/).
+# (benchmarks/studies/tip_study.sh does the latter and stores the tables in data/).
 name: tip_sweep
 seed: 2002
 network:

@@ -1,4 +1,4 @@
-// What a scanning-probe tip records of a surface (docs/model.md, "AFM tips"):
+// What a scanning-probe tip records of a surface (docs/afm.md, "Tips"):
 // a running average, and the exact grey-scale morphology of a tip of given
 // shape (J. S. Villarrubia, J. Res. Natl. Inst. Stand. Technol. 102, 425
 // (1997)): the image a tip records is the dilation of the surface by the

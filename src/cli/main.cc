@@ -340,7 +340,7 @@ int Analyze(const std::string& input, const std::string& out_dir,
 }
 
 // gelnet options: one line per key ("key: default  # allowed; meaning"),
-// or the README's Markdown table.
+// or the Markdown table of docs/options.md.
 void PrintOptions(bool markdown) {
   if (markdown) {
     std::cout << gelnet::OptionsMarkdownTable();
@@ -423,7 +423,7 @@ int main(int argc, char** argv) {
       "meaning");
   bool markdown = false;
   options->add_flag("--markdown", markdown,
-                    "as the Markdown table of the README");
+                    "as the Markdown table of docs/options.md");
 
   CLI::App* analyze = app.add_subcommand(
       "analyze",

@@ -4,9 +4,9 @@
 // tables (NetworkOptionTable, RelaxOptionTable, AnalysisOptionTable) nested
 // under their sections plus the experiment's own keys declared here, in
 // ExperimentOptionTable(). Parsing, validation, the "did you mean"
-// suggestions, ResolvedConfigYaml and the README table are all driven by it,
-// so adding a key is one line in its module's table. Defaults are never
-// written here: they are the in-class initialisers of the option structs.
+// suggestions, ResolvedConfigYaml and the table of docs/options.md are all
+// driven by it, so adding a key is one line in its module's table. Defaults are
+// never written here: they are the in-class initialisers of the option structs.
 #include "experiment/config.h"
 
 #include <unistd.h>

@@ -111,7 +111,7 @@ const std::vector<OptionDescriptor<ExperimentConfig>>& ExperimentOptionTable();
 // The constraints between keys of ExperimentOptionTable().
 const std::vector<OptionOrder<ExperimentConfig>>& ExperimentOptionOrders();
 
-// The README's key table: "| key | default | allowed | meaning |", a
+// The key table of docs/options.md: "| key | default | allowed | meaning |", a
 // separator row and one row per key (gelnet options --markdown).
 std::string OptionsMarkdownTable();
 

@@ -1,6 +1,6 @@
 // Runs every (vacancy concentration, realisation) task of an experiment and
 // writes its results (docs/model.md, "Lattice", "Springs", "Vacancies and
-// cluster removal", "Relaxation" outputs; see README "Outputs").
+// cluster removal", "Relaxation"; the files are listed in docs/outputs.md).
 #ifndef GELNET_EXPERIMENT_RUNNER_H_
 #define GELNET_EXPERIMENT_RUNNER_H_
 

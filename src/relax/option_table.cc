@@ -1,6 +1,6 @@
 // The keys of RelaxOptions, each declared once: YAML name (flat under
 // relax:), field, bounds and meaning. RelaxOptions::IsValid, the config
-// layer's parser and resolved config.yaml, and the README table
+// layer's parser and resolved config.yaml, and the table of docs/options.md
 // (gelnet options --markdown) all read this table. Defaults are the
 // in-class initialisers of relax/relaxer.h.
 #include <string>

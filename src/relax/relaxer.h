@@ -428,10 +428,10 @@ struct PreconditionerOptions {
     double shift;
     // Also re-factorise when the max force has not halved for this many
     // iterations since the last refresh or halving. Requires >= 0; 0
-    // disables the stall rule. Measured (docs/performance.md, "Preconditioned
-    // L-BFGS"): with vacancies it saves 20-45% of the iterations (64 x 48 and
-    // 128 x 96, c = 0.3); without, it never fired up to 512 x 384 and at 1024 x
-    // 768 it cost a factorisation and up to 270 iterations.
+    // disables the stall rule. Measured without vacancies
+    // (docs/notes/2026-12-15-preconditioner-options.md, "The stall rule
+    // without vacancies"): it never fired up to 512 x 384, and at 1024 x 768
+    // it cost a factorisation and up to 274 iterations.
     int refresh_stall_iterations;
     // ... and run the warm-up (warmup_force) for at most this many
     // iterations (0: no limit but the force). Requires >= 0. Measured

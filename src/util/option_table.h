@@ -14,9 +14,9 @@
 // and derives from it: Options::IsValid (ValidateOptions: the bounds of
 // every field plus the table's OptionOrder constraints), the YAML keys of the
 // config layer (which nests the module tables under "network.", "relax.",
-// "analysis."), the README table (OptionMarkdownRows) and the round-trip
-// tests. Defaults are never written in a table: they are read from the
-// default-constructed struct.
+// "analysis."), the table of docs/options.md (OptionMarkdownRows) and the
+// round-trip tests. Defaults are never written in a table: they are read from
+// the default-constructed struct.
 #ifndef GELNET_UTIL_OPTION_TABLE_H_
 #define GELNET_UTIL_OPTION_TABLE_H_
 

@@ -1,4 +1,4 @@
-command: bash scripts/protocol_study.sh OUT 128x96 --store
+command: bash benchmarks/studies/protocol_study.sh OUT 128x96 --store
 env: REALIZATIONS=8 CONCENTRATIONS=0.1,0.3,0.45,0.495 MAX_WALL=900 THREADS=1
 config: config/default.yaml (seed 12345) with the overrides of the script
 stored_at_commit: 68bf141287a7e7f219a82f6fd3fcab18812eba6a

@@ -1,4 +1,4 @@
-command: bash scripts/protocol_study.sh OUT 64x48 --store
+command: bash benchmarks/studies/protocol_study.sh OUT 64x48 --store
 env: REALIZATIONS=16 CONCENTRATIONS=0,0.1,0.2,0.3,0.4,0.45,0.47,0.49,0.495 MAX_WALL=900 THREADS=1
 config: config/default.yaml (seed 12345) with the overrides of the script
 stored_at_commit: fb7b570339632d99406ee1dcd1d66b35cafccab7
