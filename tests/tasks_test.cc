@@ -9,18 +9,19 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "io/analysis_files.h"
 #include "experiment/analyze.h"
 #include "experiment/collect.h"
 #include "experiment/config.h"
-#include "io/files.h"
-#include "io/network_file.h"
 #include "experiment/runner.h"
 #include "gtest/gtest.h"
+#include "io/analysis_files.h"
+#include "io/files.h"
+#include "io/network_file.h"
 #include "test_files.h"
 
 namespace gelnet {
@@ -209,6 +210,68 @@ TEST(Runner, SelectedTasksThenCollectEqualAFullRunBitForBit) {
   EXPECT_EQ(RunsRowsButWallTime(part.out_dir),
             RunsRowsButWallTime(full.out_dir));
   EXPECT_EQ(RunsRowsButWallTime(part.out_dir).size(), 6u);
+}
+
+// Stored studies drop every surface.csv (the largest file of a task): collect
+// still builds the same ensembles and tables from the other files, the
+// surface's period and spacing coming from the configuration.
+TEST(Runner, CollectWithoutTheSurfaceFilesWritesTheSameEnsemblesAndTables) {
+  const ExperimentConfig config = ParseExperimentConfig(
+      "name: small\nseed: 11\n"
+      "network: {lx: 8, ly: 6, vacancy_concentrations: [0.0, 0.2], "
+      "realizations_by_concentration: [2, 3]}\n"
+      "relax: {quiet: true, threads: 1}\n",
+      "small.yaml", {"analysis.tips=[{shape: paraboloid, radius: 0.5}]"});
+  RunOptions full;
+  full.out_dir = FreshDirectory("surfaces_kept");
+  RunExperiment(config, full);
+  const std::string stripped = FreshDirectory("surfaces_dropped");
+  std::filesystem::copy(full.out_dir, stripped,
+                        std::filesystem::copy_options::recursive);
+  int removed = 0;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(stripped)) {
+    if (entry.path().filename() == "surface.csv") ++removed;
+  }
+  for (const ExperimentTask& task : ExperimentTasks(config)) {
+    std::filesystem::remove(stripped + "/" + task.directory + "/surface.csv");
+    std::filesystem::remove(stripped + "/" + task.directory +
+                            "/tips/00_paraboloid_r0.5/surface.csv");
+  }
+  // The ensembles' own surface files are not written; the tasks' are gone.
+  ASSERT_EQ(removed, 10);
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(stripped)) {
+    EXPECT_NE(entry.path().filename(), "surface.csv") << entry.path();
+  }
+  for (const std::string& file :
+       {"hurst_table.csv", "saturation.csv", "crossover.csv",
+        "c0.200/ensemble/correlation.csv", "tip_sweep.csv"}) {
+    std::filesystem::remove(stripped + "/" + file);
+  }
+  const CollectReport collected =
+      CollectExperiment(config, stripped, CollectScope::kEverything);
+  EXPECT_TRUE(collected.IsComplete());
+  for (const std::string& file :
+       {"hurst_table.csv", "saturation.csv", "crossover.csv",
+        "c0.000/ensemble/hurst.csv", "c0.200/ensemble/correlation.csv",
+        "c0.200/ensemble/width.csv", "tip_sweep.csv",
+        "tips/00_paraboloid_r0.5/hurst_table.csv"}) {
+    ASSERT_TRUE(Exists(stripped + "/" + file)) << file;
+    EXPECT_EQ(ReadFile(stripped + "/" + file),
+              ReadFile(full.out_dir + "/" + file))
+        << file;
+  }
+  // Without the configuration's grid a missing surface.csv is an error that
+  // names it.
+  const ExperimentTask& first = ExperimentTasks(config).front();
+  try {
+    ReadProfileAnalysis(stripped + "/" + first.directory);
+    ADD_FAILURE() << "no error for a missing surface.csv";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("surface.csv"), std::string::npos)
+        << e.what();
+  }
 }
 
 // A tip sweep: the sweep's "none" tip reproduces the main analysis (whose

@@ -14,6 +14,13 @@ std::string SharedFilesLockPath(const std::string& out_dir) {
   return JoinPath(out_dir, ".lock");
 }
 
+SurfaceGrid NetworkSurfaceGrid(const ExperimentConfig& config) {
+  SurfaceGrid grid;
+  grid.dx = 1.0 / config.analysis.surface.samples_per_unit;
+  grid.samples = config.network.lx * config.analysis.surface.samples_per_unit;
+  return grid;
+}
+
 CollectReport CollectExperiment(const ExperimentConfig& config,
                                 const std::string& out_dir,
                                 CollectScope scope) {
@@ -49,10 +56,13 @@ CollectReport CollectExperiment(const ExperimentConfig& config,
     return report;
   }
 
+  // The surface's sampling, for tasks whose surface.csv was not kept.
+  const SurfaceGrid grid = NetworkSurfaceGrid(config);
   const std::vector<ConcentrationSummary> rows =
       WriteEnsembles(config, out_dir, complete_by_concentration, [&](int task) {
         return ReadNetworkAnalysis(JoinPath(out_dir, tasks[task].directory),
-                                   /*has_surface=*/!config.network.periodic_y);
+                                   /*has_surface=*/!config.network.periodic_y,
+                                   &grid);
       });
   // None with network.periodic_y (no surface, WriteTopLevelTables).
   if (!rows.empty()) {

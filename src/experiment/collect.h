@@ -39,6 +39,10 @@ struct CollectReport {
 // The lock that serialises writers of the shared files of out_dir.
 std::string SharedFilesLockPath(const std::string& out_dir);
 
+// The sampling of every network surface of `config`: lx samples_per_unit
+// points 1 / samples_per_unit apart (analysis/surface.h).
+SurfaceGrid NetworkSurfaceGrid(const ExperimentConfig& config);
+
 // Writes, under the lock of SharedFilesLockPath and each file atomically:
 // OUT/runs.csv (one row per complete task, in index order) and, for
 // kEverything with config.analysis.enabled, OUT/cC/ensemble/ of every

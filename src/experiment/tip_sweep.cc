@@ -100,6 +100,7 @@ void CollectTipSweep(
   if (config.tips.empty() || config.network.periodic_y) return;
   std::ostringstream sweep;
   bool header_written = false;
+  const SurfaceGrid grid = NetworkSurfaceGrid(config);
   for (size_t i = 0; i < config.tips.size(); ++i) {
     const TipOptions& tip = config.tips[i];
     const int index = static_cast<int>(i);
@@ -107,8 +108,10 @@ void CollectTipSweep(
     const std::vector<ConcentrationSummary> rows = WriteEnsembles(
         config, tip_out, complete_by_concentration, [&](int task) {
           NetworkAnalysis analysis;
-          analysis.surface = ReadProfileAnalysis(TipsDirectory(
-              JoinPath(task_root, tasks[task].directory), tip, index));
+          analysis.surface = ReadProfileAnalysis(
+              TipsDirectory(JoinPath(task_root, tasks[task].directory), tip,
+                            index),
+              &grid);
           return analysis;
         });
     if (rows.empty()) continue;

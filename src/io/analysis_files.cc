@@ -205,13 +205,20 @@ void WriteNetworkAnalysis(const std::string& directory,
                       LayersCsv(analysis.layers));
 }
 
-ProfileAnalysis ReadProfileAnalysis(const std::string& directory) {
+ProfileAnalysis ReadProfileAnalysis(const std::string& directory,
+                                    const SurfaceGrid* grid) {
   ProfileAnalysis analysis;
   const std::string surface_path = JoinPath(directory, "surface.csv");
-  const CsvTable surface = ReadCsv(surface_path);
-  const std::vector<double> x = Column(surface, "x", surface_path);
-  analysis.profile.h = Column(surface, "h", surface_path);
-  analysis.profile.dx = x.size() > 1 ? x[1] - x[0] : 1.0;
+  if (grid != nullptr && !PathExists(surface_path)) {
+    analysis.profile.dx = grid->dx;
+    analysis.profile.h.assign(static_cast<size_t>(grid->samples),
+                              std::numeric_limits<double>::quiet_NaN());
+  } else {
+    const CsvTable surface = ReadCsv(surface_path);
+    const std::vector<double> x = Column(surface, "x", surface_path);
+    analysis.profile.h = Column(surface, "h", surface_path);
+    analysis.profile.dx = x.size() > 1 ? x[1] - x[0] : 1.0;
+  }
 
   const std::string width_path = JoinPath(directory, "width.csv");
   const CsvTable width = ReadCsv(width_path);
@@ -241,10 +248,10 @@ ProfileAnalysis ReadProfileAnalysis(const std::string& directory) {
 }
 
 NetworkAnalysis ReadNetworkAnalysis(const std::string& directory,
-                                    bool has_surface) {
+                                    bool has_surface, const SurfaceGrid* grid) {
   NetworkAnalysis analysis;
   analysis.has_surface = has_surface;
-  if (has_surface) analysis.surface = ReadProfileAnalysis(directory);
+  if (has_surface) analysis.surface = ReadProfileAnalysis(directory, grid);
 
   const std::string bulk_path = JoinPath(directory, "bulk.csv");
   const CsvTable bulk = ReadCsv(bulk_path);

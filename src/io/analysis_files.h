@@ -61,15 +61,30 @@ void WriteNetworkAnalysis(const std::string& directory,
 void WriteProfileAnalysis(const std::string& directory,
                           const ProfileAnalysis& analysis);
 
+// The sampling of a surface: `samples` heights dx apart (its period is
+// samples dx). What an ensemble needs of a surface whose heights are not
+// kept.
+struct SurfaceGrid {
+  double dx = 0.0;
+  int samples = 0;
+};
+
 // Reads back what WriteProfileAnalysis wrote: the surface (for its period),
-// width and correlations, enough for AnalyzeEnsemble.
-ProfileAnalysis ReadProfileAnalysis(const std::string& directory);
+// width and correlations, enough for AnalyzeEnsemble. Where surface.csv was
+// not kept (stored studies drop it: it is the largest file) and `grid` is
+// given, the profile has grid->samples NaN heights grid->dx apart: its period
+// and spacing, which is all AnalyzeEnsemble reads of it. Without either,
+// throws std::runtime_error naming the missing surface.csv.
+ProfileAnalysis ReadProfileAnalysis(const std::string& directory,
+                                    const SurfaceGrid* grid = nullptr);
 
 // Reads back what WriteNetworkAnalysis wrote (width, correlation, bulk,
-// profile, and the surface for its period), enough for AnalyzeEnsemble;
-// has_surface false (periodic in y) reads bulk and profile only.
+// profile, and the surface for its period; `grid` as for
+// ReadProfileAnalysis), enough for AnalyzeEnsemble; has_surface false
+// (periodic in y) reads bulk and profile only.
 NetworkAnalysis ReadNetworkAnalysis(const std::string& directory,
-                                    bool has_surface = true);
+                                    bool has_surface = true,
+                                    const SurfaceGrid* grid = nullptr);
 
 // Writes the ensemble files of one concentration into `directory` (without
 // a surface, EnsembleAnalysis::has_surface false: bulk and profile only).
