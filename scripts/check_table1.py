@@ -5,7 +5,10 @@
         [--known data/paper/known_differences.csv] [--z 3.3] [--report OUT.csv]
 
 RUN_DIR is a `gelnet run` directory of a Table I config (hurst_table.csv,
-saturation.csv and crossover.csv with their jackknife errors).
+saturation.csv and crossover.csv with their jackknife errors), or a stored
+study (data/reproduction/paper/table1). Concentrations with fewer than
+--min-realizations realisations (default 2: no jackknife error with one) are
+listed as unchecked and left out of every check below.
 
 1. Every cell H_q(c) of the paper's Table I is compared with gelnet's at the
    same c: z = (H_gelnet - H_paper) / sigma, sigma^2 = e^2 + e_paper^2, e the
@@ -122,11 +125,31 @@ def main():
                                                         "known_differences.csv"))
     parser.add_argument("--z", type=float, default=3.3)
     parser.add_argument("--report")
+    parser.add_argument("--min-realizations", type=int, default=2,
+                        help="check only concentrations with at least this many "
+                             "realisations (a jackknife error needs 2); the others "
+                             "are listed as unchecked (default 2)")
     args = parser.parse_args()
 
     hurst = read_table(os.path.join(args.run_dir, "hurst_table.csv"))
     saturation = read_table(os.path.join(args.run_dir, "saturation.csv"))
     crossover = read_table(os.path.join(args.run_dir, "crossover.csv"))
+    # A study still running (or cut short) has concentrations with too few
+    # realisations for an error: those are reported, not checked.
+    unchecked = sorted(row["vacancy_concentration"] for row in hurst
+                       if row["realizations"] < args.min_realizations)
+    if unchecked:
+        print(f"unchecked (fewer than {args.min_realizations} realisations): c = "
+              + ", ".join(f"{c:g}" for c in unchecked))
+
+    def checked(rows):
+        return [row for row in rows
+                if not any(abs(row["vacancy_concentration"] - c) < 1e-9 for c in unchecked)]
+
+    hurst, saturation, crossover = checked(hurst), checked(saturation), checked(crossover)
+    if not hurst:
+        sys.exit(f"check_table1.py: {args.run_dir}: no concentration has "
+                 f"{args.min_realizations} realisations")
     paper = read_table(args.paper)
     known = {}
     if os.path.exists(args.known):
@@ -144,7 +167,10 @@ def main():
         c = prow["vacancy_concentration"]
         grow = find_row(hurst, c)
         if grow is None:
-            print(f"{c:6.3f}: not in {args.run_dir}/hurst_table.csv, skipped")
+            why = ("unchecked: too few realisations"
+                   if any(abs(c - u) < 1e-9 for u in unchecked)
+                   else f"not in {args.run_dir}/hurst_table.csv, skipped")
+            print(f"{c:6.3f}: {why}")
             continue
         n = grow["realizations"]
         n_paper = 13 if abs(c - 0.495) < 1e-9 else 10
@@ -166,7 +192,8 @@ def main():
     for key in sorted(flagged - set(known)):
         failures.append(f"H_{key[1]:g} at c = {key[0]:g} disagrees with the paper "
                         f"and is not among the known differences ({args.known})")
-    for key in sorted(set(known) - flagged):
+    checked_cs = {round(row["vacancy_concentration"], 6) for row in hurst}
+    for key in sorted(k for k in set(known) - flagged if k[0] in checked_cs):
         failures.append(f"H_{key[1]:g} at c = {key[0]:g} is listed as a known "
                         f"difference ({known[key]}) but agrees now: update "
                         f"{args.known} and docs/reproduction.md")
@@ -208,7 +235,9 @@ def main():
               f"H_1 near 0.96 at c = {c:g} ({row['H_1']:.4f} +- {row['err_H_1']:.4f})")
     cs = sorted(row["vacancy_concentration"] for row in hurst)
     c_min, c_max = cs[0], cs[-1]
-    for q in qs:
+    if len(cs) < 2:
+        print("open   the trends with c: one concentration checked")
+    for q in (qs if len(cs) >= 2 else []):
         if float(q) == 1.0:
             continue
         sign = -1.0 if float(q) > 1 else 1.0

@@ -114,6 +114,19 @@ add_test(NAME paper.table1
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(paper.table1 PROPERTIES LABELS "paper" TIMEOUT 1800)
 
+# Table I at the paper's size (1024 x 768, the paper's protocol): the stored
+# study data/reproduction/paper/table1 against the paper the same way, with its
+# own known differences (data/paper/known_differences_paper_size.csv, each
+# explained in docs/reproduction.md). While the production runs, the
+# concentrations with fewer than 2 stored realisations are listed as unchecked.
+add_test(NAME paper.table1_paper_size
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_table1.py
+                 ${PROJECT_SOURCE_DIR}/data/reproduction/paper/table1
+                 --known ${PROJECT_SOURCE_DIR}/data/paper/known_differences_paper_size.csv
+                 --report paper_table1_paper_size_check.csv
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(paper.table1_paper_size PROPERTIES LABELS "paper" TIMEOUT 120)
+
 # compare_tables.py itself: identical and sub-tolerance copies of the stored
 # tables pass; a changed cell, a NaN, a missing column or row fail.
 add_test(NAME regression.compare_tables_self_test

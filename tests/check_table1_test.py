@@ -93,6 +93,40 @@ class CheckTable1(unittest.TestCase):
             self.assertEqual(code, 1)
             self.assertIn("is listed as a known difference (a reason) but agrees now", out)
 
+    def test_a_concentration_with_one_realisation_is_unchecked_not_failed(self):
+        """A study still running: c = 0.495 has one realisation (nan errors) and
+        an H_1 far from the paper's; it is listed as unchecked, the other rows
+        are checked, and its known difference is not called stale."""
+        with tempfile.TemporaryDirectory() as d:
+            root = Path(d)
+            hurst = {c: list(v) for c, v in PAPER.items()}
+            hurst[0.495][1] -= 0.3
+            run = self.make(root, hurst, known=[(0.495, 1)])
+            for name in ("hurst_table.csv", "saturation.csv", "crossover.csv"):
+                path = run / name
+                lines = path.read_text().splitlines()
+                header = lines[0].split(",")
+                for i, line in enumerate(lines[1:], start=1):
+                    cells = line.split(",")
+                    if float(cells[0]) == 0.495:
+                        cells[1] = "1"
+                        cells = [("nan" if h.startswith("err_") else v)
+                                 for h, v in zip(header, cells)]
+                        lines[i] = ",".join(cells)
+                path.write_text("\n".join(lines) + "\n")
+            code, out = self.check(root, run)
+            self.assertEqual(code, 0, out)
+            self.assertIn("unchecked (fewer than 2 realisations): c = 0.495", out)
+            self.assertIn(" 0.495: unchecked: too few realisations", out)
+            self.assertNotIn("agrees now", out)
+            # With every realisation required nothing is left to check.
+            result = subprocess.run(
+                ["/usr/bin/python3", str(SCRIPT), str(run), "--paper",
+                 str(root / "paper.csv"), "--known", str(root / "known.csv"),
+                 "--min-realizations", "11"], capture_output=True, text=True)
+            self.assertEqual(result.returncode, 1)
+            self.assertIn("no concentration has 11 realisations", result.stderr)
+
     def test_a_contradicted_trend_fails_and_an_unresolved_one_does_not(self):
         with tempfile.TemporaryDirectory() as d:
             root = Path(d)
