@@ -218,7 +218,8 @@ std::vector<double> RelaxTask(const ExperimentConfig& config,
                               const Network& network, bool overwrite,
                               RealizationResult* result,
                               const std::string& header, std::ostream* log,
-                              TaskCheckpoint* checkpoint) {
+                              TaskCheckpoint* checkpoint,
+                              const IterationObserver& observer) {
   const RelaxCheckpoint* resume = checkpoint->Resume(
       config.relax.minimizer, 2 * static_cast<size_t>(network.num_nodes()),
       overwrite);
@@ -229,8 +230,13 @@ std::vector<double> RelaxTask(const ExperimentConfig& config,
   result->relax =
       Relax(network, config.relax, &displacement, progress, resume,
             config.relax.checkpoint_seconds > 0.0 ? checkpoint->Sink()
-                                                  : CheckpointSink());
+                                                  : CheckpointSink(),
+            observer);
   Log(log, header + ": " + result->relax.BriefReport());
+  if (result->relax.termination == Termination::kInterrupted) {
+    throw RunInterrupted(header + ": " + result->relax.termination_message +
+                         "; the task is left unfinished");
+  }
   return displacement;
 }
 
@@ -374,7 +380,7 @@ RunReport RunExperiment(const ExperimentConfig& config,
                               options.log);
     const std::vector<double> displacement =
         RelaxTask(config, network, options.overwrite, &result, header,
-                  options.log, &checkpoint);
+                  options.log, &checkpoint, options.observer);
     AnalyzeAndWriteTask(config, network, displacement, task_dir, summary_path,
                         result, header, options.log);
     checkpoint.Remove();  // the task is complete

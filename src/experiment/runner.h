@@ -25,6 +25,19 @@ struct RunOptions {
   // The task indices to run (ExperimentTasks; ParseTaskSelection); empty for
   // all of them.
   std::vector<int> tasks;
+  // Sees every iteration of every relaxation (Relax()'s IterationObserver)
+  // and may stop it: the task is then left unfinished, without its
+  // summary.yaml (a later run redoes it, from its checkpoint if
+  // relax.checkpoint_seconds wrote one), and RunExperiment throws
+  // RunInterrupted. None by default (the CLI sets none).
+  IterationObserver observer;
+};
+
+// A run stopped by RunOptions::observer: the tasks before the current one
+// are complete, the current one is not.
+class RunInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // A run refused before anything was written (e.g. OUT holds another

@@ -94,7 +94,11 @@ bool ConvergenceMonitor::Observe(int64_t session_iteration, double energy,
     ++checkpoints_written_;
     last_checkpoint_seconds_ = ElapsedSeconds();
   }
-  return max_force < force_tolerance_;
+  if (observer_ && !stop_requested_ &&
+      observer_(TracePoint{iteration, seconds, energy, max_force})) {
+    stop_requested_ = true;
+  }
+  return stop_requested_ || max_force < force_tolerance_;
 }
 
 void ConvergenceMonitor::Finish() {

@@ -23,7 +23,9 @@ class ConvergenceMonitor {
 
   // Records the state after `iteration` (the total energy, every spring
   // included, and the max free force); prints a progress line when the
-  // progress interval has passed. Returns true once the force criterion holds.
+  // progress interval has passed. Returns true once the force criterion holds,
+  // or once the observer (set_observer) has asked to stop: the minimiser then
+  // ends as on convergence and Relax() reports Termination::kInterrupted.
   // `accepted_step` is false for an iteration that left the point
   // unchanged (a rejected trust-region step): it takes no part in the
   // function-tolerance test.
@@ -78,6 +80,13 @@ class ConvergenceMonitor {
   }
   int checkpoints_written() const { return checkpoints_written_; }
 
+  // Relax()'s IterationObserver: called at every Observe() until it returns
+  // true; from then on stop_requested() and every Observe() return true.
+  void set_observer(IterationObserver observer) {
+    observer_ = std::move(observer);
+  }
+  bool stop_requested() const { return stop_requested_; }
+
  private:
   void Print(const char* tag);
 
@@ -111,6 +120,8 @@ class ConvergenceMonitor {
   RelaxCheckpoint base_;
   int checkpoints_written_ = 0;
   const RelaxCheckpoint* resumed_from_ = nullptr;
+  IterationObserver observer_;
+  bool stop_requested_ = false;
 };
 
 }  // namespace gelnet

@@ -30,6 +30,7 @@ constexpr EnumName<Termination> kTerminationNames[] = {
     {Termination::kMaxWallSeconds, "max_wall_seconds"},
     {Termination::kMaxEvaluations, "max_evaluations"},
     {Termination::kStalled, "stalled"},
+    {Termination::kInterrupted, "interrupted"},
 };
 constexpr EnumName<PreconditionerType> kPreconditionerNames[] = {
     {PreconditionerType::kCholeskyClipped, "cholesky_clipped"},
@@ -242,7 +243,8 @@ bool MinimizerSupportsCheckpoints(MinimizerType minimizer) {
 RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
                    std::vector<double>* displacement,
                    const ProgressSink& progress, const RelaxCheckpoint* resume,
-                   const CheckpointSink& checkpoint) {
+                   const CheckpointSink& checkpoint,
+                   const IterationObserver& observer) {
   std::string error;
   if (!requested.IsValid(&error)) throw std::invalid_argument(error);
   const size_t size = 2 * static_cast<size_t>(network.num_nodes());
@@ -303,6 +305,7 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
   if (options.checkpoint_seconds > 0.0 && checkpoint) {
     monitor.EnableCheckpoints(options.checkpoint_seconds, checkpoint, base);
   }
+  if (observer) monitor.set_observer(observer);
   if (network.num_free_nodes() == 0) {
     summary.termination = Termination::kForceTolerance;
     summary.termination_message = "no free nodes";
@@ -329,6 +332,16 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
   summary.gravity_energy = GravityEnergy(network, *displacement);
   summary.max_force = MaxFreeForce(network, gradient);
   summary.converged = summary.max_force < options.force_tolerance;
+  if (monitor.stop_requested() && !summary.converged) {
+    // The minimiser ended as on convergence because the observer asked.
+    char message[160];
+    std::snprintf(message, sizeof(message),
+                  "stopped on request at iteration %lld with max force %.3e",
+                  static_cast<long long>(summary.iterations),
+                  summary.max_force);
+    summary.termination = Termination::kInterrupted;
+    summary.termination_message = message;
+  }
   if (summary.termination == Termination::kForceTolerance &&
       !summary.converged) {
     // The minimiser's own gradient said converged, gelnet's evaluation does

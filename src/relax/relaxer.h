@@ -116,6 +116,10 @@ enum class Termination {
   // line-search failure, a preconditioner that could not be factorised,
   // Ceres' parameter tolerance, ...); termination_message says why.
   kStalled,
+  // "interrupted": stopped on request before the force criterion was met
+  // (Relax()'s IterationObserver returned true, e.g. on Ctrl-C in the Python
+  // package), with the state of the last iteration. The CLI never asks.
+  kInterrupted,
 };
 
 const char* TerminationToString(Termination termination);
@@ -711,6 +715,16 @@ struct RelaxCheckpoint {
 // Receives each checkpoint; it should store it before returning.
 using CheckpointSink = std::function<void(const RelaxCheckpoint& checkpoint)>;
 
+// Sees every iteration a minimiser reports (ConvergenceMonitor::Observe), on
+// the thread that called Relax(), with the totals the trace records
+// (iteration, seconds, total energy, max free force). Returning true asks the
+// relaxation to stop: the minimiser ends at that iteration as it ends on
+// convergence (a Ceres-based one from its iteration callback), and Relax()
+// reports Termination::kInterrupted unless the force criterion holds there.
+// A cooperative stop: it takes effect at the next reported iteration, never
+// inside an energy evaluation or a factorisation.
+using IterationObserver = std::function<bool(const TracePoint& point)>;
+
 // Relaxes `network` from the displacements in *displacement (2 per node, x
 // then y, zero for the reference configuration; resized and zeroed if empty)
 // and leaves the final displacements there. Fixed nodes keep zero
@@ -723,12 +737,14 @@ using CheckpointSink = std::function<void(const RelaxCheckpoint& checkpoint)>;
 // options.checkpoint_seconds > 0 and a minimiser that supports it,
 // `checkpoint` receives a RelaxCheckpoint that often. Throws
 // std::invalid_argument if a resume checkpoint is of another minimiser or
-// network size.
+// network size. `observer`, if set, sees every iteration and may stop the
+// run (IterationObserver); it changes nothing else.
 RelaxSummary Relax(const Network& network, const RelaxOptions& options,
                    std::vector<double>* displacement,
                    const ProgressSink& progress = nullptr,
                    const RelaxCheckpoint* resume = nullptr,
-                   const CheckpointSink& checkpoint = nullptr);
+                   const CheckpointSink& checkpoint = nullptr,
+                   const IterationObserver& observer = nullptr);
 
 // True if `minimizer` writes checkpoints (RelaxOptions::checkpoint_seconds).
 bool MinimizerSupportsCheckpoints(MinimizerType minimizer);

@@ -215,6 +215,11 @@ void RelaxWithPreconditionedLbfgs(
       summary->termination_message += " [converged in the plain warm-up]";
       return;
     }
+    // Stopped on request in the warm-up: no factorisation for nothing.
+    if (monitor->stop_requested()) {
+      monitor->set_checkpoint_outer_state({});
+      return;
+    }
   }
   monitor->set_checkpoint_outer_state(
       {kPreconditioned, summary->warmup_iterations});
