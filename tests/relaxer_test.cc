@@ -229,6 +229,81 @@ TEST_P(RelaxEveryMinimizer, IterationCapIsReportedAsNotConverged) {
   EXPECT_GT(summary.max_force, options.force_tolerance);
 }
 
+TEST_P(RelaxEveryMinimizer, ObserverStopsTheRunAsInterruptedWithTheStateSoFar) {
+  // The observer asks to stop at the first iteration it sees past 5: every
+  // minimiser ends there (a Ceres-based one from its iteration callback),
+  // reports kInterrupted, and returns a finite state of lower energy. The
+  // observer is not called again once it has asked.
+  const Network network = MakeNetwork(16, 12, 0.2, 3);
+  RelaxOptions options = Options();
+  int64_t asked_at = -1;
+  int calls_after = 0;
+  std::vector<TracePoint> seen;
+  const IterationObserver observer = [&](const TracePoint& point) {
+    if (asked_at >= 0) ++calls_after;
+    seen.push_back(point);
+    if (point.iteration > 5) {
+      asked_at = point.iteration;
+      return true;
+    }
+    return false;
+  };
+  std::vector<double> u;
+  const RelaxSummary summary =
+      Relax(network, options, &u, nullptr, nullptr, nullptr, observer);
+  ASSERT_GE(asked_at, 6) << summary.BriefReport();
+  EXPECT_EQ(calls_after, 0);
+  EXPECT_FALSE(summary.converged);
+  EXPECT_EQ(summary.termination, Termination::kInterrupted)
+      << summary.BriefReport();
+  EXPECT_STREQ(TerminationToString(summary.termination), "interrupted");
+  EXPECT_NE(summary.termination_message.find("stopped on request"),
+            std::string::npos);
+  // It stopped where it was asked (preconditioned_lbfgs and gradient_flow
+  // report the same iteration; a trust-region step may end the iteration
+  // it was in).
+  EXPECT_LE(summary.iterations, asked_at + 1) << summary.BriefReport();
+  EXPECT_LT(summary.energy, summary.initial_energy);
+  for (const double value : u) ASSERT_TRUE(std::isfinite(value));
+  // The observer saw what the trace records: totals, increasing iterations.
+  for (size_t i = 1; i < seen.size(); ++i) {
+    EXPECT_GE(seen[i].iteration, seen[i - 1].iteration);
+    EXPECT_GE(seen[i].seconds, seen[i - 1].seconds);
+  }
+  // Without the observer the same run goes on past that iteration: the
+  // stop was the observer's.
+  options.max_iterations = static_cast<int>(asked_at) + 20;
+  std::vector<double> longer;
+  const RelaxSummary unobserved = Relax(network, options, &longer);
+  EXPECT_NE(unobserved.termination, Termination::kInterrupted);
+  EXPECT_GT(unobserved.iterations, summary.iterations)
+      << unobserved.BriefReport();
+}
+
+TEST(Relax, ObserverThatNeverAsksChangesNothing) {
+  const Network network = MakeNetwork(12, 10, 0.0, 42);
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kPreconditionedLbfgs;
+  options.display.quiet = true;
+  options.threads = 1;
+  std::vector<double> plain, observed;
+  const RelaxSummary a = Relax(network, options, &plain);
+  int calls = 0;
+  const RelaxSummary b =
+      Relax(network, options, &observed, nullptr, nullptr, nullptr,
+            [&calls](const TracePoint&) {
+              ++calls;
+              return false;
+            });
+  // At least one call per iteration (a new segment observes its first
+  // iteration again).
+  EXPECT_GE(calls, b.iterations + 1);
+  EXPECT_EQ(plain, observed);
+  EXPECT_EQ(a.energy, b.energy);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.termination, b.termination);
+}
+
 TEST_P(RelaxEveryMinimizer, UnreachableToleranceIsAStallNotConvergence) {
   // 1e-300 is far below what double precision can resolve: the minimiser must
   // end without claiming convergence, and say why.
