@@ -71,6 +71,39 @@ if(NOT GWYDDION_INCLUDE_DIR OR NOT GWYDDION_CONFIG_INCLUDE_DIR
                       "package libgwyddion20-dev")
 endif()
 
+# The Python package gelnet (src/python/, docs/python.md), a layer beside the
+# CLI over the same libraries: built by default when Debian's pybind11-dev and
+# the headers of Python 3 (python3-dev) are found, for the interpreter
+# Python3_EXECUTABLE, by default /usr/bin/python3 (Debian's, which sees
+# Debian's NumPy; an interpreter first on PATH may not). -DGELNET_PYTHON=OFF
+# leaves it out. The extension is a shared object that links the static
+# libraries below, so they are compiled as position-independent code when it
+# is built (Debian's compiler makes position-independent executables anyway;
+# the CLI's results are the same bit for bit, docs/python.md says how that was
+# checked).
+option(GELNET_PYTHON "Build the Python package gelnet (needs pybind11-dev)" ON)
+set(GELNET_BUILD_PYTHON OFF)
+if(GELNET_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
+        "The Python the package gelnet is built for (Debian's by default)")
+  endif()
+  find_package(Python3 3.7 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(GELNET_BUILD_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    message(STATUS "Python package gelnet: pybind11 ${pybind11_VERSION}, "
+                   "${Python3_EXECUTABLE} (${Python3_VERSION})")
+  else()
+    message(STATUS "Python package gelnet not built: needs pybind11-dev and "
+                   "python3-dev (bash scripts/setup.sh installs them)")
+  endif()
+endif()
+
 # Libraries in dependency order, each linking only those before it:
 #   util -> network -> relax -> analysis -> io -> experiment -> cli
 # (io: the file formats; experiment: the configuration and the orchestration).
@@ -83,6 +116,9 @@ add_subdirectory(src/analysis)
 add_subdirectory(src/io)
 add_subdirectory(src/experiment)
 add_subdirectory(src/cli)
+if(GELNET_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
 add_subdirectory(benchmarks)
 
 include(CTest)

@@ -20,6 +20,7 @@ packages=(
   libgwyddion20-dev libglib2.0-dev  # .gwy height images (src/io/gwyddion.cc)
   libgtest-dev          # tests
   libbenchmark-dev      # benchmarks/
+  pybind11-dev python3-dev  # the Python package gelnet (src/python/, docs/python.md), for /usr/bin/python3
   python3-numpy python3-h5py python3-matplotlib  # scripts/, benchmarks/studies/ and the CLI test
   python3-yaml          # config.yaml and summary.yaml in scripts/ and benchmarks/studies/ (yaml.safe_load)
   python3-pytest        # the Python tests
