@@ -152,3 +152,20 @@ add_test(NAME readme.two_commands
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.py
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(readme.two_commands PROPERTIES LABELS "readme" TIMEOUT 900)
+
+# The Python package gelnet (src/python/, docs/python.md), label "python":
+# pytest (Debian's python3-pytest) on tests/python/, one test per file, with
+# the package from this build tree and the CLI beside it for the bit-for-bit
+# comparisons (the same networks, displacements, summaries, analysis files,
+# tables and run directories from both), every error path, Ctrl-C, the GIL,
+# and docs/python.md's example run as written (python.docs). About a minute.
+if(GELNET_BUILD_PYTHON)
+  foreach(part network relax options analysis files experiment docs)
+    add_test(NAME python.${part}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python.${part} PROPERTIES LABELS "python" TIMEOUT 600
+      ENVIRONMENT "GELNET_PYTHONPATH=${PROJECT_BINARY_DIR}/python;GELNET_BINARY=$<TARGET_FILE:gelnet>;GELNET_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+  endforeach()
+endif()
