@@ -155,18 +155,18 @@ def hurst(profile_or_correlations, dx=None, periodic=True, **options):
     return _gelnet.effective_hurst(c)
 
 
-def saturation(correlations_, period, **options):
-    """C_sat^(1/q) per q of Correlations of a profile of this period
+def saturation(correlations, period, **options):
+    """C_sat^(1/q) per q of the Correlations of a profile of this period
     (option saturation_fraction)."""
     import numpy as np
-    return np.asarray(_gelnet.saturation(correlations_, period, _config("saturation", options)))
+    return np.asarray(_gelnet.saturation(correlations, period, _config("saturation", options)))
 
 
-def crossover(hurst_, **options):
+def crossover(hurst, **options):
     """The crossover lengths l_x per q of a Hurst curve (option
     crossover_hurst)."""
     import numpy as np
-    return np.asarray(_gelnet.crossover(hurst_, _config("crossover", options)))
+    return np.asarray(_gelnet.crossover(hurst, _config("crossover", options)))
 
 
 def analyze_profile(profile, dx=None, **options):
@@ -236,15 +236,15 @@ def running_average(profile, width, dx=None):
     return _gelnet.apply_tip(profile, dx, cfg)
 
 
-def dilate(surface_, shape="paraboloid", *, dx=None, pixel_size=None, **tip):
+def dilate(surface, shape="paraboloid", *, dx=None, pixel_size=None, **tip):
     """What a tip records of a surface (docs/afm.md, "Tips"): a Profile
     (periodic) or an Image (no wrap-around) dilated by the tip of `shape`
     (paraboloid, cone, file) with the keys of analysis.tip (radius,
     half_angle, file)."""
     cfg = _options.tip_config("dilate", shape, tip)
-    if _is_image(surface_):
-        return _gelnet.dilate_image(surface_, pixel_size, cfg)
-    return _gelnet.apply_tip(surface_, dx, cfg)
+    if _is_image(surface):
+        return _gelnet.dilate_image(surface, pixel_size, cfg)
+    return _gelnet.apply_tip(surface, dx, cfg)
 
 
 def erode(image, shape="paraboloid", *, dx=None, pixel_size=None, **tip):
