@@ -12,7 +12,10 @@
 #include "gtest/gtest.h"
 #include "network/network.h"
 #include "relax/kernels/energy.h"
+#include "relax/kernels/fused_energy.h"
+#include "relax/kernels/thread_pool.h"
 #include "relax/minimizers/more_thuente.h"
+#include "relax/minimizers/paper_lbfgs_passes.h"
 #include "relax/minimizers/registry.h"
 #include "test_networks.h"
 
@@ -951,6 +954,362 @@ TEST(PaperLbfgs, FirstStepIsAlongTheSteepestDescentDirection) {
   }
   // Anti-parallel: cos(u, g) = -1.
   EXPECT_NEAR(ug / std::sqrt(uu * gg), -1.0, 1e-6);
+}
+
+// Liu and Nocedal's L-BFGS as the paper_lbfgs code of commit dc7ccd1 wrote
+// it, vectors throughout: the two-loop recursion by dot products and axpys
+// over the stored s and y (dot products summed in long double), the same
+// energy (FusedEnergy) and More-Thuente search, stopped after `iterations`
+// accepted steps or at the first search that does not converge. One entry
+// per accepted iterate: its displacements, energy and the evaluations so far.
+struct ReferenceIterate {
+  std::vector<double> u;
+  double energy = 0.0;
+  int64_t evaluations = 0;
+};
+
+std::vector<ReferenceIterate> ReferencePaperLbfgs(const Network& network,
+                                                  int threads, int memory,
+                                                  int iterations) {
+  const FusedEnergy energy(network, threads);
+  const int64_t n = energy.num_parameters();
+  const auto dot = [n](const double* a, const double* b) {
+    long double sum = 0.0L;
+    for (int64_t i = 0; i < n; ++i)
+      sum += static_cast<long double>(a[i]) * b[i];
+    return static_cast<double>(sum);
+  };
+  std::vector<double> x(n), g(n), x0(n), g0(n), d(n);
+  std::vector<std::vector<double>> s, y;  // oldest first
+  std::vector<double> rho;
+  energy.ToParameters(std::vector<double>(2 * network.num_nodes(), 0.0),
+                      x.data());
+  CompensatedSum reference = energy.Evaluate(x.data(), g.data());
+  int64_t evaluations = 1;
+  std::vector<ReferenceIterate> iterates;
+  for (int k = 0; k < iterations; ++k) {
+    for (int64_t i = 0; i < n; ++i) d[i] = -g[i];
+    double initial_step = 1.0;
+    const int pairs = static_cast<int>(s.size());
+    std::vector<double> alpha(pairs);
+    if (pairs == 0) {
+      initial_step = 1.0 / std::sqrt(dot(g.data(), g.data()));
+    } else {
+      for (int j = pairs - 1; j >= 0; --j) {
+        alpha[j] = rho[j] * dot(s[j].data(), d.data());
+        for (int64_t i = 0; i < n; ++i) d[i] -= alpha[j] * y[j][i];
+      }
+      const double scale = 1.0 / (rho[pairs - 1] * dot(y[pairs - 1].data(),
+                                                       y[pairs - 1].data()));
+      for (int64_t i = 0; i < n; ++i) d[i] *= scale;
+      for (int j = 0; j < pairs; ++j) {
+        const double beta = rho[j] * dot(y[j].data(), d.data());
+        for (int64_t i = 0; i < n; ++i) d[i] += (alpha[j] - beta) * s[j][i];
+      }
+    }
+    x0 = x;
+    g0 = g;
+    CompensatedSum trial = reference;
+    const LineFunction phi = [&](double step, double* value,
+                                 double* derivative) {
+      for (int64_t i = 0; i < n; ++i) x[i] = x0[i] + step * d[i];
+      trial = energy.Evaluate(x.data(), g.data());
+      ++evaluations;
+      *value = trial.Minus(reference);
+      *derivative = dot(g.data(), d.data());
+      return true;
+    };
+    const MoreThuenteResult search =
+        MoreThuenteSearch(phi, 0.0, dot(g0.data(), d.data()), initial_step);
+    if (search.status != MoreThuenteStatus::kConverged) break;
+    if (pairs == memory) {
+      s.erase(s.begin());
+      y.erase(y.begin());
+      rho.erase(rho.begin());
+    }
+    s.emplace_back(n);
+    y.emplace_back(n);
+    for (int64_t i = 0; i < n; ++i) {
+      s.back()[i] = search.step * d[i];
+      y.back()[i] = g[i] - g0[i];
+    }
+    rho.push_back(1.0 / dot(y.back().data(), s.back().data()));
+    reference = trial;
+    ReferenceIterate iterate;
+    energy.FromParameters(x.data(), &iterate.u);
+    iterate.energy = reference.Result();
+    iterate.evaluations = evaluations;
+    iterates.push_back(std::move(iterate));
+  }
+  return iterates;
+}
+
+TEST(PaperLbfgs, IteratesAgreeWithTheVectorTwoLoopRecursionToRounding) {
+  // paper_lbfgs takes the two-loop recursion in dot products and its sums
+  // in blocks; the vector recursion above takes them one vector operation at
+  // a time. The algorithm is the same, so for the first 20 iterations the
+  // line searches take the same steps (the same evaluations) and the
+  // iterates agree to rounding: measured, relative differences of at most
+  // about 1e-12 in the displacements and 1e-15 in the energy at 64 x 48;
+  // asserted 1e-9 and 1e-12. 64 x 48 has 6,016 parameters: three blocks of
+  // the passes, on two threads.
+  const Network network = MakeNetwork(64, 48, 0.0, 77);
+  constexpr int kIterations = 20;
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kPaperLbfgs;
+  options.display.quiet = true;
+  options.threads = 2;
+  options.checkpoint_seconds = 1e-9;  // one checkpoint per iteration
+  options.max_iterations = kIterations;
+  std::vector<RelaxCheckpoint> checkpoints;
+  std::vector<double> u;
+  const RelaxSummary summary =
+      Relax(network, options, &u, nullptr, nullptr,
+            [&](const RelaxCheckpoint& c) { checkpoints.push_back(c); });
+  ASSERT_EQ(summary.iterations, kIterations) << summary.BriefReport();
+  ASSERT_EQ(checkpoints.size(), static_cast<size_t>(kIterations));
+
+  const std::vector<ReferenceIterate> reference = ReferencePaperLbfgs(
+      network, options.threads, options.paper.memory, kIterations);
+  ASSERT_EQ(reference.size(), static_cast<size_t>(kIterations));
+  const FusedEnergy energy(network, options.threads);
+  std::vector<double> x(energy.num_parameters());
+  double largest_u = 0.0, largest_energy = 0.0;
+  for (int k = 0; k < kIterations; ++k) {
+    const RelaxCheckpoint& c = checkpoints[k];
+    ASSERT_EQ(c.iterations, k + 1);
+    EXPECT_EQ(c.evaluations, reference[k].evaluations) << "iteration " << k + 1;
+    double scale = 0.0, difference = 0.0;
+    for (size_t i = 0; i < c.displacement.size(); ++i) {
+      scale = std::max(scale, std::fabs(reference[k].u[i]));
+      difference = std::max(difference,
+                            std::fabs(c.displacement[i] - reference[k].u[i]));
+    }
+    energy.ToParameters(c.displacement, x.data());
+    const double e = energy.Evaluate(x.data(), nullptr).Result();
+    const double energy_difference =
+        std::fabs(e - reference[k].energy) / std::fabs(reference[k].energy);
+    EXPECT_LE(difference, 1e-9 * scale) << "iteration " << k + 1;
+    EXPECT_LE(energy_difference, 1e-12) << "iteration " << k + 1;
+    largest_u = std::max(largest_u, difference / scale);
+    largest_energy = std::max(largest_energy, energy_difference);
+  }
+  std::printf("largest relative differences: displacement %.2e, energy %.2e\n",
+              largest_u, largest_energy);
+  // And the iterates do move: the last is far from the first.
+  EXPECT_LT(reference.back().energy, 0.5 * reference.front().energy);
+}
+
+TEST(PaperLbfgs, ResumesACheckpointOfTheEarlierLayoutOnTheSamePath) {
+  // A checkpoint written before the fused passes (layout 1: x, g, the m s
+  // and y slots, rho; integers n, m, pairs, newest, fresh) is converted: the
+  // run continues the same algorithm, to rounding the same steps as the
+  // uninterrupted run (measured: relative differences of 1e-16 after one
+  // iteration, 1e-15 after five; this network's floppy parts amplify them
+  // to 1e-7 over 40). It is built here from current checkpoints, one with
+  // m pairs stored and one with fewer, the pairs in slots 1 .. pairs of the
+  // old ring (a ring that has wrapped when pairs = m).
+  const Network network = MakeNetwork(16, 12, 0.2, 7);
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kPaperLbfgs;
+  options.display.quiet = true;
+  options.threads = 1;
+  options.max_iterations = 40;
+  options.checkpoint_seconds = 1e-9;
+  std::vector<RelaxCheckpoint> checkpoints;
+  std::vector<double> u_full;
+  const RelaxSummary full =
+      Relax(network, options, &u_full, nullptr, nullptr,
+            [&](const RelaxCheckpoint& c) { checkpoints.push_back(c); });
+  ASSERT_EQ(full.iterations, 40) << full.BriefReport();
+  ASSERT_EQ(checkpoints.size(), 40u);
+  constexpr int kMore = 5;
+  int tested_full = 0, tested_partial = 0;
+  for (size_t k = 0; k + kMore < checkpoints.size(); ++k) {
+    const RelaxCheckpoint& current = checkpoints[k];
+    const std::vector<int64_t>& integers = current.state_integers;
+    ASSERT_EQ(integers.size(), 4u);
+    const int64_t n = integers[1];
+    const int m = static_cast<int>(integers[2]);
+    const int pairs = static_cast<int>(integers[3]);
+    if (pairs == 0 || (pairs == m ? tested_full : tested_partial) > 0) {
+      continue;
+    }
+    ++(pairs == m ? tested_full : tested_partial);
+    const double* state = current.state.data();
+    const double* g = state + n;
+    const double* d = state + 2 * n;
+    const double* g_start = state + (2 + m) * n;
+    const double* step = state + (2 + 2 * m) * n;
+    const double* scalars = step + m + 2 * m * m + 2 * m + 1;
+    RelaxCheckpoint old = current;
+    std::vector<double>& layout1 = old.state;
+    layout1.assign((2 + 2 * m) * n + m + 5, 0.0);
+    std::copy(state, state + 2 * n, layout1.begin());  // x and g
+    for (int j = 0; j < pairs; ++j) {
+      const int slot = (1 + j) % m;
+      const double* g_end = j + 1 < pairs ? g_start + (j + 1) * n : g;
+      double* s_slot = &layout1[(2 + slot) * n];
+      double* y_slot = &layout1[(2 + m + slot) * n];
+      long double sy = 0.0L;
+      for (int64_t i = 0; i < n; ++i) {
+        s_slot[i] = step[j] * d[j * n + i];
+        y_slot[i] = g_end[i] - g_start[j * n + i];
+        sy += static_cast<long double>(s_slot[i]) * y_slot[i];
+      }
+      layout1[(2 + 2 * m) * n + slot] = static_cast<double>(1.0L / sy);
+    }
+    std::copy(scalars, scalars + 5, &layout1[(2 + 2 * m) * n + m]);
+    old.state_integers = {n, m, pairs, pairs % m, 0};
+
+    RelaxOptions more = options;
+    more.checkpoint_seconds = 0.0;
+    more.max_iterations = static_cast<int>(current.iterations) + kMore;
+    std::vector<double> u;
+    const RelaxSummary resumed = Relax(network, more, &u, nullptr, &old);
+    const RelaxCheckpoint& later = checkpoints[k + kMore];
+    ASSERT_EQ(resumed.iterations, later.iterations);
+    EXPECT_EQ(resumed.evaluations, later.evaluations);
+    double scale = 0.0, difference = 0.0;
+    for (size_t i = 0; i < u.size(); ++i) {
+      scale = std::max(scale, std::fabs(later.displacement[i]));
+      difference =
+          std::max(difference, std::fabs(u[i] - later.displacement[i]));
+    }
+    EXPECT_GT(difference, 0.0);  // converted: another rounding
+    EXPECT_LE(difference, 1e-12 * scale)
+        << "from iteration " << current.iterations << ", " << pairs << " pairs";
+
+    // A state of neither layout is refused.
+    RelaxCheckpoint broken = current;
+    broken.state_integers[0] = 3;
+    EXPECT_THROW(Relax(network, more, &u, nullptr, &broken),
+                 std::invalid_argument);
+  }
+  EXPECT_EQ(tested_full, 1);
+  EXPECT_EQ(tested_partial, 1);
+}
+
+// Random vectors for the pass tests.
+std::vector<double> RandomVector(int64_t n, std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<double> v(n);
+  for (double& value : v) value = uniform(*rng);
+  return v;
+}
+
+long double LongDot(const std::vector<double>& a, const std::vector<double>& b,
+                    const std::vector<double>* b_minus = nullptr) {
+  long double sum = 0.0L;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const double bi = b_minus != nullptr ? b[i] - (*b_minus)[i] : b[i];
+    sum += static_cast<long double>(a[i]) * bi;
+  }
+  return sum;
+}
+
+TEST(PaperLbfgsPasses, SumsAreTheSameBitsOnAnyThreadCountAndInstructionSet) {
+  // 3 blocks and 7 entries: a partial last block, whose length is not a
+  // multiple of the lanes. Every pass on 1, 2 and 3 threads, with the
+  // baseline kernels and the AVX2 ones (where the CPU has AVX2), gives the
+  // same bits; and the sums agree with long-double dot products to
+  // rounding.
+  constexpr int64_t n = 3 * LbfgsPasses::kBlock + 7;
+  constexpr int kPairs = 3;
+  std::mt19937_64 rng(5);
+  std::vector<std::vector<double>> gradient(kPairs + 2), direction(kPairs + 1);
+  for (auto& v : gradient) v = RandomVector(n, &rng);
+  for (auto& v : direction) v = RandomVector(n, &rng);
+  gradient[kPairs + 1][1234] = -7.5;  // the largest |g| of the trial gradient
+  const std::vector<double> x0 = RandomVector(n, &rng);
+  std::vector<const double*> gradients, directions;
+  for (int j = 0; j <= kPairs; ++j) gradients.push_back(gradient[j].data());
+  for (int j = 0; j < kPairs; ++j) directions.push_back(direction[j].data());
+  const double c_d[kPairs] = {0.3, -0.2, 0.7};
+  const double c_y[kPairs] = {-1.1, 0.4, 0.25};
+  struct Result {
+    std::vector<double> d, x, x_trial, sums;
+    bool avx2 = false;
+  };
+  auto run = [&](int threads, bool baseline_only) {
+    ThreadPool pool(threads);
+    LbfgsPasses passes(&pool, n, kPairs, baseline_only);
+    Result r;
+    r.avx2 = passes.uses_avx2();
+    r.d.assign(n, 0.0);
+    r.x.assign(n, 0.0);
+    r.x_trial.assign(n, 0.0);
+    r.sums.push_back(passes.Direction(kPairs, gradients.data(),
+                                      directions.data(), -0.9, c_d, c_y,
+                                      x0.data(), 0.5, r.d.data(), r.x.data()));
+    passes.Trial(x0.data(), 0.5, r.d.data(), r.x_trial.data());
+    std::vector<double> after(5 + 4 * (kPairs - 1));
+    double largest = 0.0;
+    passes.AfterTrial(gradient[kPairs + 1].data(), r.d.data(), kPairs - 1,
+                      gradients.data() + 1, directions.data() + 1, after.data(),
+                      &largest);
+    r.sums.insert(r.sums.end(), after.begin(), after.end());
+    r.sums.push_back(largest);
+    const double* a[] = {gradients[0], directions[1]};
+    const double* b[] = {gradients[2], gradients[0]};
+    double dots[2];
+    passes.Dots(2, a, b, dots, gradients[0], &largest);
+    r.sums.insert(r.sums.end(), {dots[0], dots[1], largest});
+    return r;
+  };
+  const Result first = run(1, true);
+  for (const int threads : {1, 2, 3}) {
+    for (const bool baseline_only : {true, false}) {
+      const Result r = run(threads, baseline_only);
+      EXPECT_EQ(r.d, first.d) << threads << " " << baseline_only;
+      EXPECT_EQ(r.x, first.x) << threads << " " << baseline_only;
+      EXPECT_EQ(r.x_trial, first.x) << threads << " " << baseline_only;
+      EXPECT_EQ(r.sums, first.sums) << threads << " " << baseline_only;
+      if (!baseline_only && __builtin_cpu_supports("avx2")) {
+        EXPECT_TRUE(r.avx2);
+      }
+    }
+  }
+  // The direction against its definition, and the sums against long double.
+  const std::vector<double>& g = gradient[kPairs];
+  const std::vector<double>& g_trial = gradient[kPairs + 1];
+  for (int64_t i = 0; i < n; i += 997) {
+    double q = -0.9 * g[i];
+    for (int j = 0; j < kPairs; ++j) {
+      q += c_d[j] * direction[j][i] +
+           c_y[j] * (gradient[j + 1][i] - gradient[j][i]);
+    }
+    EXPECT_EQ(first.d[i], q) << i;
+    EXPECT_EQ(first.x[i], x0[i] + 0.5 * q) << i;
+  }
+  const auto near = [](double value, long double exact) {
+    EXPECT_NEAR(value, static_cast<double>(exact),
+                1e-13 * (1.0 + std::fabs(static_cast<double>(exact))));
+  };
+  const std::vector<double>& d = first.d;
+  std::vector<double> y(n);
+  for (int64_t i = 0; i < n; ++i) y[i] = g_trial[i] - g[i];
+  near(first.sums[0], LongDot(d, g));
+  near(first.sums[1], LongDot(g_trial, d));
+  near(first.sums[2], LongDot(d, y));
+  near(first.sums[3], LongDot(y, y));
+  near(first.sums[4], LongDot(g_trial, y));
+  near(first.sums[5], LongDot(g_trial, g_trial));
+  for (int j = 0; j < kPairs - 1; ++j) {
+    const int pair = j + 1;
+    const double* sums = &first.sums[6 + 4 * j];
+    near(sums[0], LongDot(direction[pair], y));
+    near(sums[1], LongDot(y, gradient[pair + 1], &gradient[pair]));
+    near(sums[2], LongDot(g_trial, direction[pair]));
+    near(sums[3], LongDot(g_trial, gradient[pair + 1], &gradient[pair]));
+  }
+  EXPECT_EQ(first.sums[6 + 4 * (kPairs - 1)], 7.5);
+  const size_t dots = 7 + 4 * (kPairs - 1);
+  near(first.sums[dots], LongDot(gradient[0], gradient[2]));
+  near(first.sums[dots + 1], LongDot(direction[1], gradient[0]));
+  double largest = 0.0;
+  for (const double v : gradient[0]) largest = std::max(largest, std::fabs(v));
+  EXPECT_EQ(first.sums[dots + 2], largest);
 }
 
 // The largest distance between the nodes of two configurations.

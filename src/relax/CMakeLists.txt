@@ -22,6 +22,7 @@ add_library(gelnet_relax
   minimizers/newton.cc
   minimizers/more_thuente.cc
   minimizers/paper_lbfgs.cc
+  minimizers/paper_lbfgs_passes.cc
   linalg/preconditioner.cc
   linalg/sparse_cholesky.cc
   linalg/supernodal_kernels.cc
@@ -53,7 +54,11 @@ target_link_libraries(gelnet_relax PUBLIC gelnet_network
 option(GELNET_PORTABLE_KERNELS
   "Supernodal solve kernels without x86 intrinsics, even on x86" OFF)
 set_source_files_properties(linalg/supernodal_kernels.cc PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")
+# paper_lbfgs's vector passes: baseline and AVX2 kernels that must give the
+# same bits (no a * b + c fused into one rounding on either).
+set_source_files_properties(minimizers/paper_lbfgs_passes.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 if(GELNET_PORTABLE_KERNELS)
-  set_source_files_properties(linalg/supernodal_kernels.cc PROPERTIES
+  set_source_files_properties(linalg/supernodal_kernels.cc
+    minimizers/paper_lbfgs_passes.cc PROPERTIES
     COMPILE_DEFINITIONS GELNET_PORTABLE_KERNELS=1)
 endif()

@@ -7,37 +7,76 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "relax/kernels/fused_energy.h"
+#include "relax/kernels/thread_pool.h"
 #include "relax/minimizers/more_thuente.h"
+#include "relax/minimizers/paper_lbfgs_passes.h"
 #include "util/clock.h"
 
 namespace gelnet {
 namespace {
-
-// a'b with four partial sums in a fixed order (deterministic).
-double Dot(const double* a, const double* b, int64_t n) {
-  double partial[4] = {0.0, 0.0, 0.0, 0.0};
-  int64_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    for (int k = 0; k < 4; ++k) partial[k] += a[i + k] * b[i + k];
-  }
-  for (; i < n; ++i) partial[0] += a[i] * b[i];
-  return (partial[0] + partial[1]) + (partial[2] + partial[3]);
-}
-
-double MaxAbs(const std::vector<double>& v) {
-  double largest = 0.0;
-  for (double value : v) largest = std::max(largest, std::fabs(value));
-  return largest;
-}
 
 std::string Sentence(const char* format, double a, double b) {
   char buffer[256];
   std::snprintf(buffer, sizeof(buffer), format, a, b);
   return buffer;
 }
+
+// The checkpoint state's layout (state_integers[0]); layout 1, up to commit
+// dc7ccd1, held x, g, the m s and y slots and rho, with the integers n, m,
+// pairs, newest, fresh; a resume converts it.
+constexpr int64_t kStateLayout = 2;
+
+// The L-BFGS memory at iterate k: the pairs e = k - pairs .. k - 1,
+// (s_e, y_e) = (step_e d_e, g_{e+1} - g_e), held as the directions d_e (m + 1
+// slots, pair e in slot e mod (m + 1)) and the gradients g_e of the iterates
+// (m + 2 slots, iterate e in slot e mod (m + 2)); y is never stored. The
+// slots past the stored ones take the current search's direction and trial
+// gradient, so a rejected trial overwrites nothing stored. By direction
+// slot, the dot products the two-loop recursion needs:
+//   dy[a][b] = d_a'y_b (a no newer than b),  yy[a][b] = y_a'y_b,
+//   gd[a] = g'd_a,  gy[a] = g'y_a,  gg = g'g  for the current gradient g.
+// Each is one dot product of vectors, taken when the later of the two was
+// made, never a difference of dot products.
+struct LbfgsMemory {
+  explicit LbfgsMemory(int m)
+      : memory(m),
+        pair_slots(m + 1),
+        gradient_slots(m + 2),
+        step(pair_slots, 0.0),
+        dy(static_cast<size_t>(pair_slots) * pair_slots, 0.0),
+        yy(dy.size(), 0.0),
+        gd(pair_slots, 0.0),
+        gy(pair_slots, 0.0) {}
+  // The direction slot of stored pair j (0 the oldest).
+  int PairSlot(int j) const {
+    return static_cast<int>((k - pairs + j) % pair_slots);
+  }
+  // The gradient slot of iterate k + offset.
+  int GradientSlot(int64_t offset) const {
+    return static_cast<int>((k + offset) % gradient_slots);
+  }
+  double& DY(int a, int b) {
+    return dy[static_cast<size_t>(a) * pair_slots + b];
+  }
+  double& YY(int a, int b) {
+    return yy[static_cast<size_t>(a) * pair_slots + b];
+  }
+  // The pairs that stay when one more is stored: the newest pairs, all of
+  // them while fewer than m are stored, else all but the oldest.
+  int Survivors() const { return std::min(pairs, memory - 1); }
+
+  int memory;
+  int pair_slots;
+  int gradient_slots;
+  int64_t k = 0;
+  int pairs = 0;
+  std::vector<double> step, dy, yy, gd, gy;
+  double gg = 0.0;
+};
 
 }  // namespace
 
@@ -54,6 +93,19 @@ std::string Sentence(const char* format, double a, double b) {
 //   More-Thuente search along d (ftol 1e-4, gtol 0.9, at most 20
 //   evaluations); on success s = a d, y = g_new - g.
 //
+// The recursion is taken in dot products (LbfgsMemory): with s_i = t_i d_i,
+// q = -g - sum_{j done} a_j y_j and r = gamma q + sum_{i done} tau_i d_i,
+//   a_i = (-g'd_i - sum_{j newer} a_j d_i'y_j) / d_i'y_i,
+//   gamma = t_n d_n'y_n / y_n'y_n  (n the newest),
+//   b_i = (gamma (-g'y_i - sum_j a_j y_i'y_j) + sum_{k older} tau_k d_k'y_i)
+//         / (t_i d_i'y_i),  tau_i = (a_i - b_i) t_i,
+//   d = -gamma g - sum_j gamma a_j y_j + sum_i tau_i d_i,
+// the same algebra as the vector recursion (s_i'y_j is needed only for i no
+// newer than j). Then one pass over memory forms d and the first trial point
+// (LbfgsPasses::Direction), and one pass after each evaluation takes
+// phi' = g'd and, in case the trial is accepted, the new pair's dot products
+// with the pairs that stay (LbfgsPasses::AfterTrial).
+//
 // Energies handed to the line search are E(x) - E(x_k), both compensated
 // sums (CompensatedSum::Minus), so that the sufficient-decrease test sees
 // changes far below the rounding of the total. A failed line search
@@ -66,27 +118,42 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
                          RelaxSummary* summary) {
   const Clock::time_point start = Clock::now();
   const FusedEnergy energy(network, options.threads);
+  ThreadPool pool(options.threads);
   const int64_t n = energy.num_parameters();
   const int memory = options.paper.memory;
-  const int64_t max_evaluations = options.paper.max_evaluations;
-  std::vector<double> x(n), g(n), x0(n), g0(n), d(n);
-  std::vector<double> s(static_cast<size_t>(memory) * n);
-  std::vector<double> y(static_cast<size_t>(memory) * n);
-  std::vector<double> rho(memory), alpha(memory);
-  energy.ToParameters(*u, x.data());
+  LbfgsPasses passes(&pool, n, memory);
+  LbfgsMemory lbfgs(memory);
+  const size_t nn = static_cast<size_t>(n);
+  // The current iterate and the trial point: swapped, not copied, when a
+  // trial is accepted.
+  std::vector<double> x_store(2 * nn);
+  double* x = x_store.data();
+  double* x_trial = x + nn;
+  std::vector<double> direction_store(static_cast<size_t>(lbfgs.pair_slots) *
+                                      nn);
+  std::vector<double> gradient_store(static_cast<size_t>(lbfgs.gradient_slots) *
+                                     nn);
+  const auto direction = [&](int slot) {
+    return direction_store.data() + static_cast<size_t>(slot) * nn;
+  };
+  const auto gradient = [&](int slot) {
+    return gradient_store.data() + static_cast<size_t>(slot) * nn;
+  };
+  energy.ToParameters(*u, x);
   summary->preprocessor_seconds = SecondsSince(start);
 
   const Clock::time_point loop_start = Clock::now();
   double evaluation_seconds = 0.0;
   int64_t evaluations = 0;
-  auto evaluate = [&](const double* at, double* gradient) {
+  auto evaluate = [&](const double* at, double* g) {
     const Clock::time_point t0 = Clock::now();
-    const CompensatedSum e = energy.Evaluate(at, gradient);
+    const CompensatedSum e = energy.Evaluate(at, g);
     evaluation_seconds += SecondsSince(t0);
     ++evaluations;
     return e;
   };
   // The cap counts the evaluations of earlier sessions of a resumed run.
+  const int64_t max_evaluations = options.paper.max_evaluations;
   const int64_t evaluations_before = monitor->resumed_from() != nullptr
                                          ? monitor->resumed_from()->evaluations
                                          : 0;
@@ -108,68 +175,176 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
   double lowest_max_force = 0.0;
   double lowest_before_segment = std::numeric_limits<double>::infinity();
   int64_t iteration = 0;
-  int pairs = 0;    // pairs stored, <= memory
-  int newest = -1;  // slot of the newest pair
-  bool fresh = true;
 
-  // The checkpoint state: x, g, s, y, rho, then the reference energy's two
-  // parts, the max force, the lowest max force and the lowest before the
-  // current segment; integers n, m, pairs, newest, fresh. With it a resumed
-  // run continues bit for bit as the uninterrupted one.
-  const size_t state_size = static_cast<size_t>(2 * n) + 2 * s.size() +
-                            static_cast<size_t>(memory) + 5;
+  // The checkpoint state (layout kStateLayout), the pairs in their order
+  // j = 0 (oldest) .. m-1, those past `pairs` zero:
+  //   x, g                        2 n
+  //   d_0 .. d_{m-1}              m n   (s_j = step_j d_j)
+  //   g_0 .. g_{m-1}              m n   (the gradient where pair j starts:
+  //                                      y_j = g_{j+1} - g_j, g_pairs = g)
+  //   step_j                      m
+  //   d_j'y_k, y_j'y_k            2 m^2 (row j, column k)
+  //   g'd_j, g'y_j, g'g           2 m + 1
+  //   the reference energy's two parts, the max force, the lowest max force
+  //   and the lowest before the current segment   5
+  // and the integers kStateLayout, n, m, pairs. With it a resumed run
+  // continues bit for bit as the uninterrupted one (the slots a vector sits
+  // in change nothing).
+  const size_t m = static_cast<size_t>(memory);
+  const size_t state_size = (2 + 2 * m) * nn + m + 2 * m * m + 2 * m + 6;
   monitor->set_checkpoint_capture([&](RelaxCheckpoint* checkpoint) {
-    energy.FromParameters(x.data(), &checkpoint->displacement);
+    energy.FromParameters(x, &checkpoint->displacement);
     checkpoint->evaluations = evaluations;
     checkpoint->restarts = summary->restarts;
     std::vector<double>& state = checkpoint->state;
-    state.clear();
-    state.reserve(state_size);
-    state.insert(state.end(), x.begin(), x.end());
-    state.insert(state.end(), g.begin(), g.end());
-    state.insert(state.end(), s.begin(), s.end());
-    state.insert(state.end(), y.begin(), y.end());
-    state.insert(state.end(), rho.begin(), rho.end());
-    state.insert(state.end(),
-                 {reference.sum(), reference.compensation(), max_force,
-                  lowest_max_force, lowest_before_segment});
-    checkpoint->state_integers = {n, memory, pairs, newest, fresh ? 1 : 0};
+    state.assign(state_size, 0.0);
+    double* out = state.data();
+    const double* g = gradient(lbfgs.GradientSlot(0));
+    std::copy(x, x + nn, out);
+    std::copy(g, g + nn, out + nn);
+    out += 2 * nn;
+    for (int j = 0; j < lbfgs.pairs; ++j) {
+      const double* d = direction(lbfgs.PairSlot(j));
+      const double* g_start = gradient(lbfgs.GradientSlot(j - lbfgs.pairs));
+      std::copy(d, d + nn, out + j * nn);
+      std::copy(g_start, g_start + nn, out + (m + j) * nn);
+    }
+    out += 2 * m * nn;
+    for (int j = 0; j < lbfgs.pairs; ++j) {
+      const int a = lbfgs.PairSlot(j);
+      out[j] = lbfgs.step[a];
+      for (int k = 0; k < lbfgs.pairs; ++k) {
+        const int b = lbfgs.PairSlot(k);
+        out[m + j * m + k] = lbfgs.DY(a, b);
+        out[m + m * m + j * m + k] = lbfgs.YY(a, b);
+      }
+      out[m + 2 * m * m + j] = lbfgs.gd[a];
+      out[2 * m + 2 * m * m + j] = lbfgs.gy[a];
+    }
+    out += 3 * m + 2 * m * m;
+    *out++ = lbfgs.gg;
+    *out++ = reference.sum();
+    *out++ = reference.compensation();
+    *out++ = max_force;
+    *out++ = lowest_max_force;
+    *out++ = lowest_before_segment;
+    checkpoint->state_integers = {kStateLayout, n, memory, lbfgs.pairs};
   });
 
   bool converged = false;
   const RelaxCheckpoint* resume = monitor->resumed_from();
   if (resume != nullptr && !resume->state.empty()) {
     const std::vector<int64_t>& integers = resume->state_integers;
-    if (resume->state.size() != state_size || integers.size() != 5 ||
-        integers[0] != n || integers[1] != memory) {
+    const std::vector<double>& state = resume->state;
+    // Layout 1 (up to dc7ccd1): x, g, m s slots, m y slots, rho, the five
+    // scalars; integers n, m, pairs, newest, fresh.
+    const size_t layout1_size = (2 + 2 * m) * nn + m + 5;
+    const bool layout2 = integers.size() == 4 && integers[0] == kStateLayout &&
+                         state.size() == state_size;
+    const bool layout1 = integers.size() == 5 && state.size() == layout1_size;
+    const int64_t state_n = layout2 ? integers[1] : layout1 ? integers[0] : -1;
+    const int64_t state_m = layout2 ? integers[2] : layout1 ? integers[1] : -1;
+    const int64_t state_pairs = layout2   ? integers[3]
+                                : layout1 ? (integers[4] != 0 ? 0 : integers[2])
+                                          : -1;
+    if (state_n != n || state_m != memory || state_pairs < 0 ||
+        state_pairs > memory ||
+        (layout1 && state_pairs > 0 &&
+         (integers[3] < 0 || integers[3] >= memory))) {
       throw std::invalid_argument(
           "paper_lbfgs: the checkpoint's state is of another network size or "
           "relax.paper_lbfgs_memory");
     }
-    const double* state = resume->state.data();
-    auto take = [&state](std::vector<double>* into) {
-      std::copy(state, state + into->size(), into->begin());
-      state += into->size();
-    };
-    take(&x);
-    take(&g);
-    take(&s);
-    take(&y);
-    take(&rho);
-    reference = CompensatedSum::FromParts(state[0], state[1]);
-    max_force = state[2];
-    lowest_max_force = state[3];
-    lowest_before_segment = state[4];
-    pairs = static_cast<int>(integers[2]);
-    newest = static_cast<int>(integers[3]);
-    fresh = integers[4] != 0;
+    // The pairs go to slots 0 .. pairs-1, the current gradient to slot
+    // `pairs`.
+    lbfgs.pairs = static_cast<int>(state_pairs);
+    lbfgs.k = lbfgs.pairs;
+    const double* in = state.data();
+    double* g = gradient(lbfgs.GradientSlot(0));
+    std::copy(in, in + nn, x);
+    std::copy(in + nn, in + 2 * nn, g);
+    in += 2 * nn;
+    if (layout2) {
+      for (int j = 0; j < lbfgs.pairs; ++j) {
+        std::copy(in + j * nn, in + (j + 1) * nn, direction(j));
+        std::copy(in + (m + j) * nn, in + (m + j + 1) * nn, gradient(j));
+      }
+      in += 2 * m * nn;
+      for (int j = 0; j < lbfgs.pairs; ++j) {
+        lbfgs.step[j] = in[j];
+        for (int k = 0; k < lbfgs.pairs; ++k) {
+          lbfgs.DY(j, k) = in[m + j * m + k];
+          lbfgs.YY(j, k) = in[m + m * m + j * m + k];
+        }
+        lbfgs.gd[j] = in[m + 2 * m * m + j];
+        lbfgs.gy[j] = in[2 * m + 2 * m * m + j];
+      }
+      in += 3 * m + 2 * m * m;
+      lbfgs.gg = *in++;
+    } else {
+      // Converted: s_j becomes d_j with step 1, the gradients where the
+      // pairs start are rebuilt backwards, g_j = g_{j+1} - y_j, and the dot
+      // products are taken from the stored vectors (rho is recomputed from
+      // them). The run continues the same algorithm with this build's
+      // rounding, not bit for bit as the earlier build would have.
+      const int newest = static_cast<int>(integers[3]);
+      std::vector<const double*> y(m);
+      for (int j = 0; j < lbfgs.pairs; ++j) {
+        const int old_slot = (newest - (lbfgs.pairs - 1 - j) + memory) % memory;
+        std::copy(in + old_slot * nn, in + (old_slot + 1) * nn, direction(j));
+        y[j] = in + (m + old_slot) * nn;
+        lbfgs.step[j] = 1.0;
+      }
+      for (int j = lbfgs.pairs - 1; j >= 0; --j) {
+        const double* g_end = gradient(j + 1);
+        double* g_start = gradient(j);
+        for (size_t i = 0; i < nn; ++i) g_start[i] = g_end[i] - y[j][i];
+      }
+      std::vector<const double*> a, b;
+      for (int j = 0; j < lbfgs.pairs; ++j) {
+        for (int k = 0; k < lbfgs.pairs; ++k) {
+          a.insert(a.end(), {direction(j), y[j]});
+          b.insert(b.end(), {y[k], y[k]});
+        }
+        a.insert(a.end(), {g, g});
+        b.insert(b.end(), {direction(j), y[j]});
+      }
+      a.push_back(g);
+      b.push_back(g);
+      std::vector<double> dots(a.size());
+      passes.Dots(static_cast<int>(a.size()), a.data(), b.data(), dots.data(),
+                  nullptr, nullptr);
+      const double* dot = dots.data();
+      for (int j = 0; j < lbfgs.pairs; ++j) {
+        for (int k = 0; k < lbfgs.pairs; ++k) {
+          lbfgs.DY(j, k) = *dot++;
+          lbfgs.YY(j, k) = *dot++;
+        }
+        lbfgs.gd[j] = *dot++;
+        lbfgs.gy[j] = *dot++;
+      }
+      lbfgs.gg = *dot;
+      in += 2 * m * nn + m;
+    }
+    reference = CompensatedSum::FromParts(in[0], in[1]);
+    max_force = in[2];
+    lowest_max_force = in[3];
+    lowest_before_segment = in[4];
     converged = monitor->Observe(0, reference.Result(), max_force);
   } else {
-    reference = evaluate(x.data(), g.data());
-    max_force = MaxAbs(g);
+    double* g = gradient(lbfgs.GradientSlot(0));
+    reference = evaluate(x, g);
+    const double* const gp = g;
+    passes.Dots(1, &gp, &gp, &lbfgs.gg, g, &max_force);
     converged = monitor->Observe(0, reference.Result(), max_force);
     lowest_max_force = max_force;
   }
+
+  std::vector<double> alpha(m), tau(m), c_d(m), c_y(m);
+  // Direction's and AfterTrial's vectors: the directions of the stored
+  // pairs and the gradients of their iterates, oldest first.
+  std::vector<const double*> directions(m), gradients(m + 1);
+  std::vector<double> trial_dots(5 + 4 * m);
   while (!converged) {
     if (monitor->function_tolerance_met()) {
       summary->termination = Termination::kFunctionTolerance;
@@ -200,69 +375,103 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
       break;
     }
 
+    // The two-loop recursion in dot products (see above), then d and the
+    // first trial point x + a0 d in one pass.
+    const int stored = lbfgs.pairs;
     double initial_step = 1.0;
-    for (int64_t i = 0; i < n; ++i) d[i] = -g[i];
-    if (fresh) {
-      initial_step = 1.0 / std::sqrt(Dot(g.data(), g.data(), n));
+    double c_g = -1.0;
+    if (stored == 0) {
+      initial_step = 1.0 / std::sqrt(lbfgs.gg);
     } else {
-      int slot = newest;
-      for (int k = 0; k < pairs; ++k) {
-        const double* si = &s[static_cast<size_t>(slot) * n];
-        const double* yi = &y[static_cast<size_t>(slot) * n];
-        alpha[slot] = rho[slot] * Dot(si, d.data(), n);
-        for (int64_t i = 0; i < n; ++i) d[i] -= alpha[slot] * yi[i];
-        slot = slot == 0 ? memory - 1 : slot - 1;
+      for (int i = stored - 1; i >= 0; --i) {
+        const int a = lbfgs.PairSlot(i);
+        double sq = -lbfgs.gd[a];
+        for (int j = stored - 1; j > i; --j) {
+          sq -= alpha[j] * lbfgs.DY(a, lbfgs.PairSlot(j));
+        }
+        alpha[i] = sq / lbfgs.DY(a, a);
       }
-      const double* ys = &y[static_cast<size_t>(newest) * n];
-      const double scale = 1.0 / (rho[newest] * Dot(ys, ys, n));
-      for (int64_t i = 0; i < n; ++i) d[i] *= scale;
-      for (int k = 0; k < pairs; ++k) {
-        slot = slot == memory - 1 ? 0 : slot + 1;
-        const double* si = &s[static_cast<size_t>(slot) * n];
-        const double* yi = &y[static_cast<size_t>(slot) * n];
-        const double beta = rho[slot] * Dot(yi, d.data(), n);
-        for (int64_t i = 0; i < n; ++i) d[i] += (alpha[slot] - beta) * si[i];
+      const int newest = lbfgs.PairSlot(stored - 1);
+      const double gamma = lbfgs.step[newest] * lbfgs.DY(newest, newest) /
+                           lbfgs.YY(newest, newest);
+      for (int i = 0; i < stored; ++i) {
+        const int a = lbfgs.PairSlot(i);
+        double yq = -lbfgs.gy[a];
+        for (int j = stored - 1; j >= 0; --j) {
+          yq -= alpha[j] * lbfgs.YY(a, lbfgs.PairSlot(j));
+        }
+        double yr = gamma * yq;
+        for (int k = 0; k < i; ++k)
+          yr += tau[k] * lbfgs.DY(lbfgs.PairSlot(k), a);
+        const double beta = yr / (lbfgs.step[a] * lbfgs.DY(a, a));
+        tau[i] = (alpha[i] - beta) * lbfgs.step[a];
+      }
+      c_g = -gamma;
+      for (int i = 0; i < stored; ++i) {
+        c_d[i] = tau[i];
+        c_y[i] = -gamma * alpha[i];
       }
     }
+    for (int j = 0; j < stored; ++j)
+      directions[j] = direction(lbfgs.PairSlot(j));
+    for (int j = 0; j <= stored; ++j) {
+      gradients[j] = gradient(lbfgs.GradientSlot(j - stored));
+    }
+    double* g_trial = gradient(lbfgs.GradientSlot(1));
+    const int new_slot = static_cast<int>(lbfgs.k % lbfgs.pair_slots);
+    double* d = direction(new_slot);
+    const double dg0 =
+        passes.Direction(stored, gradients.data(), directions.data(), c_g,
+                         c_d.data(), c_y.data(), x, initial_step, d, x_trial);
+    // The step x_trial holds (it is x + a d for this a).
+    double trial_step = initial_step;
+    // AfterTrial's survivors: the newest pairs, and the gradients from the
+    // first of them to g.
+    const int survivors = lbfgs.Survivors();
+    const double* const* survivor_directions =
+        directions.data() + (stored - survivors);
+    const double* const* survivor_gradients =
+        gradients.data() + (stored - survivors);
 
-    x0 = x;
-    g0 = g;
     CompensatedSum trial_energy = reference;
+    double trial_max_force = 0.0;
     const LineFunction phi = [&](double step, double* value,
                                  double* derivative) {
       if (!budget_left()) return false;
-      for (int64_t i = 0; i < n; ++i) x[i] = x0[i] + step * d[i];
-      trial_energy = evaluate(x.data(), g.data());
+      if (step != trial_step) {
+        passes.Trial(x, step, d, x_trial);
+        trial_step = step;
+      }
+      trial_energy = evaluate(x_trial, g_trial);
       *value = trial_energy.Minus(reference);
-      *derivative = Dot(g.data(), d.data(), n);
+      passes.AfterTrial(g_trial, d, survivors, survivor_gradients,
+                        survivor_directions, trial_dots.data(),
+                        &trial_max_force);
+      *derivative = trial_dots[0];
       return true;
     };
     const MoreThuenteResult search =
-        MoreThuenteSearch(phi, 0.0, Dot(g0.data(), d.data(), n), initial_step);
+        MoreThuenteSearch(phi, 0.0, dg0, initial_step);
 
     if (search.status == MoreThuenteStatus::kBudgetExhausted) {
-      x = x0;
-      g = g0;
       report_evaluation_cap();
       break;
     }
     if (search.status != MoreThuenteStatus::kConverged) {
       // Keep the point the search ended at only if it is not higher.
-      if (search.evaluations == 0 || !(search.value <= 0.0)) {
-        x = x0;
-        g = g0;
-      } else {
+      if (search.evaluations > 0 && search.value <= 0.0) {
+        std::swap(x, x_trial);
+        ++lbfgs.k;
+        lbfgs.gg = trial_dots[4];
         reference = trial_energy;
-        max_force = MaxAbs(g);
+        max_force = trial_max_force;
         lowest_max_force = std::min(lowest_max_force, max_force);
       }
       if (summary->restarts < options.max_restarts &&
           lowest_max_force < lowest_before_segment) {
         lowest_before_segment = lowest_max_force;
         ++summary->restarts;
-        pairs = 0;
-        newest = -1;
-        fresh = true;
+        lbfgs.pairs = 0;
         continue;
       }
       summary->termination = Termination::kStalled;
@@ -274,20 +483,30 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
       break;
     }
 
-    // Accepted: store s = a d and y = g - g0.
+    // Accepted: the new pair (s, y) = (a d, g_trial - g) in new_slot, with
+    // its dot products with the pairs that stay, and g'd_j, g'y_j, g'g at
+    // the new point.
     ++iteration;
-    newest = newest == memory - 1 ? 0 : newest + 1;
-    pairs = std::min(pairs + 1, memory);
-    double* s_new = &s[static_cast<size_t>(newest) * n];
-    double* y_new = &y[static_cast<size_t>(newest) * n];
-    for (int64_t i = 0; i < n; ++i) {
-      s_new[i] = search.step * d[i];
-      y_new[i] = g[i] - g0[i];
+    std::swap(x, x_trial);
+    lbfgs.step[new_slot] = search.step;
+    for (int j = 0; j < survivors; ++j) {
+      const int b = lbfgs.PairSlot(stored - survivors + j);
+      const double* dots = &trial_dots[5 + 4 * j];
+      lbfgs.DY(b, new_slot) = dots[0];
+      lbfgs.YY(b, new_slot) = dots[1];
+      lbfgs.YY(new_slot, b) = dots[1];
+      lbfgs.gd[b] = dots[2];
+      lbfgs.gy[b] = dots[3];
     }
-    rho[newest] = 1.0 / Dot(y_new, s_new, n);
-    fresh = false;
+    lbfgs.gd[new_slot] = trial_dots[0];
+    lbfgs.DY(new_slot, new_slot) = trial_dots[1];
+    lbfgs.YY(new_slot, new_slot) = trial_dots[2];
+    lbfgs.gy[new_slot] = trial_dots[3];
+    lbfgs.gg = trial_dots[4];
+    ++lbfgs.k;
+    lbfgs.pairs = std::min(lbfgs.pairs + 1, memory);
     reference = trial_energy;
-    max_force = MaxAbs(g);
+    max_force = trial_max_force;
     lowest_max_force = std::min(lowest_max_force, max_force);
     converged = monitor->Observe(iteration, reference.Result(), max_force);
   }
@@ -304,7 +523,7 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
   summary->evaluation_seconds = evaluation_seconds;
   summary->minimizer_other_seconds =
       SecondsSince(loop_start) - evaluation_seconds;
-  energy.FromParameters(x.data(), u);
+  energy.FromParameters(x, u);
 }
 
 }  // namespace gelnet
