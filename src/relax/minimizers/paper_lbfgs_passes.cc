@@ -28,10 +28,10 @@ constexpr int kLanes = LbfgsPasses::kLanes;
 typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
 typedef int64_t LaneBits __attribute__((vector_size(kLanes * sizeof(double))));
 
-// Unaligned loads and stores (by reference: a 32-byte vector passed by value
+// Unaligned loads and stores (by pointer: a 32-byte vector passed by value
 // would change the ABI between the baseline and the AVX2 code).
-GELNET_ALWAYS_INLINE void Load(const double* p, Lanes& v) {
-  std::memcpy(&v, p, sizeof(v));
+GELNET_ALWAYS_INLINE void Load(const double* p, Lanes* v) {
+  std::memcpy(v, p, sizeof(*v));
 }
 GELNET_ALWAYS_INLINE void Store(double* p, const Lanes& v) {
   std::memcpy(p, &v, sizeof(v));
@@ -45,18 +45,18 @@ GELNET_ALWAYS_INLINE double LaneMax(const Lanes& v) {
   return std::max(std::max(v[0], v[1]), std::max(v[2], v[3]));
 }
 // m = max(m, |v|) lane by lane; a NaN v leaves m (as std::max(m, |v|)).
-GELNET_ALWAYS_INLINE void MaxAbs(const Lanes& v, Lanes& m) {
+GELNET_ALWAYS_INLINE void MaxAbs(const Lanes& v, Lanes* m) {
   const LaneBits magnitude = {INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX};
   LaneBits bits;
   std::memcpy(&bits, &v, sizeof(bits));
   bits &= magnitude;
   Lanes a;
   std::memcpy(&a, &bits, sizeof(a));
-  m = a > m ? a : m;
+  *m = a > *m ? a : *m;
 }
-GELNET_ALWAYS_INLINE void MaxAbs(double v, double& m) {
+GELNET_ALWAYS_INLINE double MaxAbs(double v, double m) {
   const double a = std::fabs(v);
-  m = a > m ? a : m;
+  return a > m ? a : m;
 }
 
 // Non-temporal stores (x86: SSE2's movntpd, 16-byte aligned) for the
@@ -139,8 +139,8 @@ GELNET_ALWAYS_INLINE void DirectionBlock(const DirectionArgs& a, int64_t begin,
   int64_t i = 0;
   for (; i + kLanes <= length; i += kLanes) {
     Lanes qi, gi;
-    Load(q + i, qi);
-    Load(g + i, gi);
+    Load(q + i, &qi);
+    Load(g + i, &gi);
     dg += qi * gi;
   }
   for (; i < length; ++i) dg[i % kLanes] += q[i] * g[i];
@@ -192,9 +192,9 @@ GELNET_ALWAYS_INLINE void AfterTrialBlock(const AfterTrialArgs& a,
     int64_t i = 0;
     for (; i + kLanes <= length; i += kLanes) {
       Lanes gi, g0i, di;
-      Load(g + i, gi);
-      Load(g0 + i, g0i);
-      Load(d + i, di);
+      Load(g + i, &gi);
+      Load(g0 + i, &g0i);
+      Load(d + i, &di);
       const Lanes yi = gi - g0i;
       Store(y + i, yi);
       gd += gi * di;
@@ -202,7 +202,7 @@ GELNET_ALWAYS_INLINE void AfterTrialBlock(const AfterTrialArgs& a,
       yy += yi * yi;
       gy += gi * yi;
       gg += gi * gi;
-      MaxAbs(gi, largest);
+      MaxAbs(gi, &largest);
     }
     for (; i < length; ++i) {
       const int k = static_cast<int>(i % kLanes);
@@ -213,7 +213,7 @@ GELNET_ALWAYS_INLINE void AfterTrialBlock(const AfterTrialArgs& a,
       yy[k] += yi * yi;
       gy[k] += g[i] * yi;
       gg[k] += g[i] * g[i];
-      MaxAbs(g[i], largest[k]);
+      largest[k] = MaxAbs(g[i], largest[k]);
     }
     sums[0] = LaneSum(gd);
     sums[1] = LaneSum(dy);
@@ -230,11 +230,11 @@ GELNET_ALWAYS_INLINE void AfterTrialBlock(const AfterTrialArgs& a,
     int64_t i = 0;
     for (; i + kLanes <= length; i += kLanes) {
       Lanes gi, yi, dji, g_endi, g_starti;
-      Load(g + i, gi);
-      Load(y + i, yi);
-      Load(dj + i, dji);
-      Load(g_end + i, g_endi);
-      Load(g_start + i, g_starti);
+      Load(g + i, &gi);
+      Load(y + i, &yi);
+      Load(dj + i, &dji);
+      Load(g_end + i, &g_endi);
+      Load(g_start + i, &g_starti);
       const Lanes yji = g_endi - g_starti;
       dj_y += dji * yi;
       yj_y += yji * yi;
@@ -275,8 +275,8 @@ GELNET_ALWAYS_INLINE void DotsBlock(const DotsArgs& a, int64_t begin,
     int64_t i = 0;
     for (; i + kLanes <= length; i += kLanes) {
       Lanes ai, bi;
-      Load(ak + i, ai);
-      Load(bk + i, bi);
+      Load(ak + i, &ai);
+      Load(bk + i, &bi);
       ab += ai * bi;
     }
     for (; i < length; ++i) ab[i % kLanes] += ak[i] * bk[i];
@@ -288,10 +288,12 @@ GELNET_ALWAYS_INLINE void DotsBlock(const DotsArgs& a, int64_t begin,
     int64_t i = 0;
     for (; i + kLanes <= length; i += kLanes) {
       Lanes mi;
-      Load(m + i, mi);
-      MaxAbs(mi, largest);
+      Load(m + i, &mi);
+      MaxAbs(mi, &largest);
     }
-    for (; i < length; ++i) MaxAbs(m[i], largest[i % kLanes]);
+    for (; i < length; ++i) {
+      largest[i % kLanes] = MaxAbs(m[i], largest[i % kLanes]);
+    }
     *max_abs = LaneMax(largest);
   }
 }
@@ -357,7 +359,7 @@ LbfgsPasses::LbfgsPasses(ThreadPool* pool, int64_t n, int max_pairs,
                std::vector<double>(static_cast<size_t>(kBlock))) {}
 
 template <typename Body>
-void LbfgsPasses::RunBlocks(int width, bool backward, double* out, Body body) {
+void LbfgsPasses::RunBlocks(int width, double* out, Body body) {
   const int64_t blocks = num_blocks();
   const size_t needed = static_cast<size_t>(blocks) * width;
   if (partial_.size() < needed) partial_.resize(needed);
@@ -365,8 +367,7 @@ void LbfgsPasses::RunBlocks(int width, bool backward, double* out, Body body) {
   pool_->Run([&](int t) {
     const int64_t first = blocks * t / threads;
     const int64_t last = blocks * (t + 1) / threads;
-    for (int64_t k = first; k < last; ++k) {
-      const int64_t block = backward ? first + last - 1 - k : k;
+    for (int64_t block = first; block < last; ++block) {
       const int64_t begin = block * kBlock;
       body(t, block, begin, std::min(kBlock, n_ - begin),
            partial_.data() + static_cast<size_t>(block) * width);
@@ -397,7 +398,7 @@ double LbfgsPasses::Direction(int pairs, const double* const* gradients,
                               c_y,   x0,        a0,         d,   x};
   const Kernels& kernels = *kernels_;
   double dg = 0.0;
-  RunBlocks(1, false, &dg,
+  RunBlocks(1, &dg,
             [&](int t, int64_t, int64_t begin, int64_t length, double* sums) {
               kernels.direction(args, begin, length,
                                 scratch_[static_cast<size_t>(t)].data(), sums);
@@ -408,7 +409,7 @@ double LbfgsPasses::Direction(int pairs, const double* const* gradients,
 void LbfgsPasses::Trial(const double* x0, double a, const double* d,
                         double* x) {
   const Kernels& kernels = *kernels_;
-  RunBlocks(0, false, nullptr,
+  RunBlocks(0, nullptr,
             [&](int, int64_t, int64_t begin, int64_t length, double*) {
               kernels.trial(x0, a, d, x, begin, length);
             });
@@ -421,7 +422,7 @@ void LbfgsPasses::AfterTrial(const double* g, const double* d, int survivors,
   const AfterTrialArgs args = {g, d, survivors, gradients, directions};
   const Kernels& kernels = *kernels_;
   RunBlocks(
-      5 + 4 * survivors, true, out,
+      5 + 4 * survivors, out,
       [&](int t, int64_t block, int64_t begin, int64_t length, double* sums) {
         kernels.after_trial(args, begin, length,
                             scratch_[static_cast<size_t>(t)].data(), sums,
@@ -436,7 +437,7 @@ void LbfgsPasses::Dots(int count, const double* const* a,
   const DotsArgs args = {count, a, b, m};
   const Kernels& kernels = *kernels_;
   RunBlocks(
-      count, false, out,
+      count, out,
       [&](int, int64_t block, int64_t begin, int64_t length, double* sums) {
         kernels.dots(args, begin, length, sums,
                      &block_max_[static_cast<size_t>(block)]);

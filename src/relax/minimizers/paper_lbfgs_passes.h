@@ -62,9 +62,6 @@ class LbfgsPasses {
   //   out[0..4] = g'd, d'y, y'y, g'y, g'g
   //   out[5 + 4 j + (0..3)] = d_j'y, y_j'y, g'd_j, g'y_j
   //   *max_abs = max_i |g_i|
-  //
-  // Threads take their blocks from the end (what the next Direction reads
-  // first is then still in the cache).
   void AfterTrial(const double* g, const double* d, int survivors,
                   const double* const* gradients,
                   const double* const* directions, double* out,
@@ -84,11 +81,10 @@ class LbfgsPasses {
 
   int64_t num_blocks() const { return (n_ + kBlock - 1) / kBlock; }
   // Runs body(thread, block, begin, length, sums) for every block, threads
-  // taking contiguous ranges of blocks (each from its end if `backward`);
-  // each block's `width` sums go to partial_[block * width ...]; then
-  // out[k] = their sum in block order.
+  // taking contiguous ranges of blocks; each block's `width` sums go to
+  // partial_[block * width ...]; then out[k] = their sum in block order.
   template <typename Body>
-  void RunBlocks(int width, bool backward, double* out, Body body);
+  void RunBlocks(int width, double* out, Body body);
   // max of block_max_.
   double BlockMax() const;
 
