@@ -20,6 +20,8 @@
 #include "network/network.h"
 #include "network/random.h"
 #include "relax/kernels/fused_energy.h"
+#include "relax/kernels/thread_pool.h"
+#include "relax/minimizers/paper_lbfgs_passes.h"
 #include "relax/minimizers/spring_problem.h"
 
 namespace gelnet {
@@ -108,6 +110,68 @@ void BM_Triad(benchmark::State& state) {
       benchmark::Counter::kIs1024);
 }
 
+// One steady-state iteration of paper_lbfgs's vector work (m = 5 pairs
+// stored, one evaluation per search) without the energy, at the parameter
+// count of a vacancy-free 1024 x 768 network (2 x 1024 x 767), on the pool
+// `threads`:
+//   LbfgsPasses::Direction: reads the 6 gradients g_{k-5} .. g_k, the 5
+//     stored directions and x0, writes d and x (14 vectors);
+//   LbfgsPasses::AfterTrial: reads the trial gradient, g_{k-4} .. g_k, d and
+//     the 4 directions of the pairs that stay (11 vectors);
+// 25 x 8 n bytes per iteration (as in BM_Triad, the reads before a write are
+// not counted; d and x are written with non-temporal stores, which have
+// none). range(1) selects the pass: 0 both, 1 Direction, 2 AfterTrial.
+void BM_PaperLbfgsVectorWork(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const int which = static_cast<int>(state.range(1));
+  const int64_t n = int64_t{2} * 1024 * 767;
+  constexpr int kPairs = 5;
+  ThreadPool pool(threads);
+  LbfgsPasses passes(&pool, n, kPairs);
+  Xoshiro256StarStar rng(11);
+  auto random_vector = [&]() {
+    std::vector<double> v(n);
+    for (double& value : v) value = rng.UniformDouble() - 0.5;
+    return v;
+  };
+  // Gradients g_{k-5} .. g_k and the trial's; directions d_{k-5} .. d_k.
+  std::vector<std::vector<double>> gradient(kPairs + 2), direction(kPairs + 1);
+  for (auto& v : gradient) v = random_vector();
+  for (auto& v : direction) v = random_vector();
+  std::vector<double> x0 = random_vector(), x(n);
+  std::vector<const double*> gradients, directions;
+  std::vector<double> c_d, c_y;
+  for (int j = 0; j <= kPairs; ++j) gradients.push_back(gradient[j].data());
+  for (int j = 0; j < kPairs; ++j) {
+    directions.push_back(direction[j].data());
+    c_d.push_back(0.1 * (j + 1));
+    c_y.push_back(-0.05 * (j + 1));
+  }
+  double trial_dots[5 + 4 * 4], max_abs = 0.0;
+  for (auto _ : state) {
+    if (which != 2) {
+      const double dg = passes.Direction(
+          kPairs, gradients.data(), directions.data(), -1.0, c_d.data(),
+          c_y.data(), x0.data(), 1.0, direction[kPairs].data(), x.data());
+      benchmark::DoNotOptimize(dg);
+    }
+    if (which != 1) {
+      passes.AfterTrial(gradient[kPairs + 1].data(), direction[kPairs].data(),
+                        4, gradients.data() + 1, directions.data() + 1,
+                        trial_dots, &max_abs);
+    }
+    benchmark::DoNotOptimize(trial_dots);
+    benchmark::ClobberMemory();
+  }
+  const double vectors = which == 0 ? 25.0 : which == 1 ? 14.0 : 11.0;
+  const double bytes = vectors * 8.0 * static_cast<double>(n);
+  state.counters["bytes_per_iteration"] = bytes;
+  state.counters["bandwidth"] =
+      benchmark::Counter(bytes, benchmark::Counter::kIsIterationInvariantRate,
+                         benchmark::Counter::kIs1024);
+  state.counters["avx2"] = passes.uses_avx2() ? 1.0 : 0.0;
+}
+
 BENCHMARK(BM_ResidualPathEvaluate)
     ->Args({256, 192, 1})
     ->Args({256, 192, 2})
@@ -125,6 +189,10 @@ BENCHMARK(BM_FusedPathEvaluate)
 BENCHMARK(BM_Triad)
     ->Arg(1)
     ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_PaperLbfgsVectorWork)
+    ->ArgsProduct({{1, 2}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
