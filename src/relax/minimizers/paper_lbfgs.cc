@@ -1,7 +1,6 @@
 #include "relax/minimizers/paper_lbfgs.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -183,7 +182,8 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
   //   g_0 .. g_{m-1}              m n   (the gradient where pair j starts:
   //                                      y_j = g_{j+1} - g_j, g_pairs = g)
   //   step_j                      m
-  //   d_j'y_k, y_j'y_k            2 m^2 (row j, column k)
+  //   d_j'y_k, y_j'y_k            2 m^2 (row j, column k; d_j'y_k is
+  //                                      used, and stored, for j <= k only)
   //   g'd_j, g'y_j, g'g           2 m + 1
   //   the reference energy's two parts, the max force, the lowest max force
   //   and the lowest before the current segment   5
@@ -215,7 +215,7 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
       out[j] = lbfgs.step[a];
       for (int k = 0; k < lbfgs.pairs; ++k) {
         const int b = lbfgs.PairSlot(k);
-        out[m + j * m + k] = lbfgs.DY(a, b);
+        out[m + j * m + k] = k >= j ? lbfgs.DY(a, b) : 0.0;
         out[m + m * m + j * m + k] = lbfgs.YY(a, b);
       }
       out[m + 2 * m * m + j] = lbfgs.gd[a];
