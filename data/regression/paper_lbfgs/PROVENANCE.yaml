@@ -4,16 +4,16 @@ config_file: config/regression.yaml
 command: "gelnet run config/regression.yaml --set relax.minimizer=paper_lbfgs --out OUT -q"
 minimizer: paper_lbfgs
 seed: 2002
-git_commit: ce77fcd619b8c8acd4d0055cd91a74cee3e797c5
+git_commit: 50eef7c29b7cfeb79676c0483f07159c224db61c
 git_dirty: false
-git_src_tree: ae18b0bdc156988c7f9212f382ec5f2c8543cbaa
-date: 2026-12-17T13:54:44Z
-host: "Linux 6.18.44-fc-v2771 x86_64"
+git_src_tree: b4cf381ab1bdaa483b38e2f248f825d314fe8df5
+date: 2026-12-22T07:49:57Z
+host: "Linux 6.18.44-fc-v4990 x86_64"
 build_type: Release
 cxx_flags: "-O3 -DNDEBUG"
 compiler: "c++ (Debian 12.2.0-14+deb12u1) 12.2.0"
 gelnet_version_line: "gelnet: frustrated spring-network model of surfactant-templated hydrogels (Buendia, Mitchell and Rikvold, PRE 66, 046119 (2002))"
-wall_seconds: 0.49
+wall_seconds: 0.34
 # The config.yaml the run wrote (every key resolved):
 resolved_config:
   name: regression
@@ -22,6 +22,8 @@ resolved_config:
     lx: 32
     ly: 24
     gamma: 0.3183098861837907
+    gravity: 0
+    periodic_y: false
     vacancy_concentrations: [0, 0.3]
     realizations: 2
     realizations_by_concentration: []
@@ -30,6 +32,7 @@ resolved_config:
     force_tolerance: 1e-06
     max_iterations: 200000
     max_wall_seconds: 1e+09
+    checkpoint_seconds: 0
     lbfgs_rank: 20
     approximate_eigenvalue_scaling: true
     line_search: wolfe
@@ -74,6 +77,11 @@ resolved_config:
     preconditioned_warmup_iterations: 0
     preconditioned_vacancy_warmup_iterations: 300
     newton_max_step: 0.25
+    flow_initial_time_step: 0.02
+    flow_error_tolerance: 0.01
+    flow_max_step_growth: 4
+    flow_subproblem_tolerance: 0.1
+    flow_max_subproblem_iterations: 1000
     function_tolerance: 0
     parameter_tolerance: 0
     max_restarts: 20
@@ -95,5 +103,16 @@ resolved_config:
     bulk_max_box: 10
     remove_jumps_threshold: 0
     bulk_boxes_per_octave: 4
+    tip:
+      shape: none
+      radius: 1
+      half_angle: 20
+      width: 1
+      file: ""
+    image:
+      subtract_plane: false
+      row_level_order: 1
+    tips:
+      []
   output:
     network: false
