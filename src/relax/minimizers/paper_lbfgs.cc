@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -15,6 +17,10 @@
 #include "relax/minimizers/paper_lbfgs_passes.h"
 #include "util/clock.h"
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace gelnet {
 namespace {
 
@@ -23,6 +29,33 @@ std::string Sentence(const char* format, double a, double b) {
   std::snprintf(buffer, sizeof(buffer), format, a, b);
   return buffer;
 }
+
+// Zero-filled doubles on 2 MiB-aligned memory that Linux is asked to back
+// with transparent huge pages (madvise; Debian's default THP mode only gives
+// them to regions that ask): the passes stream about 16 vectors of 8 n bytes,
+// and 4 KiB pages would cost a TLB miss every 512 doubles of each.
+class LargeArray {
+ public:
+  explicit LargeArray(size_t size) {
+    constexpr size_t kAlignment = size_t{2} << 20;
+    const size_t bytes =
+        std::max(kAlignment, (size * sizeof(double) + kAlignment - 1) /
+                                 kAlignment * kAlignment);
+    data_ = static_cast<double*>(std::aligned_alloc(kAlignment, bytes));
+    if (data_ == nullptr) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(data_, bytes, MADV_HUGEPAGE);  // a hint: ignored if refused
+#endif
+    std::fill(data_, data_ + size, 0.0);
+  }
+  ~LargeArray() { std::free(data_); }
+  LargeArray(const LargeArray&) = delete;
+  LargeArray& operator=(const LargeArray&) = delete;
+  double* data() const { return data_; }
+
+ private:
+  double* data_ = nullptr;
+};
 
 // The checkpoint state's layout (state_integers[0]); layout 1, up to commit
 // dc7ccd1, held x, g, the m s and y slots and rho, with the integers n, m,
@@ -123,20 +156,21 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
   LbfgsPasses passes(&pool, n, memory);
   LbfgsMemory lbfgs(memory);
   const size_t nn = static_cast<size_t>(n);
-  // The current iterate and the trial point: swapped, not copied, when a
-  // trial is accepted.
-  std::vector<double> x_store(2 * nn);
-  double* x = x_store.data();
-  double* x_trial = x + nn;
-  std::vector<double> direction_store(static_cast<size_t>(lbfgs.pair_slots) *
-                                      nn);
-  std::vector<double> gradient_store(static_cast<size_t>(lbfgs.gradient_slots) *
-                                     nn);
+  // Every vector in one array, each on a 64-byte boundary: the current
+  // iterate and the trial point (swapped, not copied, when a trial is
+  // accepted), the direction slots and the gradient slots.
+  const size_t stride = (nn + 7) / 8 * 8;
+  const LargeArray store(
+      static_cast<size_t>(2 + lbfgs.pair_slots + lbfgs.gradient_slots) *
+      stride);
+  double* x = store.data();
+  double* x_trial = x + stride;
   const auto direction = [&](int slot) {
-    return direction_store.data() + static_cast<size_t>(slot) * nn;
+    return store.data() + static_cast<size_t>(2 + slot) * stride;
   };
   const auto gradient = [&](int slot) {
-    return gradient_store.data() + static_cast<size_t>(slot) * nn;
+    return store.data() +
+           static_cast<size_t>(2 + lbfgs.pair_slots + slot) * stride;
   };
   energy.ToParameters(*u, x);
   summary->preprocessor_seconds = SecondsSince(start);
