@@ -25,8 +25,8 @@ namespace gelnet {
 namespace {
 
 constexpr int kLanes = LbfgsPasses::kLanes;
-typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
-typedef int64_t LaneBits __attribute__((vector_size(kLanes * sizeof(double))));
+using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
+using LaneBits = int64_t __attribute__((vector_size(kLanes * sizeof(double))));
 
 // Unaligned loads and stores (by pointer: a 32-byte vector passed by value
 // would change the ABI between the baseline and the AVX2 code).
