@@ -6,8 +6,8 @@
 #   (2 threads, the network of config/paper/table1.yaml's first task),
 # interleaved so that every binary sees the same machine load.
 #
-#   bash scripts/measure_paper_lbfgs.sh OUT BINARY [BINARY ...]
-#   e.g. bash scripts/measure_paper_lbfgs.sh /tmp/m build-old/gelnet build/gelnet
+#   bash benchmarks/studies/measure_paper_lbfgs.sh OUT BINARY [BINARY ...]
+#   e.g. bash benchmarks/studies/measure_paper_lbfgs.sh /tmp/m build-old/gelnet build/gelnet
 #
 # Writes OUT/runs.csv (one row per round and binary: the summary's wall,
 # evaluation and other seconds) and OUT/benchmarks.csv (one row per round and
@@ -17,7 +17,7 @@ set -euo pipefail
 out=$1
 shift
 binaries=("$@")
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 benchmark=${BENCHMARK:-$root/build/benchmarks/energy_benchmark}
 rounds=${ROUNDS:-3}
 evaluations=${EVALUATIONS:-1000}
