@@ -14,6 +14,9 @@
 # benchmark: time and bandwidth). Env: ROUNDS (3), BENCHMARK
 # (build/benchmarks/energy_benchmark), EVALUATIONS (1000).
 set -euo pipefail
+usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
+case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
+[ $# -ge 2 ] || { usage >&2; exit 2; }
 out=$1
 shift
 binaries=("$@")
