@@ -129,6 +129,9 @@ def main():
                         help="check only concentrations with at least this many "
                              "realisations (a jackknife error needs 2); the others "
                              "are listed as unchecked (default 2)")
+    parser.add_argument("--allow-none-checked", action="store_true",
+                        help="exit 0 when no concentration has --min-realizations "
+                             "realisations yet (a production study just begun)")
     args = parser.parse_args()
 
     hurst = read_table(os.path.join(args.run_dir, "hurst_table.csv"))
@@ -148,8 +151,12 @@ def main():
 
     hurst, saturation, crossover = checked(hurst), checked(saturation), checked(crossover)
     if not hurst:
-        sys.exit(f"check_table1.py: {args.run_dir}: no concentration has "
-                 f"{args.min_realizations} realisations")
+        message = (f"{args.run_dir}: no concentration has {args.min_realizations} "
+                   f"realisations")
+        if args.allow_none_checked:
+            print(f"check_table1.py: {message} yet: nothing checked")
+            sys.exit(0)
+        sys.exit(f"check_table1.py: {message}")
     paper = read_table(args.paper)
     known = {}
     if os.path.exists(args.known):

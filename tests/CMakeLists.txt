@@ -118,10 +118,13 @@ set_tests_properties(paper.table1 PROPERTIES LABELS "paper" TIMEOUT 1800)
 # study data/reproduction/paper/table1 against the paper the same way, with its
 # own known differences (data/paper/known_differences_paper_size.csv, each
 # explained in docs/reproduction.md). While the production runs, the
-# concentrations with fewer than 2 stored realisations are listed as unchecked.
+# concentrations with fewer than 5 stored realisations are listed as unchecked:
+# a jackknife error over 2 or 3 networks is too uncertain to judge a cell by
+# (2 networks at c = 0.2 gave 0.0001 for H_1, where 10 give about 0.003).
 add_test(NAME paper.table1_paper_size
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_table1.py
                  ${PROJECT_SOURCE_DIR}/data/reproduction/paper/table1
+                 --min-realizations 5 --allow-none-checked
                  --known ${PROJECT_SOURCE_DIR}/data/paper/known_differences_paper_size.csv
                  --report paper_table1_paper_size_check.csv
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -126,6 +126,14 @@ class CheckTable1(unittest.TestCase):
                  "--min-realizations", "11"], capture_output=True, text=True)
             self.assertEqual(result.returncode, 1)
             self.assertIn("no concentration has 11 realisations", result.stderr)
+            # ... unless the study is allowed to be just begun.
+            result = subprocess.run(
+                ["/usr/bin/python3", str(SCRIPT), str(run), "--paper",
+                 str(root / "paper.csv"), "--known", str(root / "known.csv"),
+                 "--min-realizations", "11", "--allow-none-checked"],
+                capture_output=True, text=True)
+            self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+            self.assertIn("nothing checked", result.stdout)
 
     def test_a_contradicted_trend_fails_and_an_unresolved_one_does_not(self):
         with tempfile.TemporaryDirectory() as d:
