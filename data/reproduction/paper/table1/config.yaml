@@ -15,6 +15,7 @@ relax:
   max_iterations: 200000
   max_wall_seconds: 1e+09
   checkpoint_seconds: 300
+  memory_limit_gb: 0
   lbfgs_rank: 20
   approximate_eigenvalue_scaling: true
   line_search: wolfe
