@@ -264,7 +264,7 @@ TEST(Runner, CollectWithoutTheSurfaceFilesWritesTheSameEnsemblesAndTables) {
   }
   // Without the configuration's grid a missing surface.csv is an error that
   // names it.
-  const ExperimentTask& first = ExperimentTasks(config).front();
+  const ExperimentTask first = ExperimentTasks(config).front();
   try {
     ReadProfileAnalysis(stripped + "/" + first.directory);
     ADD_FAILURE() << "no error for a missing surface.csv";
