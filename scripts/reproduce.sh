@@ -201,7 +201,11 @@ for path in sys.argv[1:]:
     echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
     echo "relaxation_wall_seconds: $relax_seconds   # sum of runs.csv wall_seconds (the relaxations, including earlier resumed sessions)"
     echo "this_invocation_seconds: $seconds   # wall time of this call for the study (0 when every network was done before)"
-    echo "networks_done: $(find "$from" -name summary.yaml | wc -l)   # networks with a summary.yaml (a study still running or cut short has fewer than its config asks for)"
+    if [ "$study" = nojumps ]; then
+      echo "networks_done: $(find "$from" -path '*/r[0-9]*/hurst.csv' | wc -l)   # networks re-analysed (those of table1 with a network.h5; the others are skipped)"
+    else
+      echo "networks_done: $(find "$from" -name summary.yaml | wc -l)   # networks with a summary.yaml (a study still running or cut short has fewer than its config asks for)"
+    fi
     echo "seeds: every network's seed is in runs.csv and its summary.yaml (derived from the config's seed)"
   } > "$to.tmp/PROVENANCE.yaml"
   rm -rf "$to"

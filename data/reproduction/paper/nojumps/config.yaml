@@ -1,0 +1,101 @@
+name: paper_table1
+seed: 2002
+network:
+  lx: 1024
+  ly: 768
+  gamma: 0.3183098861837907
+  gravity: 0
+  periodic_y: false
+  vacancy_concentrations: [0, 0.1, 0.2, 0.3, 0.4, 0.45, 0.47, 0.49, 0.495]
+  realizations: 10
+  realizations_by_concentration: [10, 10, 10, 10, 10, 10, 10, 10, 13]
+relax:
+  minimizer: paper_lbfgs
+  force_tolerance: 1e-06
+  max_iterations: 200000
+  max_wall_seconds: 1e+09
+  checkpoint_seconds: 300
+  memory_limit_gb: 0
+  lbfgs_rank: 20
+  approximate_eigenvalue_scaling: true
+  line_search: wolfe
+  line_search_interpolation: cubic
+  sufficient_decrease: 0.0001
+  sufficient_curvature_decrease: 0.9
+  max_step_contraction: 0.001
+  min_step_contraction: 0.6
+  max_step_expansion: 10
+  min_step_size: 1e-09
+  max_line_search_iterations: 20
+  max_direction_restarts: 5
+  nonlinear_cg: polak_ribiere
+  trust_region_strategy: levenberg_marquardt
+  fire_dt_start: 0.002
+  fire_dt_max: 0.02
+  fire_dt_min: 4e-05
+  fire_n_delay: 20
+  fire_f_inc: 1.1
+  fire_f_dec: 0.5
+  fire_alpha_start: 0.25
+  fire_f_alpha: 0.999
+  fire_max_step: 0.1
+  fire_n_negative_max: 2000
+  paper_lbfgs_memory: 5
+  paper_max_evaluations: 30000
+  preconditioned_lbfgs_rank: 5
+  preconditioner: cholesky_clipped
+  factor_ordering: metis
+  factor_precision: half
+  preconditioner_shift: 1e-06
+  preconditioner_vacancy_shift: 0.01
+  refresh_forces: [0.01, 0.0001]
+  preconditioner_transverse_stiffness: 0
+  preconditioner_vacancy_transverse_stiffness: 0.1
+  preconditioner_shift_scope: all
+  preconditioner_vacancy_shift_scope: floppy
+  refresh_stall_iterations: 0
+  refresh_vacancy_stall_iterations: 300
+  refresh_full_hessian: false
+  preconditioned_warmup_force: 0
+  preconditioned_warmup_iterations: 0
+  preconditioned_vacancy_warmup_iterations: 300
+  newton_max_step: 0.25
+  flow_initial_time_step: 0.02
+  flow_error_tolerance: 0.01
+  flow_max_step_growth: 4
+  flow_subproblem_tolerance: 0.1
+  flow_max_subproblem_iterations: 1000
+  function_tolerance: 0
+  parameter_tolerance: 0
+  max_restarts: 20
+  threads: 2
+  progress_interval_seconds: 10
+  trace_every_iteration: false
+  quiet: true
+analysis:
+  enabled: true
+  samples_per_unit: 64
+  q: [0.5, 1, 1.5, 2, 2.5]
+  lags_per_octave: 4
+  widths_per_octave: 4
+  crossover_hurst: 0.3
+  saturation_fraction: 0.125
+  bulk_band_bottom: 0.25
+  bulk_band_top: 0.75
+  bulk_min_box: 0.25
+  bulk_max_box: 10
+  remove_jumps_threshold: 0.05
+  bulk_boxes_per_octave: 4
+  tip:
+    shape: none
+    radius: 1
+    half_angle: 20
+    width: 1
+    file: ""
+  image:
+    subtract_plane: false
+    row_level_order: 1
+  tips:
+    []
+output:
+  network: true
