@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <new>
+#include <regex>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -243,6 +244,22 @@ TEST(Config, ResolvedYamlRoundTripsDefaults) {
   ExpectConfigsEqual(
       ParseExperimentConfig(ResolvedConfigYaml(defaults), "resolved"),
       defaults);
+}
+
+// YAML 1.1 (PyYAML's safe_load) reads "1e-06" as a string: its floats have
+// a '.'. The resolved config writes "1.0e-06", which both versions read as
+// the same float.
+TEST(Config, ResolvedYamlWritesExponentFloatsWithAPoint) {
+  const ExperimentConfig defaults;
+  ASSERT_EQ(defaults.relax.force_tolerance, 1e-6);
+  const std::string yaml = ResolvedConfigYaml(defaults);
+  EXPECT_TRUE(Contains(yaml, "force_tolerance: 1.0e-06")) << yaml;
+  EXPECT_FALSE(Contains(yaml, ": 1e-")) << yaml;
+  EXPECT_EQ(YamlFloatText("1e-06"), "1.0e-06");
+  EXPECT_EQ(YamlFloatText("-2E+09"), "-2.0E+09");
+  EXPECT_EQ(YamlFloatText("2.5e-07"), "2.5e-07");
+  EXPECT_EQ(YamlFloatText("0.495"), "0.495");
+  EXPECT_EQ(YamlFloatText("1024"), "1024");
 }
 
 TEST(Config, ResolvedYamlRoundTripsNonDefaultValues) {
@@ -1272,7 +1289,10 @@ TEST(ConfigOptions, ResolvedYamlRoundTripsEveryKeyAtANonDefaultValue) {
   for (const Descriptor& descriptor : ExperimentOptionTable()) {
     const std::string line =
         descriptor.key.substr(descriptor.key.rfind('.') + 1) + ": ";
-    const std::string text = OptionValueText(descriptor, c);
+    // In the YAML, each number with an exponent has a '.' (YamlFloatText).
+    const std::string text = std::regex_replace(
+        OptionValueText(descriptor, c),
+        std::regex("(^|[\\[ ])(-?[0-9]+)([eE][-+][0-9]+)"), "$1$2.0$3");
     EXPECT_TRUE(yaml.find(line + text + "\n") != std::string::npos ||
                 yaml.find(line + "\"" + text + "\"\n") != std::string::npos)
         << descriptor.key << " = " << text << " not in:\n"

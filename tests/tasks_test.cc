@@ -244,7 +244,7 @@ TEST(Runner, CollectWithoutTheSurfaceFilesWritesTheSameEnsemblesAndTables) {
        std::filesystem::recursive_directory_iterator(stripped)) {
     EXPECT_NE(entry.path().filename(), "surface.csv") << entry.path();
   }
-  for (const std::string& file :
+  for (const char* file :
        {"hurst_table.csv", "saturation.csv", "crossover.csv",
         "c0.200/ensemble/correlation.csv", "tip_sweep.csv"}) {
     std::filesystem::remove(stripped + "/" + file);
@@ -252,7 +252,7 @@ TEST(Runner, CollectWithoutTheSurfaceFilesWritesTheSameEnsemblesAndTables) {
   const CollectReport collected =
       CollectExperiment(config, stripped, CollectScope::kEverything);
   EXPECT_TRUE(collected.IsComplete());
-  for (const std::string& file :
+  for (const char* file :
        {"hurst_table.csv", "saturation.csv", "crossover.csv",
         "c0.000/ensemble/hurst.csv", "c0.200/ensemble/correlation.csv",
         "c0.200/ensemble/width.csv", "tip_sweep.csv",

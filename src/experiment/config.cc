@@ -260,7 +260,7 @@ struct Codec<double> {
     return value;
   }
   static void Emit(double value, YAML::Emitter* out) {
-    *out << FormatDouble(value);
+    *out << YamlFloatText(FormatDouble(value));
   }
 };
 
@@ -365,7 +365,7 @@ struct Codec<std::vector<double>> {
   }
   static void Emit(const std::vector<double>& values, YAML::Emitter* out) {
     *out << YAML::Flow << YAML::BeginSeq;
-    for (const double value : values) *out << FormatDouble(value);
+    for (const double value : values) *out << YamlFloatText(FormatDouble(value));
     *out << YAML::EndSeq;
   }
 };

@@ -12,6 +12,7 @@
 #include "io/files.h"
 #include "io/image_file.h"
 #include "network/random.h"
+#include "util/option_table.h"
 #include "util/version.h"
 
 namespace gelnet {
@@ -52,7 +53,9 @@ std::string SyntheticStudyYaml(const SyntheticStudyOptions& options,
                                int jumps_inserted) {
   // The keys are the `gelnet synthetic` options, so that this file can be
   // read back as a config of the study (config/paper/synthetic.yaml).
-  const auto number = ShortestRoundTrip;
+  const auto number = [](double value) {
+    return YamlFloatText(ShortestRoundTrip(value));
+  };
   std::string q;
   for (const double order : options.scaling.q) {
     q += (q.empty() ? "" : ",") + number(order);

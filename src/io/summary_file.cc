@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "io/files.h"
+#include "util/option_table.h"
 #include "util/version.h"
 
 namespace gelnet {
@@ -15,7 +16,9 @@ namespace {
 
 constexpr char kChecksumKey[] = "checksum: ";
 
-std::string Exact(double value) { return ShortestRoundTrip(value); }
+std::string Exact(double value) {
+  return YamlFloatText(ShortestRoundTrip(value));
+}
 
 template <typename T>
 T Field(const YAML::Node& node, const char* key, const std::string& source) {

@@ -46,6 +46,19 @@ inline std::string FormatOptionDouble(double value) {
   return std::string(buffer, result.ptr);
 }
 
+// `text` (a number as %g or std::to_chars write it) as a YAML float that
+// YAML 1.1 readers (PyYAML's safe_load) read as a float too: "1e-06" is a
+// float in YAML 1.2 but a string in YAML 1.1, whose float has a '.'; so a
+// mantissa without one gets ".0" ("1.0e-06"). The value is unchanged.
+inline std::string YamlFloatText(std::string text) {
+  const std::size_t exponent = text.find_first_of("eE");
+  if (exponent != std::string::npos &&
+      text.find('.') == std::string::npos) {
+    text.insert(exponent, ".0");
+  }
+  return text;
+}
+
 // The allowed range of a numeric option (of each element of a list).
 struct Bounds {
   std::optional<double> lower;

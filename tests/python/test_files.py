@@ -147,3 +147,39 @@ def test_malformed_files_are_input_file_errors_naming_the_file(tmp_path):
         gelnet.read_image(good)
     with pytest.raises(ValueError, match="unknown image format"):
         gelnet.write_image(tmp_path / "x.png", np.zeros((4, 16)), pixel_size=1.0)
+
+
+def test_every_yaml_of_a_run_loads_with_safe_load_numbers_as_numbers(cli_run):
+    # docs/outputs.md: summary.yaml and config.yaml load with
+    # yaml.safe_load(open(path)). PyYAML reads YAML 1.1, where "1e-06" is a
+    # string; gelnet writes such values as "1.0e-06".
+    import yaml
+
+    paths = [os.path.join(d, f) for d, _, files in os.walk(cli_run)
+             for f in files if f.endswith(".yaml")]
+    assert any(p.endswith("summary.yaml") for p in paths)
+    assert any(p.endswith("config.yaml") for p in paths)
+
+    def strings(node, key=""):
+        if isinstance(node, dict):
+            for k, v in node.items():
+                yield from strings(v, f"{key}.{k}" if key else str(k))
+        elif isinstance(node, list):
+            for v in node:
+                yield from strings(v, key)
+        elif isinstance(node, str):
+            yield key, node
+
+    for path in paths:
+        with open(path) as f:
+            data = yaml.safe_load(f)
+        for key, text in strings(data):
+            try:
+                float(text)
+            except ValueError:
+                continue
+            if key in ("gelnet_commit",):
+                continue
+            raise AssertionError(f"{path}: {key} = {text!r} loads as a string")
+    summary = yaml.safe_load(open(paths[[p.endswith("summary.yaml") for p in paths].index(True)]))
+    assert isinstance(summary["force_tolerance"], float)
