@@ -255,7 +255,7 @@ def main():
         for low, high in zip(cs, cs[1:]):
             t = sign * step(hurst, low, high, f"H_{q}")
             check(t >= -3, f"H_{q} does not turn between c = {low:g} and {high:g} "
-                  f"(t = {t:.1f} against the trend, at most 3)")
+                  f"(t = {t:.1f} along the trend; a turn is t < -3)")
     if c_max > 0.4 and find_row(saturation, 0.4) and find_row(crossover, 0.4):
         for q in q_names(saturation[0], "Csat_"):
             trend(step(saturation, c_min, c_max, f"Csat_{q}"),
