@@ -2,15 +2,18 @@
 #include "relax/relaxer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "glog/logging.h"
 #include "gtest/gtest.h"
 #include "network/network.h"
+#include "relax/convergence.h"
 #include "relax/kernels/energy.h"
 #include "relax/kernels/fused_energy.h"
 #include "relax/kernels/thread_pool.h"
@@ -1472,6 +1475,26 @@ TEST(RelaxStatistical, EveryMinimizerReachesTheSameEnergyPerSpringWithinNoise) {
     std::printf("%-17s mean E/spring %.6f\n", names[m].c_str(), mean[m]);
     EXPECT_NEAR(mean[m], mean[0], 0.05 * mean[0]) << names[m];
   }
+}
+
+// The phase after preconditioned_lbfgs's warm-up (or a restarted segment)
+// observes its first iteration again, later (after a factorisation): the
+// trace keeps it once, with the time rule as with the iteration rule.
+TEST(ConvergenceMonitor, TracesAnIterationOnceWhenItIsObservedAgainLater) {
+  RelaxOptions options;
+  options.display.quiet = true;
+  ConvergenceMonitor monitor(options, 10, nullptr);
+  monitor.Observe(0, 5.0, 1.0);
+  monitor.Observe(40, 4.0, 0.5);
+  // Far more than 2% of the elapsed time plus 0.01 s.
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  monitor.Observe(40, 4.0, 0.5);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  monitor.Observe(41, 3.9, 0.4);
+  ASSERT_EQ(monitor.trace().size(), 3u);
+  EXPECT_EQ(monitor.trace()[0].iteration, 0);
+  EXPECT_EQ(monitor.trace()[1].iteration, 40);
+  EXPECT_EQ(monitor.trace()[2].iteration, 41);
 }
 
 }  // namespace

@@ -59,13 +59,15 @@ bool ConvergenceMonitor::Observe(int64_t session_iteration, double energy,
   const double session_seconds = ElapsedSeconds();
   const double seconds = seconds_offset_ + session_seconds;
   // Every iteration, or a point when the iteration or the time has grown by
-  // 2%. (A restarted segment observes its first iteration again: kept once.)
+  // 2%; never an iteration twice (a restarted segment, or the phase after a
+  // warm-up, observes its first iteration again, possibly much later, after
+  // a factorisation: kept once).
   const bool record =
       trace_.empty() ||
-      (trace_every_iteration_
-           ? iteration > trace_.back().iteration
-           : iteration >= trace_.back().iteration * 1.02 + 1 ||
-                 seconds >= trace_.back().seconds * 1.02 + 0.01);
+      (iteration > trace_.back().iteration &&
+       (trace_every_iteration_ ||
+        iteration >= trace_.back().iteration * 1.02 + 1 ||
+        seconds >= trace_.back().seconds * 1.02 + 0.01));
   if (record) {
     trace_.push_back({iteration, seconds, energy, max_force});
   }
