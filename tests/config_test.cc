@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <new>
+#include <set>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -217,6 +218,103 @@ TEST(Config, ReadsGravityDefaultingToNoneAndRefusesANegativeOne) {
             ResolvedConfigYaml(defaults));
 }
 
+TEST(Config, ReadsTheThreeDimensionalKeysAndWritesThemOnlyIn3d) {
+  const ExperimentConfig flat = ParseExperimentConfig("", kSource);
+  EXPECT_EQ(flat.network.dimension, 2);
+  EXPECT_EQ(flat.network.rest_length_distribution,
+            RestLengthDistribution::kByDimension);
+  // A 2D configuration resolves as before the 3D keys existed.
+  EXPECT_TRUE(Contains(ResolvedConfigYaml(flat),
+                       "network:\n  lx: 64\n  ly: 48\n  gamma: "));
+  EXPECT_FALSE(Contains(ResolvedConfigYaml(flat), "dimension"));
+  EXPECT_EQ(ResolvedConfigYaml(ParseExperimentConfig(
+                "network:\n  rest_length_distribution: rayleigh\n", kSource)),
+            ResolvedConfigYaml(flat));
+  const ExperimentConfig c = ParseExperimentConfig(
+      "network:\n  dimension: 3\n  lx: 8\n  ly: 6\n  lz: 5\n", kSource);
+  EXPECT_EQ(c.network.dimension, 3);
+  EXPECT_EQ(c.network.lz, 5);
+  EXPECT_TRUE(Contains(ResolvedConfigYaml(c),
+                       "network:\n  dimension: 3\n  lx: 8\n  ly: 6\n  lz: 5\n"
+                       "  rest_length_distribution: by_dimension\n  gamma: "));
+  EXPECT_FALSE(Contains(ResolvedConfigYaml(c), "periodic_y"));
+  EXPECT_FALSE(Contains(ResolvedConfigYaml(c), "samples_per_unit"));
+  EXPECT_EQ(ParseExperimentConfig(ResolvedConfigYaml(c), kSource).network.lz,
+            5);
+  const ExperimentConfig rayleigh = ParseExperimentConfig(
+      "network:\n  dimension: 3\n  rest_length_distribution: rayleigh\n",
+      kSource);
+  EXPECT_EQ(rayleigh.network.rest_length_distribution,
+            RestLengthDistribution::kRayleigh);
+  EXPECT_EQ(ParseExperimentConfig("", kSource,
+                                  {"network.dimension=3", "network.lz=7"})
+                .network.lz,
+            7);
+}
+
+TEST(Config, RefusesADimensionOtherThanTwoOrThree) {
+  // The allowed values of an integer in [2, 3] are 2 and 3.
+  ExpectError(ErrorOf("seed: 1\nnetwork:\n  dimension: 4\n"), 3,
+              "network.dimension", "must be in [2, 3], got 4");
+  ExpectError(ErrorOf("network:\n  dimension: 1\n"), 2, "network.dimension",
+              "must be in [2, 3], got 1");
+  ExpectError(ErrorOf("network:\n  dimension: 2.5\n"), 2, "network.dimension",
+              "expected an integer");
+  EXPECT_EQ(ErrorOf("", {"network.dimension=0"}).key(), "network.dimension");
+}
+
+TEST(Config, RefusesFewerThanTwoLayers) {
+  ExpectError(ErrorOf("network:\n  dimension: 3\n  lz: 1\n"), 3, "network.lz",
+              ">= 2");
+  ExpectError(ErrorOf("network:\n  dimension: 3\n  lz: -4\n"), 3, "network.lz",
+              ">= 2");
+}
+
+TEST(Config, RefusesAThreeDimensionalKeyIn2d) {
+  ExpectError(ErrorOf("network:\n  lx: 8\n  lz: 4\n"), 3, "network.lz",
+              "3D model only, not allowed with network.dimension 2 (the "
+              "default); the keys of the other dimension are "
+              "network.periodic_y, network.gravity, analysis.samples_per_unit");
+  ExpectError(ErrorOf("network:\n  dimension: 2\n  lz: 4\n"), 3, "network.lz",
+              "network.dimension 2 (test.yaml:2)");
+}
+
+TEST(Config, RefusesATwoDimensionalKeyIn3d) {
+  const std::string three_d = "network:\n  dimension: 3\n";
+  ExpectError(ErrorOf(three_d + "  periodic_y: true\n"), 3,
+              "network.periodic_y",
+              "2D model only, not allowed with network.dimension 3 "
+              "(test.yaml:2); the keys of the other dimension are network.lz");
+  ExpectError(ErrorOf(three_d + "  periodic_y: false\n"), 3,
+              "network.periodic_y", "2D model only");
+  ExpectError(ErrorOf(three_d + "  gravity: 0.01\n"), 3, "network.gravity",
+              "2D model only");
+  ExpectError(ErrorOf(three_d + "analysis:\n  samples_per_unit: 32\n"), 4,
+              "analysis.samples_per_unit", "2D model only");
+  // Given on the command line, the key is blamed there.
+  const ConfigError error = ErrorOf(three_d, {"network.gravity=0.5"});
+  EXPECT_EQ(error.key(), "network.gravity");
+}
+
+TEST(Config, RefusesARestLengthLawTheDimensionDoesNotAllow) {
+  ExpectError(ErrorOf("network:\n  rest_length_distribution: maxwell\n"), 2,
+              "network.rest_length_distribution",
+              "not allowed with network.dimension 2 (the default); allowed: "
+              "by_dimension, rayleigh");
+  ExpectError(ErrorOf("network:\n  rest_length_distribution: gaussian\n"), 2,
+              "network.rest_length_distribution",
+              "by_dimension, rayleigh, maxwell");
+}
+
+TEST(Config, RefusesA3dLayerThatIsNotPeriodicInY) {
+  ExpectError(ErrorOf("network:\n  dimension: 3\n  ly: 5\n"), 3, "network.ly",
+              "with network.dimension 3 needs an even network.ly >= 4 (");
+  ExpectError(ErrorOf("network:\n  ly: 2\n  dimension: 3\n"), 3,
+              "network.dimension", "needs an even network.ly >= 4");
+  ExpectError(ErrorOf("network:\n  ly: 7\n  dimension: 3\n"), 3,
+              "network.dimension", "got 7");
+}
+
 TEST(Config, AcceptsScalarConcentrationAsOneElementList) {
   const ExperimentConfig c = ParseExperimentConfig(
       "network:\n  vacancy_concentrations: 0.25\n", kSource);
@@ -376,8 +474,8 @@ TEST(Config, RejectsUnknownKeyListingAllowedKeys) {
               "completely_different",
               "name, seed, network, relax, analysis, output");
   ExpectError(ErrorOf("network:\n  qqqqqqqq: 1\n"), 2, "network.qqqqqqqq",
-              "lx, ly, gamma, gravity, periodic_y, vacancy_concentrations, "
-              "realizations");
+              "dimension, lx, ly, lz, rest_length_distribution, gamma, "
+              "gravity, periodic_y, vacancy_concentrations, realizations");
 }
 
 TEST(Config, RejectsScalarWhereMapExpected) {
@@ -1251,16 +1349,35 @@ TEST(ConfigOptions, OrderConstraintsNameKeysOfTheTable) {
   EXPECT_EQ(ExperimentOptionOrders().size(), 6u);
 }
 
-// The whole resolved configuration: every key at a non-default value
-// generated from its descriptor survives ResolvedConfigYaml and
-// ParseExperimentConfig, and the YAML read back is written back identically.
-TEST(ConfigOptions, ResolvedYamlRoundTripsEveryKeyAtANonDefaultValue) {
+// Whether the resolved YAML of a configuration of `dimension` writes `key`:
+// a 2D one leaves out the 3D keys (and network.dimension), a 3D one the 2D
+// keys (docs/model.md, "The three-dimensional model").
+bool WrittenInDimension(const std::string& key, int dimension) {
+  const std::set<std::string> three_d_only = {
+      "network.dimension", "network.lz", "network.rest_length_distribution"};
+  const std::set<std::string> two_d_only = {
+      "network.periodic_y", "network.gravity", "analysis.samples_per_unit"};
+  return dimension == 3 ? two_d_only.count(key) == 0
+                        : three_d_only.count(key) == 0;
+}
+
+// The whole resolved configuration: every key of the dimension at a
+// non-default value generated from its descriptor survives
+// ResolvedConfigYaml and ParseExperimentConfig, and the YAML read back is
+// written back identically.
+void ExpectRoundTripOfEveryKeyAtANonDefaultValue(int dimension) {
   ExperimentConfig c;
+  c.network.dimension = dimension;
   const ExperimentConfig defaults;
   for (const Descriptor& descriptor : ExperimentOptionTable()) {
+    if (!WrittenInDimension(descriptor.key, dimension) ||
+        descriptor.key == "network.dimension") {
+      continue;
+    }
     ASSERT_TRUE(SetNonDefault(descriptor, &c)) << descriptor.key;
   }
   for (const Descriptor& descriptor : ExperimentOptionTable()) {
+    if (!WrittenInDimension(descriptor.key, dimension)) continue;
     EXPECT_FALSE(SameValue(descriptor, c, defaults)) << descriptor.key;
   }
   const std::string yaml = ResolvedConfigYaml(c);
@@ -1268,16 +1385,29 @@ TEST(ConfigOptions, ResolvedYamlRoundTripsEveryKeyAtANonDefaultValue) {
   ExpectConfigsEqual(parsed, c);
   EXPECT_EQ(ResolvedConfigYaml(parsed), yaml);
   // Each key's line in the YAML carries the descriptor's text of the value
-  // (lists as flow sequences, like OptionValueText).
+  // (lists as flow sequences, like OptionValueText); the other dimension's
+  // keys have none.
   for (const Descriptor& descriptor : ExperimentOptionTable()) {
     const std::string line =
         descriptor.key.substr(descriptor.key.rfind('.') + 1) + ": ";
+    if (!WrittenInDimension(descriptor.key, dimension)) {
+      EXPECT_EQ(yaml.find("\n  " + line), std::string::npos) << descriptor.key;
+      continue;
+    }
     const std::string text = OptionValueText(descriptor, c);
     EXPECT_TRUE(yaml.find(line + text + "\n") != std::string::npos ||
                 yaml.find(line + "\"" + text + "\"\n") != std::string::npos)
         << descriptor.key << " = " << text << " not in:\n"
         << yaml;
   }
+}
+
+TEST(ConfigOptions, ResolvedYamlRoundTripsEveryKeyAtANonDefaultValue) {
+  ExpectRoundTripOfEveryKeyAtANonDefaultValue(2);
+}
+
+TEST(ConfigOptions, ResolvedYamlRoundTripsEveryThreeDimensionalKey) {
+  ExpectRoundTripOfEveryKeyAtANonDefaultValue(3);
 }
 
 TEST(ConfigOptions, RoundTripsAMinimizerList) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -759,6 +760,357 @@ TEST(BuildNetwork, GravityIsCopiedAndChangesNothingElse) {
     EXPECT_EQ(net.vacancies, plain.vacancies);
     EXPECT_EQ(net.discarded_nodes, plain.discarded_nodes);
   }
+}
+
+// ---------------------------------------------------------------------------
+// FCC in triangular (111) layers (network.dimension 3, docs/model.md, "The
+// three-dimensional model")
+
+constexpr double kSqrt3 = 1.73205080756887729353;
+
+struct Point3 {
+  double x, y, z;
+};
+
+// The reference position of site (i, j, k) written out from docs/model.md:
+// the triangular layer shifted by (1/2, sqrt(3)/6) per layer (mod 3), layers
+// sqrt(2/3) apart.
+Point3 SpecFccPosition(int i, int j, int k) {
+  return {i + 0.5 * (j % 2) + 0.5 * (k % 3),
+          j * kSqrt3 / 2 + (k % 3) * kSqrt3 / 6, k * std::sqrt(2.0 / 3.0)};
+}
+
+// The component of a - b nearest to zero over the images of period p.
+double MinimumImage(double d, double p) { return d - p * std::round(d / p); }
+
+// The FCC bond set by brute force: every pair of sites at unit
+// minimum-image distance (periodic in x and y, not in z).
+std::set<std::pair<int32_t, int32_t>> BruteForceFccBondSet(int lx, int ly,
+                                                           int lz) {
+  std::vector<Point3> position;
+  for (int k = 0; k < lz; ++k) {
+    for (int j = 0; j < ly; ++j) {
+      for (int i = 0; i < lx; ++i) position.push_back(SpecFccPosition(i, j, k));
+    }
+  }
+  std::set<std::pair<int32_t, int32_t>> bonds;
+  const int32_t n = static_cast<int32_t>(position.size());
+  for (int32_t a = 0; a < n; ++a) {
+    for (int32_t b = a + 1; b < n; ++b) {
+      const double dx = MinimumImage(position[b].x - position[a].x, lx);
+      const double dy =
+          MinimumImage(position[b].y - position[a].y, ly * kSqrt3 / 2);
+      const double dz = position[b].z - position[a].z;
+      if (std::abs(std::sqrt(dx * dx + dy * dy + dz * dz) - 1.0) < 1e-9) {
+        bonds.insert({a, b});
+      }
+    }
+  }
+  return bonds;
+}
+
+std::vector<LatticeBond> AllBonds(const FccLattice& lattice) {
+  std::vector<LatticeBond> bonds;
+  lattice.ForEachBond([&](const LatticeBond& bond) { bonds.push_back(bond); });
+  return bonds;
+}
+
+NetworkOptions Options3d(int lx, int ly, int lz, double c) {
+  NetworkOptions options;
+  options.dimension = 3;
+  options.lx = lx;
+  options.ly = ly;
+  options.lz = lz;
+  options.vacancy_concentration = c;
+  return options;
+}
+
+const std::vector<std::array<int, 3>>& FccSizes() {
+  static const std::vector<std::array<int, 3>> sizes = {
+      {3, 4, 2}, {3, 4, 3}, {4, 4, 4}, {5, 6, 3}, {6, 4, 7}};
+  return sizes;
+}
+
+TEST(FccLattice, CountsSixLzMinusThreeBondsPerLayerSite) {
+  for (const auto& [lx, ly, lz] : FccSizes()) {
+    const FccLattice lattice(lx, ly, lz);
+    const int64_t expected = int64_t{lx} * ly * (6 * lz - 3);
+    EXPECT_EQ(lattice.num_bonds(), expected);
+    EXPECT_EQ(static_cast<int64_t>(AllBonds(lattice).size()), expected);
+    EXPECT_EQ(lattice.num_sites(), int64_t{lx} * ly * lz);
+  }
+  // 3 x 4 x 2 by hand: 3 x 12 = 36 in each of the two layers, 3 x 12 = 36
+  // between them.
+  EXPECT_EQ(FccLattice(3, 4, 2).num_bonds(), 108);
+}
+
+TEST(FccLattice, BondSetIsEveryPairAtUnitMinimumImageDistance) {
+  for (const auto& [lx, ly, lz] : FccSizes()) {
+    std::set<std::pair<int32_t, int32_t>> visited;
+    for (const LatticeBond& bond : AllBonds(FccLattice(lx, ly, lz))) {
+      EXPECT_TRUE(visited.insert(Unordered(bond.a, bond.b)).second)
+          << "bond " << bond.a << "-" << bond.b << " visited twice";
+    }
+    EXPECT_EQ(visited, BruteForceFccBondSet(lx, ly, lz))
+        << lx << "x" << ly << "x" << lz;
+  }
+}
+
+TEST(FccLattice, TwelveNeighboursInTheBulkAndNineInTheBottomAndTopLayers) {
+  const FccLattice lattice(5, 6, 4);
+  std::vector<int> degree(lattice.num_sites(), 0);
+  for (const LatticeBond& bond : AllBonds(lattice)) {
+    ++degree[bond.a];
+    ++degree[bond.b];
+  }
+  for (int32_t site = 0; site < lattice.num_sites(); ++site) {
+    const int layer = lattice.Layer(site);
+    EXPECT_EQ(degree[site], layer == 0 || layer == 3 ? 9 : 12) << site;
+  }
+}
+
+TEST(FccLattice, SiteIdsAndReferencePositionsFollowSpec) {
+  const FccLattice lattice(5, 6, 4);
+  for (int k = 0; k < 4; ++k) {
+    for (int j = 0; j < 6; ++j) {
+      for (int i = 0; i < 5; ++i) {
+        const int32_t site = lattice.Site(i, j, k);
+        EXPECT_EQ(site, (k * 6 + j) * 5 + i);
+        EXPECT_EQ(lattice.Column(site), i);
+        EXPECT_EQ(lattice.Row(site), j);
+        EXPECT_EQ(lattice.Layer(site), k);
+        const Point3 p = SpecFccPosition(i, j, k);
+        EXPECT_NEAR(lattice.ReferenceX(site), p.x, 1e-14);
+        EXPECT_NEAR(lattice.ReferenceY(site), p.y, 1e-14);
+        EXPECT_NEAR(lattice.ReferenceZ(site), p.z, 1e-14);
+      }
+    }
+  }
+  // Layer spacing sqrt(2/3) a, by hand.
+  EXPECT_NEAR(lattice.ReferenceZ(lattice.Site(0, 0, 1)), 0.816496580927726,
+              1e-15);
+  EXPECT_NEAR(lattice.ReferenceZ(lattice.Site(0, 0, 3)), 3 * 0.816496580927726,
+              1e-14);
+}
+
+TEST(FccLattice, LayersStackABCNotABAB) {
+  // In-plane position of site (0, 0) of each layer, reduced to the 2D cell
+  // of the triangular lattice: layers 0, 1, 2 sit at three distinct points
+  // (A, B, C), layer 3 over layer 0.
+  const FccLattice lattice(6, 6, 4);
+  auto in_plane = [&](int k) {
+    const int32_t site = lattice.Site(0, 0, k);
+    return std::make_pair(lattice.ReferenceX(site), lattice.ReferenceY(site));
+  };
+  EXPECT_EQ(in_plane(0), std::make_pair(0.0, 0.0));
+  EXPECT_NEAR(in_plane(1).first, 0.5, 1e-15);
+  EXPECT_NEAR(in_plane(1).second, kSqrt3 / 6, 1e-15);
+  EXPECT_NEAR(in_plane(2).first, 1.0, 1e-15);
+  EXPECT_NEAR(in_plane(2).second, kSqrt3 / 3, 1e-15);
+  // Layer 2's (1, sqrt(3)/3) is no lattice vector of layer 0 (its y is not
+  // a multiple of sqrt(3)/2): C differs from A; layer 3 is A again.
+  EXPECT_EQ(in_plane(3), in_plane(0));
+}
+
+TEST(FccLattice, BondVectorWithImageShiftsIsItsUnitReferenceDirection) {
+  for (const auto& [lx, ly, lz] : FccSizes()) {
+    const FccLattice lattice(lx, ly, lz);
+    int wrapped_x = 0, wrapped_y = 0;
+    for (const LatticeBond& bond : AllBonds(lattice)) {
+      const double vx = lattice.ReferenceX(bond.b) -
+                        lattice.ReferenceX(bond.a) + bond.image_shift * lx;
+      const double vy = lattice.ReferenceY(bond.b) -
+                        lattice.ReferenceY(bond.a) +
+                        bond.image_shift_y * ly * kSqrt3 / 2;
+      const double vz = lattice.ReferenceZ(bond.b) - lattice.ReferenceZ(bond.a);
+      double dx = 0.0, dy = 0.0, dz = 0.0;
+      ReferenceBondVector(bond.direction, &dx, &dy, &dz);
+      EXPECT_NEAR(vx, dx, 1e-13);
+      EXPECT_NEAR(vy, dy, 1e-13);
+      EXPECT_NEAR(vz, dz, 1e-13);
+      EXPECT_NEAR(dx * dx + dy * dy + dz * dz, 1.0, 1e-15);
+      EXPECT_GE(dz, 0.0);  // in-layer or up
+      wrapped_x += bond.image_shift != 0;
+      wrapped_y += bond.image_shift_y != 0;
+    }
+    EXPECT_GT(wrapped_x, 0);
+    EXPECT_GT(wrapped_y, 0);
+  }
+}
+
+TEST(FccLattice, BackBondOfTheCornerWrapsInXAndY) {
+  // By hand, 4 x 4 x 2: above (0, 0, 0), at -sqrt(3)/3 in y, the nearest
+  // layer-1 site is (3, 3, 1) at (4, 3 sqrt(3)/2 + sqrt(3)/6) seen through
+  // the image (-4, -2 sqrt(3)): s = -1, t = -1.
+  const LatticeBond bond =
+      FccLattice(4, 4, 2).BondAbove(0, 0, 0, BondDirection::kAboveBack);
+  EXPECT_EQ(bond.a, 0);
+  EXPECT_EQ(bond.b, (1 * 4 + 3) * 4 + 3);
+  EXPECT_EQ(bond.image_shift, -1);
+  EXPECT_EQ(bond.image_shift_y, -1);
+  // And the up-right bond of (3, 3, 0) to (0, 0, 0)'s row crosses both
+  // seams the other way: the top row's in-layer bond wraps with t = 1.
+  const FccLattice lattice(4, 4, 2);
+  bool found = false;
+  lattice.ForEachBond([&](const LatticeBond& b) {
+    if (b.a == lattice.Site(3, 3, 0) &&
+        b.direction == BondDirection::kUpRight) {
+      EXPECT_EQ(b.b, lattice.Site(0, 0, 0));
+      EXPECT_EQ(b.image_shift, 1);
+      EXPECT_EQ(b.image_shift_y, 1);
+      found = true;
+    }
+  });
+  EXPECT_TRUE(found);
+}
+
+TEST(BuildNetwork, FullFccNetworkHasEveryNodeAndSpringAndLayerZeroFixed) {
+  const Network net = BuildNetwork(Options3d(5, 6, 4, 0.0), 3);
+  EXPECT_EQ(net.dimension, 3);
+  EXPECT_EQ(net.lz, 4);
+  EXPECT_EQ(net.num_nodes(), 5 * 6 * 4);
+  EXPECT_EQ(net.num_springs(), 5 * 6 * (6 * 4 - 3));
+  EXPECT_EQ(net.num_free_nodes(), 5 * 6 * 3);
+  EXPECT_EQ(net.rest_length_distribution, RestLengthDistribution::kMaxwell);
+  ASSERT_EQ(net.spring_image_shift_y.size(),
+            static_cast<size_t>(net.num_springs()));
+  for (int64_t n = 0; n < net.num_nodes(); ++n) {
+    EXPECT_EQ(net.node_fixed[n], n < 30 ? 1 : 0);
+    EXPECT_EQ(net.ReferenceHeight(n), net.ReferenceZ(n));
+  }
+  std::set<std::pair<int32_t, int32_t>> pairs;
+  for (int64_t s = 0; s < net.num_springs(); ++s) {
+    pairs.insert(Unordered(net.node_site[net.spring_a[s]],
+                           net.node_site[net.spring_b[s]]));
+    EXPECT_EQ(net.stiffness[s], 1.0 / net.rest_length[s]);
+  }
+  EXPECT_EQ(pairs, BruteForceFccBondSet(5, 6, 4));
+}
+
+TEST(BuildNetwork, MaxwellRestLengthsHaveTheRayleighLawsMeanHalfPi) {
+  const Network net = BuildNetwork(Options3d(16, 16, 8, 0.0), 2002);
+  double sum = 0.0;
+  for (const double l0 : net.rest_length) sum += l0;
+  const double mean = sum / static_cast<double>(net.num_springs());
+  // Maxwell with g = 16/pi^3: standard deviation sqrt((3 - 8/pi)/(2 g)) =
+  // 0.66; over 11520 springs the mean's is 0.0062; 5 of them.
+  EXPECT_NEAR(mean, kPi / 2, 0.031);
+  EXPECT_NEAR(MaxwellGammaWithRayleighMean(1.0 / kPi), 16.0 / (kPi * kPi * kPi),
+              1e-16);
+}
+
+TEST(BuildNetwork, FccVacanciesLeaveOnlyClustersConnectedToLayerZero) {
+  for (const double c : {0.3, 0.6, 0.75}) {
+    const Network net = BuildNetwork(Options3d(6, 6, 6, c), 17);
+    const int64_t sites = 6 * 6 * 6;
+    EXPECT_EQ(net.vacancies, std::llround(c * sites));
+    EXPECT_EQ(net.num_nodes(), sites - net.vacancies - net.discarded_nodes);
+    // Breadth-first search through the springs from the fixed nodes
+    // reaches every node, and the fixed ones are exactly those of layer 0.
+    std::vector<std::vector<int32_t>> adjacent(net.num_nodes());
+    for (int64_t s = 0; s < net.num_springs(); ++s) {
+      adjacent[net.spring_a[s]].push_back(net.spring_b[s]);
+      adjacent[net.spring_b[s]].push_back(net.spring_a[s]);
+    }
+    std::vector<uint8_t> reached(net.num_nodes(), 0);
+    std::queue<int32_t> queue;
+    for (int32_t n = 0; n < net.num_nodes(); ++n) {
+      EXPECT_EQ(net.node_fixed[n] != 0, net.node_site[n] < 36) << n;
+      if (net.node_fixed[n]) {
+        reached[n] = 1;
+        queue.push(n);
+      }
+    }
+    while (!queue.empty()) {
+      const int32_t v = queue.front();
+      queue.pop();
+      for (const int32_t w : adjacent[v]) {
+        if (!reached[w]) {
+          reached[w] = 1;
+          queue.push(w);
+        }
+      }
+    }
+    for (int32_t n = 0; n < net.num_nodes(); ++n) EXPECT_TRUE(reached[n]) << n;
+    // Every spring between surviving sites is there.
+    std::set<int32_t> kept(net.node_site.begin(), net.node_site.end());
+    int64_t expected_springs = 0;
+    for (const auto& [a, b] : BruteForceFccBondSet(6, 6, 6)) {
+      expected_springs += kept.count(a) && kept.count(b);
+    }
+    EXPECT_EQ(net.num_springs(), expected_springs);
+  }
+  // At c = 0.75 (occupation 0.25, near FCC's threshold 0.199) clusters are
+  // cut off.
+  EXPECT_GT(BuildNetwork(Options3d(6, 6, 6, 0.75), 17).discarded_nodes, 0);
+}
+
+TEST(BuildNetwork, TwoDimensionalNetworkIsUntouchedByTheThreeDimensionalKeys) {
+  NetworkOptions with_keys = Options(12, 9, 0.3);
+  with_keys.lz = 5;
+  with_keys.rest_length_distribution = RestLengthDistribution::kRayleigh;
+  const Network plain = BuildNetwork(Options(12, 9, 0.3), 77);
+  const Network net = BuildNetwork(with_keys, 77);
+  EXPECT_EQ(net.dimension, 2);
+  EXPECT_EQ(net.lz, 1);
+  EXPECT_EQ(net.node_site, plain.node_site);
+  EXPECT_EQ(net.spring_a, plain.spring_a);
+  EXPECT_EQ(net.spring_b, plain.spring_b);
+  EXPECT_EQ(net.rest_length, plain.rest_length);
+  EXPECT_TRUE(net.spring_image_shift_y.empty());
+}
+
+TEST(NetworkOptions,
+     ThreeDimensionalNeedsAnEvenLyOfFourAndNoTwoDimensionalKeys) {
+  std::string error;
+  EXPECT_TRUE(Options3d(3, 4, 2, 0.0).IsValid(&error)) << error;
+  NetworkOptions rayleigh = Options3d(3, 4, 2, 0.0);
+  rayleigh.rest_length_distribution = RestLengthDistribution::kRayleigh;
+  EXPECT_TRUE(rayleigh.IsValid(&error)) << error;
+  NetworkOptions periodic = Options3d(4, 4, 3, 0.0);
+  periodic.periodic_y = true;
+  NetworkOptions heavy = Options3d(4, 4, 3, 0.0);
+  heavy.gravity = 0.01;
+  NetworkOptions maxwell_2d = Options(5, 5, 0.0);
+  maxwell_2d.rest_length_distribution = RestLengthDistribution::kMaxwell;
+  NetworkOptions dimension_4 = Options3d(4, 4, 3, 0.0);
+  dimension_4.dimension = 4;
+  NetworkOptions dimension_1 = Options(4, 4, 0.0);
+  dimension_1.dimension = 1;
+  const std::vector<std::pair<NetworkOptions, std::string>> invalid = {
+      {Options3d(4, 5, 3, 0.0), "even ly"},
+      {Options3d(4, 2, 3, 0.0), "even ly"},
+      {Options3d(4, 4, 1, 0.0), "lz"},
+      {Options3d(2, 4, 3, 0.0), "lx"},
+      {periodic, "periodic_y"},
+      {heavy, "gravity"},
+      {maxwell_2d, "maxwell"},
+      {dimension_4, "dimension"},
+      {dimension_1, "dimension"},
+  };
+  for (const auto& [options, phrase] : invalid) {
+    EXPECT_FALSE(options.IsValid(&error)) << phrase;
+    EXPECT_NE(error.find(phrase), std::string::npos) << error;
+    EXPECT_THROW(BuildNetwork(options, 1), std::invalid_argument);
+  }
+}
+
+TEST(RestLengthDistribution, NamesRoundTripAndResolveByDimension) {
+  for (const std::string& name : RestLengthDistributionNames()) {
+    RestLengthDistribution law{};
+    ASSERT_TRUE(StringToRestLengthDistribution(name, &law)) << name;
+    EXPECT_EQ(RestLengthDistributionToString(law), name);
+  }
+  RestLengthDistribution law{};
+  EXPECT_FALSE(StringToRestLengthDistribution("gaussian", &law));
+  EXPECT_EQ(
+      ResolveRestLengthDistribution(RestLengthDistribution::kByDimension, 2),
+      RestLengthDistribution::kRayleigh);
+  EXPECT_EQ(
+      ResolveRestLengthDistribution(RestLengthDistribution::kByDimension, 3),
+      RestLengthDistribution::kMaxwell);
+  EXPECT_EQ(ResolveRestLengthDistribution(RestLengthDistribution::kRayleigh, 3),
+            RestLengthDistribution::kRayleigh);
 }
 
 }  // namespace

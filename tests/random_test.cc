@@ -491,6 +491,68 @@ TEST(RayleighFromUniform, KolmogorovSmirnovDetectsTheWrongGamma) {
 }
 
 // ---------------------------------------------------------------------------
+// MaxwellRestLength
+
+// Maxwell CDF with parameter gamma: erf(x) - 2/sqrt(pi) x exp(-x^2),
+// x = sqrt(gamma) l.
+double MaxwellCdf(double l, double gamma) {
+  const double x = std::sqrt(gamma) * l;
+  return std::erf(x) - 2.0 / std::sqrt(kPi) * x * std::exp(-x * x);
+}
+
+TEST(MaxwellRestLength, PassesKolmogorovSmirnovAgainstMaxwellCdf) {
+  const int n = 100000;
+  uint64_t seed = 11;
+  for (double gamma : {16.0 / (kPi * kPi * kPi), 2.0}) {
+    Xoshiro256StarStar rng(seed++);
+    std::vector<double> samples(n);
+    for (double& s : samples) s = MaxwellRestLength(&rng, gamma);
+    const double d = KolmogorovSmirnov(
+        samples, [&](double l) { return MaxwellCdf(l, gamma); });
+    EXPECT_LT(d, 1.628 / std::sqrt(static_cast<double>(n)))
+        << "gamma " << gamma;
+    // And not the Rayleigh law of the same mean (gamma_r = pi^2 gamma / 16).
+    const double d_rayleigh = KolmogorovSmirnov(samples, [&](double l) {
+      return RayleighCdf(l, kPi * kPi * gamma / 16.0);
+    });
+    EXPECT_GT(d_rayleigh, 1.628 / std::sqrt(static_cast<double>(n)));
+  }
+}
+
+TEST(MaxwellRestLength, MeanIsHalfPiForSixteenOverPiCubed) {
+  // Mean 2 / sqrt(pi gamma) = pi/2; standard deviation
+  // sqrt((3 - 8/pi) / (2 gamma)); 5 standard errors of the mean of 1e6.
+  const double gamma = 16.0 / (kPi * kPi * kPi);
+  const int n = 1000000;
+  Xoshiro256StarStar rng(314159);
+  double sum = 0.0;
+  for (int k = 0; k < n; ++k) sum += MaxwellRestLength(&rng, gamma);
+  const double sigma = std::sqrt((3.0 - 8.0 / kPi) / (2.0 * gamma));
+  EXPECT_NEAR(sum / n, kPi / 2.0, 5.0 * sigma / std::sqrt(n));
+}
+
+TEST(MaxwellRestLength, IsTheDocumentedFunctionOfItsUniforms) {
+  // The draw from the outputs of a copy of the generator, by the formula of
+  // random.h: U, then polar pairs (v1, v2) until 0 < s < 1.
+  Xoshiro256StarStar rng(99);
+  for (int k = 0; k < 1000; ++k) {
+    Xoshiro256StarStar copy = rng;
+    const double u = copy.UniformDoubleOpen();
+    double v1 = 0.0, s = 0.0;
+    do {
+      v1 = 2.0 * copy.UniformDouble() - 1.0;
+      const double v2 = 2.0 * copy.UniformDouble() - 1.0;
+      s = v1 * v1 + v2 * v2;
+    } while (!(s > 0.0 && s < 1.0));
+    const double normal_squared = v1 * v1 * (-2.0 * std::log(s) / s);
+    const double expected =
+        std::sqrt((-std::log1p(-u) + 0.5 * normal_squared) / 0.5);
+    EXPECT_EQ(MaxwellRestLength(&rng, 0.5), expected);
+    EXPECT_EQ(rng.Next(), copy.Next());  // both consumed the same outputs
+  }
+}
+
+// ---------------------------------------------------------------------------
 // DeriveSeed
 
 TEST(DeriveSeed, MatchesIndependentChainOfSplitMix64Finalisers) {

@@ -7,12 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
 #include <queue>
 #include <random>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "network/lattice.h"
@@ -290,6 +292,119 @@ TEST(RemoveFloatingClusters, KeepsExactlyTheSitesReachableFromRowZero) {
     total_removed += removed;
   }
   EXPECT_GT(total_removed, 0);  // the random cases do exercise removal
+}
+
+// FCC (111) layers: the adjacency written out from docs/model.md, "The
+// three-dimensional model": in each layer the triangular rules periodic in
+// x and y; from site (i, j) of layer k to layer k + 1 the three sites over
+// the centroid of the upward triangle, which in the (x, y) units (1/2,
+// sqrt(3)/6) of X = 2i + (j mod 2) + (k mod 3), Y = 3j + (k mod 3) are the
+// steps (1, 1), (-1, 1) and (0, -2), found here by search.
+std::vector<std::vector<int32_t>> SpecFccAdjacency(int lx, int ly, int lz) {
+  std::vector<std::vector<int32_t>> adj(static_cast<size_t>(lx) * ly * lz);
+  auto id = [lx, ly](int i, int j, int k) {
+    return (k * ly + ((j % ly) + ly) % ly) * lx + ((i % lx) + lx) % lx;
+  };
+  auto link = [&adj](int32_t a, int32_t b) {
+    adj[a].push_back(b);
+    adj[b].push_back(a);
+  };
+  for (int k = 0; k < lz; ++k) {
+    for (int j = 0; j < ly; ++j) {
+      for (int i = 0; i < lx; ++i) {
+        link(id(i, j, k), id(i + 1, j, k));
+        link(id(i, j, k), id(i, j + 1, k));
+        link(id(i, j, k), id(j % 2 == 0 ? i - 1 : i + 1, j + 1, k));
+        if (k + 1 == lz) continue;
+        const int x = 2 * i + j % 2 + k % 3, y = 3 * j + k % 3;
+        for (const auto& [step_x, step_y] :
+             {std::pair{1, 1}, std::pair{-1, 1}, std::pair{0, -2}}) {
+          // The site (i2, j2) of layer k + 1 at (x + step_x, y + step_y),
+          // j2 and i2 searched over a window and wrapped.
+          for (int j2 = j - 2; j2 <= j + 2; ++j2) {
+            for (int i2 = i - 2; i2 <= i + 2; ++i2) {
+              const int parity = ((j2 % 2) + 2) % 2;
+              if (2 * i2 + parity + (k + 1) % 3 == x + step_x &&
+                  3 * j2 + (k + 1) % 3 == y + step_y) {
+                link(id(i, j, k), id(i2, j2, k + 1));
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  return adj;
+}
+
+TEST(RemoveFloatingClusters, FccKeepsExactlyTheSitesReachableFromLayerZero) {
+  std::mt19937_64 gen(2026);
+  int64_t total_removed = 0;
+  for (const auto& [lx, ly, lz] :
+       {std::array<int, 3>{3, 4, 3}, std::array<int, 3>{6, 6, 5},
+        std::array<int, 3>{8, 4, 9}}) {
+    const FccLattice lattice(lx, ly, lz);
+    const std::vector<std::vector<int32_t>> adj = SpecFccAdjacency(lx, ly, lz);
+    for (size_t s = 0; s < adj.size(); ++s) ASSERT_EQ(adj[s].size() > 0, true);
+    for (const double c : {0.2, 0.6, 0.75, 0.85}) {
+      const int64_t n = lattice.num_sites();
+      const std::vector<uint8_t> initial =
+          RandomOccupation(n, std::llround(c * n), &gen);
+      // BFS from the occupied sites of layer 0.
+      std::vector<uint8_t> reached(n, 0);
+      std::queue<int32_t> queue;
+      for (int32_t site = 0; site < lx * ly; ++site) {
+        if (initial[site]) {
+          reached[site] = 1;
+          queue.push(site);
+        }
+      }
+      while (!queue.empty()) {
+        const int32_t v = queue.front();
+        queue.pop();
+        for (const int32_t w : adj[v]) {
+          if (initial[w] && !reached[w]) {
+            reached[w] = 1;
+            queue.push(w);
+          }
+        }
+      }
+      std::vector<uint8_t> occupied = initial;
+      const int64_t removed = RemoveFloatingClusters(lattice, &occupied);
+      int64_t cleared = 0;
+      for (int32_t site = 0; site < n; ++site) {
+        ASSERT_EQ(occupied[site], reached[site]) << site << " c " << c;
+        cleared += initial[site] && !reached[site];
+      }
+      EXPECT_EQ(removed, cleared);
+      total_removed += removed;
+    }
+  }
+  EXPECT_GT(total_removed, 0);
+}
+
+TEST(LabelClusters, FccLabelsAgreeWithBreadthFirstComponents) {
+  std::mt19937_64 gen(7);
+  const FccLattice lattice(6, 6, 5);
+  const std::vector<std::vector<int32_t>> adj = SpecFccAdjacency(6, 6, 5);
+  for (const double c : {0.5, 0.8}) {
+    const int64_t n = lattice.num_sites();
+    const std::vector<uint8_t> occupied =
+        RandomOccupation(n, std::llround(c * n), &gen);
+    const std::vector<int32_t> label = LabelClusters(lattice, occupied);
+    const std::vector<int32_t> component = BfsComponents(adj, occupied);
+    // Same partition: equal labels exactly where the components are equal.
+    std::map<int32_t, int32_t> label_of_component;
+    for (int32_t site = 0; site < n; ++site) {
+      if (!occupied[site]) continue;
+      const auto [it, inserted] =
+          label_of_component.emplace(component[site], label[site]);
+      EXPECT_EQ(it->second, label[site]) << site;
+    }
+    std::set<int32_t> labels;
+    for (const auto& entry : label_of_component) labels.insert(entry.second);
+    EXPECT_EQ(labels.size(), label_of_component.size());
+  }
 }
 
 // ---------------------------------------------------------------------------

@@ -380,6 +380,19 @@ constexpr char kMinimizerKey[] = "relax.minimizer";
 // descriptor (its value is a list of maps); OptionsMarkdownTable adds its row.
 constexpr char kTipsKey[] = "analysis.tips";
 
+// The keys only one dimension knows (network.dimension): refused, where they
+// were set, with the other dimension. The 2D ones: the periodic bulk, the
+// weight in -y and the sampling of the 2D surface h(x).
+const std::vector<std::string>& TwoDimensionalKeys() {
+  static const auto* const kKeys = new std::vector<std::string>{
+      "network.periodic_y", "network.gravity", "analysis.samples_per_unit"};
+  return *kKeys;
+}
+const std::vector<std::string>& ThreeDimensionalKeys() {
+  static const auto* const kKeys = new std::vector<std::string>{"network.lz"};
+  return *kKeys;
+}
+
 // clang-format off
 // The keys of ExperimentConfig itself, in the order they are emitted around
 // the module tables.
@@ -402,7 +415,7 @@ Bounds CountList() {
 std::vector<OptionDescriptor<ExperimentConfig>> NetworkKeys() {
   using C = ExperimentConfig;
   return {
-    Option<C>("network.vacancy_concentrations", [](auto& c) -> auto& { return c.vacancy_concentrations; }, ClosedOpen(0, 1), "fraction c of sites removed, exactly round(c lx ly); one task per c", "number or list, each in [0, 1), distinct"),
+    Option<C>("network.vacancy_concentrations", [](auto& c) -> auto& { return c.vacancy_concentrations; }, ClosedOpen(0, 1), "fraction c of sites removed, exactly round(c lx ly) (3D: round(c lx ly lz)); one task per c", "number or list, each in [0, 1), distinct"),
     Option<C>("network.realizations", [](auto& c) -> auto& { return c.realizations; }, AtLeast(1), "realisations per concentration (at most 100000 networks over all concentrations: a larger ensemble is several experiments with different `seed`s)", ">= 1, networks in all <= 100000"),
     Option<C>("network.realizations_by_concentration", [](auto& c) -> auto& { return c.realizations_by_concentration; }, CountList(), "realisations of each concentration in turn, replacing `network.realizations` (the paper: 10, and 13 at c = 0.495); empty: `network.realizations` everywhere", "empty, or one integer >= 1 per concentration"),
   };
@@ -1031,6 +1044,7 @@ class ConfigBuilder {
                             FormatDouble(larger));
     }
 
+    ValidateDimension();
     if (config_->network.periodic_y) ValidatePeriodicBulk();
 
     // Backstops: the lower layers' own validation (e.g. the network's size
@@ -1103,8 +1117,10 @@ class ConfigBuilder {
                                 ? config_->relax.memory_limit_gb
                                 : PhysicalMemoryGb();
     if (!(limit_gb > 0.0)) return;  // unknown: nothing to check against
+    const NetworkOptions& network = config_->network;
     const double doubles_per_vector =
-        2.0 * config_->network.lx * config_->network.ly;
+        network.dimension == 3 ? 3.0 * network.lx * network.ly * network.lz
+                               : 2.0 * network.lx * network.ly;
     const struct {
       const char* key;
       int rank;
@@ -1143,6 +1159,63 @@ class ConfigBuilder {
     int line = 0;
     int order = 0;
   };
+
+  // network.dimension: the keys only the other dimension knows are refused
+  // where they were set, as are a rest-length law the dimension does not
+  // allow and a 3D layer that is not periodic in y (an odd or too small ly).
+  void ValidateDimension() const {
+    const int dimension = config_->network.dimension;
+    const Assignment* dimension_set = FindAssignment("network.dimension");
+    const std::string dimension_text =
+        "network.dimension " + std::to_string(dimension) +
+        (dimension_set != nullptr && dimension_set->line > 0
+             ? " (" + dimension_set->source + ":" +
+                   std::to_string(dimension_set->line) + ")"
+             : std::string(dimension == 2 ? " (the default)" : ""));
+    const std::vector<std::string>& refused =
+        dimension == 3 ? TwoDimensionalKeys() : ThreeDimensionalKeys();
+    for (const std::string& key : refused) {
+      const Assignment* set = FindAssignment(key);
+      if (set == nullptr) continue;
+      throw ConfigError(
+          set->source, set->line, key,
+          std::string("is a key of the ") + (dimension == 3 ? "2D" : "3D") +
+              " model only, not allowed with " + dimension_text +
+              "; the keys of the other dimension are " +
+              JoinNames(dimension == 3 ? ThreeDimensionalKeys()
+                                       : TwoDimensionalKeys()) +
+              " (docs/model.md, \"The three-dimensional model\")");
+    }
+    const RestLengthDistribution law =
+        config_->network.rest_length_distribution;
+    if (dimension == 2 && law == RestLengthDistribution::kMaxwell) {
+      const Assignment* set =
+          FindAssignment("network.rest_length_distribution");
+      throw ConfigError(
+          set ? set->source : source_, set ? set->line : 0,
+          "network.rest_length_distribution",
+          "maxwell (the length of a 3D Gaussian vector) is not allowed with " +
+              dimension_text +
+              "; allowed: by_dimension, rayleigh (with "
+              "network.dimension 3 also maxwell)");
+    }
+    const int ly = config_->network.ly;
+    if (dimension == 3 && (ly % 2 != 0 || ly < 4)) {
+      const Assignment* ly_set = FindAssignment("network.ly");
+      const bool blame_ly =
+          ly_set != nullptr &&
+          (dimension_set == nullptr || ly_set->order > dimension_set->order);
+      const Assignment* set = blame_ly ? ly_set : dimension_set;
+      throw ConfigError(
+          set ? set->source : source_, set ? set->line : 0,
+          blame_ly ? "network.ly" : "network.dimension",
+          std::string(blame_ly ? "with network.dimension 3 " : "") +
+              "needs an even network.ly >= 4 (every layer is periodic in y: "
+              "the row offsets (j mod 2)/2 must repeat across the seam), "
+              "got " +
+              std::to_string(ly));
+    }
+  }
 
   // network.periodic_y: the rows must pair across the seam. (The keys of the
   // surface analysis and the bulk band are accepted and do not apply.)
@@ -1227,11 +1300,27 @@ class ConfigBuilder {
   int order_ = 0;
 };
 
+// Whether the resolved YAML of a configuration of `dimension` writes the key
+// `path`. A 2D configuration leaves out network.dimension, lz and
+// rest_length_distribution (2, unused and Rayleigh: their values cannot
+// matter), so that it resolves exactly as before the 3D model existed (its
+// config.yaml and checkpoint identity unchanged); a 3D one leaves out the 2D
+// keys, which would be refused when the YAML is read back.
+bool IsWrittenInDimension(const std::string& path, int dimension) {
+  if (dimension == 3) {
+    const std::vector<std::string>& refused = TwoDimensionalKeys();
+    return std::find(refused.begin(), refused.end(), path) == refused.end();
+  }
+  return path != "network.dimension" && path != "network.lz" &&
+         path != "network.rest_length_distribution";
+}
+
 void EmitSection(const std::string& section, const ExperimentConfig& config,
                  YAML::Emitter* out) {
   *out << YAML::BeginMap;
   for (const std::string& name : ChildNames(section)) {
     const std::string path = JoinPath(section, name);
+    if (!IsWrittenInDimension(path, config.network.dimension)) continue;
     *out << YAML::Key << name << YAML::Value;
     if (const KeySpec* spec = FindKey(path)) {
       spec->emit(config, out);

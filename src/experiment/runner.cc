@@ -124,6 +124,13 @@ std::vector<double> RelaxedPositions(const Network& network,
 
 void PrepareRunDirectory(const ExperimentConfig& config,
                          const std::string& out_dir, bool overwrite) {
+  if (config.network.dimension == 3) {
+    throw RunSetupError(
+        "network.dimension 3: the 3D network is built (BuildNetwork) but an "
+        "experiment cannot yet relax and analyse it (issue 28: the 3D "
+        "energy kernels and the surface h(x, y) are still to come); nothing "
+        "was written");
+  }
   for (size_t i = 0; i < config.vacancy_concentrations.size(); ++i) {
     for (size_t k = 0; k < i; ++k) {
       if (ConcentrationDirectory(config.vacancy_concentrations[i]) ==

@@ -64,6 +64,18 @@ double RayleighFromUniform(double uniform, double gamma) {
   return std::sqrt(-std::log1p(-uniform) / gamma);
 }
 
+double MaxwellRestLength(Xoshiro256StarStar* rng, double gamma) {
+  const double uniform = rng->UniformDoubleOpen();
+  double v1 = 0.0, s = 0.0;
+  do {
+    v1 = 2.0 * rng->UniformDouble() - 1.0;
+    const double v2 = 2.0 * rng->UniformDouble() - 1.0;
+    s = v1 * v1 + v2 * v2;
+  } while (!(s > 0.0 && s < 1.0));
+  const double normal_squared = v1 * v1 * (-2.0 * std::log(s) / s);
+  return std::sqrt((-std::log1p(-uniform) + 0.5 * normal_squared) / gamma);
+}
+
 uint64_t DeriveSeed(uint64_t base, uint64_t a, uint64_t b, uint64_t stream) {
   // Chain SplitMix64 finalisers so every input bit affects every output bit.
   uint64_t h = SplitMix64(base).Next();

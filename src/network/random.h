@@ -52,6 +52,20 @@ class Xoshiro256StarStar {
 //   l0 = sqrt(-ln(1 - U) / gamma),  U uniform in [0, 1).
 double RayleighFromUniform(double uniform, double gamma);
 
+// Rest length drawn from the Maxwell density
+//   P(l0) = 4/sqrt(pi) gamma^(3/2) l0^2 exp(-gamma l0^2),
+// the length of a 3D Gaussian vector with variance 1/(2 gamma) per
+// component: l0^2 = (chi2_2 + chi2_1) / (2 gamma), with chi2_2 = -2 ln(1 - U)
+// from one uniform U in (0, 1) (as RayleighFromUniform) and chi2_1 = N^2 the
+// square of one standard normal N by Marsaglia's polar method (pairs v1, v2
+// uniform in (-1, 1) until 0 < s = v1^2 + v2^2 < 1, then
+// N^2 = v1^2 (-2 ln s) / s; the second normal of the pair is not used):
+//   l0 = sqrt((-ln(1 - U) + N^2 / 2) / gamma).
+// Only +, *, /, sqrt and log: no trigonometric function, so the draw depends
+// on the platform only through log. Consumes one Next() for U and two per
+// polar trial (on average 8/pi trials).
+double MaxwellRestLength(Xoshiro256StarStar* rng, double gamma);
+
 // A seed for the stream `stream` of the task (a, b) of an experiment with seed
 // `base`. Distinct (a, b, stream) give statistically independent seeds.
 uint64_t DeriveSeed(uint64_t base, uint64_t a, uint64_t b, uint64_t stream);

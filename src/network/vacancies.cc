@@ -36,8 +36,11 @@ std::vector<uint8_t> PlaceVacancies(int64_t num_sites, int64_t count,
   return occupied;
 }
 
-std::vector<int32_t> LabelClusters(const TriangularLattice& lattice,
-                                   const std::vector<uint8_t>& occupied) {
+namespace {
+
+template <typename Lattice>
+std::vector<int32_t> LabelClustersOf(const Lattice& lattice,
+                                     const std::vector<uint8_t>& occupied) {
   const int64_t num_sites = lattice.num_sites();
   std::vector<int32_t> parent(num_sites);
   std::iota(parent.begin(), parent.end(), 0);
@@ -61,19 +64,44 @@ std::vector<int32_t> LabelClusters(const TriangularLattice& lattice,
   return label;
 }
 
-int64_t RemoveFloatingClusters(const TriangularLattice& lattice,
-                               std::vector<uint8_t>* occupied) {
+template <typename Lattice>
+int64_t RemoveFloatingClustersOf(const Lattice& lattice,
+                                 std::vector<uint8_t>* occupied) {
   const std::vector<int32_t> label = LabelClusters(lattice, *occupied);
-  // Roots are the smallest site of their cluster, and row 0 holds the sites
-  // 0..lx-1, so a cluster touches row 0 exactly when its root does.
+  // Roots are the smallest site of their cluster, and row 0 (FCC: layer 0)
+  // holds the sites 0 .. num_substrate_sites() - 1, so a cluster touches
+  // the substrate exactly when its root does.
+  const int64_t substrate = lattice.num_substrate_sites();
   int64_t removed = 0;
   for (int32_t site = 0; site < lattice.num_sites(); ++site) {
-    if (label[site] >= lattice.lx()) {
+    if (label[site] >= substrate) {
       (*occupied)[site] = 0;
       ++removed;
     }
   }
   return removed;
+}
+
+}  // namespace
+
+std::vector<int32_t> LabelClusters(const TriangularLattice& lattice,
+                                   const std::vector<uint8_t>& occupied) {
+  return LabelClustersOf(lattice, occupied);
+}
+
+std::vector<int32_t> LabelClusters(const FccLattice& lattice,
+                                   const std::vector<uint8_t>& occupied) {
+  return LabelClustersOf(lattice, occupied);
+}
+
+int64_t RemoveFloatingClusters(const TriangularLattice& lattice,
+                               std::vector<uint8_t>* occupied) {
+  return RemoveFloatingClustersOf(lattice, occupied);
+}
+
+int64_t RemoveFloatingClusters(const FccLattice& lattice,
+                               std::vector<uint8_t>* occupied) {
+  return RemoveFloatingClustersOf(lattice, occupied);
 }
 
 int64_t RemoveAllButLargestCluster(const TriangularLattice& lattice,

@@ -25,10 +25,15 @@ std::vector<uint8_t> PlaceVacancies(int64_t num_sites, int64_t count,
 // vacant site.
 std::vector<int32_t> LabelClusters(const TriangularLattice& lattice,
                                    const std::vector<uint8_t>& occupied);
+// The same over the bonds of the FCC lattice.
+std::vector<int32_t> LabelClusters(const FccLattice& lattice,
+                                   const std::vector<uint8_t>& occupied);
 
-// Clears occupied[site] for every site whose cluster has no site in row 0.
-// Returns the number of sites cleared.
+// Clears occupied[site] for every site whose cluster has no site in row 0
+// (FCC: in layer 0). Returns the number of sites cleared.
 int64_t RemoveFloatingClusters(const TriangularLattice& lattice,
+                               std::vector<uint8_t>* occupied);
+int64_t RemoveFloatingClusters(const FccLattice& lattice,
                                std::vector<uint8_t>* occupied);
 
 // A periodic bulk has no substrate: clears occupied[site] for every site

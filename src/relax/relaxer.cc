@@ -247,6 +247,12 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
                    const IterationObserver& observer) {
   std::string error;
   if (!requested.IsValid(&error)) throw std::invalid_argument(error);
+  if (network.dimension != 2) {
+    throw std::invalid_argument(
+        "a network of dimension " + std::to_string(network.dimension) +
+        ": the minimisers relax 2D networks only (the 3D energy kernels of "
+        "issue 28 are still to come)");
+  }
   const size_t size = 2 * static_cast<size_t>(network.num_nodes());
   RelaxOptions options = requested;
   if (resume != nullptr) {
