@@ -37,3 +37,8 @@ endif()
 # (docs/campaigns.md).
 add_executable(checkpoint_benchmark checkpoint_benchmark.cc)
 target_link_libraries(checkpoint_benchmark PRIVATE gelnet_experiment)
+
+# 3D networks (network.dimension 3): build, lbfgs relaxation and surface
+# h(x, y) against size (docs/model.md, "The three-dimensional model").
+add_executable(relax3d_benchmark relax3d_benchmark.cc)
+target_link_libraries(relax3d_benchmark PRIVATE gelnet_analysis gelnet_relax)

@@ -1054,5 +1054,225 @@ TEST(NetworkEnergy,
   }
 }
 
+// ---------------------------------------------------------------------------
+// 3D (network.dimension 3): the same spring law on the FCC network.
+
+Network SmallFccNetwork(double c, uint64_t seed) {
+  NetworkOptions options;
+  options.dimension = 3;
+  options.lx = 4;
+  options.ly = 4;
+  options.lz = 3;
+  options.vacancy_concentration = c;
+  return BuildNetwork(options, seed);
+}
+
+// Random displacements of free nodes (3 per node), fixed nodes at zero.
+std::vector<double> RandomDisplacement3d(const Network& network, double scale,
+                                         unsigned seed) {
+  std::mt19937_64 engine(seed);
+  std::uniform_real_distribution<double> uniform(-scale, scale);
+  std::vector<double> u(3 * network.num_nodes(), 0.0);
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.node_fixed[n]) continue;
+    for (int c = 0; c < 3; ++c) u[3 * n + c] = uniform(engine);
+  }
+  return u;
+}
+
+TEST(NetworkEnergy, ThreeDimensionalEnergyIsTheSumOfTheSpringLaw) {
+  // By definition, in long double: every spring's (1/2) k (|D + u_b - u_a|
+  // - l0)^2 with D from the reference positions and the image shifts.
+  const Network network = SmallFccNetwork(0.2, 5);
+  const std::vector<double> u = RandomDisplacement3d(network, 0.3, 9);
+  long double expected = 0.0L;
+  for (int64_t s = 0; s < network.num_springs(); ++s) {
+    const int64_t a = network.spring_a[s], b = network.spring_b[s];
+    const long double dx = network.ReferenceX(b) - network.ReferenceX(a) +
+                           network.spring_image_shift[s] * network.lx +
+                           u[3 * b] - u[3 * a];
+    const long double dy = network.ReferenceY(b) - network.ReferenceY(a) +
+                           network.ImageShiftY(s) * network.period_y() +
+                           u[3 * b + 1] - u[3 * a + 1];
+    const long double dz = network.ReferenceZ(b) - network.ReferenceZ(a) +
+                           u[3 * b + 2] - u[3 * a + 2];
+    const long double stretch =
+        std::sqrt(dx * dx + dy * dy + dz * dz) - network.rest_length[s];
+    expected += 0.5L * network.stiffness[s] * stretch * stretch;
+  }
+  const double energy = NetworkEnergy(network, u, nullptr);
+  EXPECT_NEAR(energy, static_cast<double>(expected), 1e-12 * energy);
+}
+
+TEST(NetworkEnergy, ThreeDimensionalGradientAgreesWithCentralDifferences) {
+  for (double c : {0.0, 0.3}) {
+    const Network network = SmallFccNetwork(c, 17);
+    std::vector<double> u = RandomDisplacement3d(network, 0.3, 23);
+    std::vector<double> gradient;
+    NetworkEnergy(network, u, &gradient);
+    ASSERT_EQ(gradient.size(), u.size());
+    const double h = 1e-6;
+    for (size_t i = 0; i < u.size(); ++i) {
+      if (network.node_fixed[i / 3]) {
+        EXPECT_EQ(gradient[i], 0.0);
+        continue;
+      }
+      const double saved = u[i];
+      u[i] = saved + h;
+      const double plus = NetworkEnergy(network, u, nullptr);
+      u[i] = saved - h;
+      const double minus = NetworkEnergy(network, u, nullptr);
+      u[i] = saved;
+      EXPECT_NEAR(gradient[i], (plus - minus) / (2 * h), 1e-6)
+          << "coordinate " << i << " at c = " << c;
+    }
+    double worst = 0.0;
+    for (int64_t n = 0; n < network.num_nodes(); ++n) {
+      if (network.node_fixed[n]) continue;
+      for (int k = 0; k < 3; ++k) {
+        worst = std::max(worst, std::fabs(gradient[3 * n + k]));
+      }
+    }
+    EXPECT_EQ(MaxFreeForce(network, gradient), worst);
+  }
+}
+
+TEST(SpringLaw, ThreeDimensionalHessianAgreesWithCentralDifferences) {
+  // d^2E/dd^2 of one spring against central differences of the analytic
+  // gradient, stretched and compressed, in every FCC direction.
+  std::mt19937_64 engine(3);
+  std::uniform_real_distribution<double> uniform(-0.3, 0.3);
+  for (int trial = 0; trial < 60; ++trial) {
+    double d[3];
+    ReferenceBondVector(static_cast<BondDirection>(trial % 6), &d[0], &d[1],
+                        &d[2]);
+    for (double& component : d) component += uniform(engine);
+    const double rest_length = 0.5 + 2.0 * (uniform(engine) + 0.3);
+    const double stiffness = 1.0 / rest_length;
+    const double length = SpringLength(d[0], d[1], d[2]);
+    const SpringHessianBlock3d block = SpringHessian3dOf(
+        d[0], d[1], d[2], length, rest_length, stiffness, HessianKind::kFull);
+    const double analytic[3][3] = {{block.xx, block.xy, block.xz},
+                                   {block.xy, block.yy, block.yz},
+                                   {block.xz, block.yz, block.zz}};
+    const double h = 1e-6;
+    for (int j = 0; j < 3; ++j) {
+      double plus[3], minus[3];
+      double shifted[3] = {d[0], d[1], d[2]};
+      shifted[j] = d[j] + h;
+      EvaluateSpring(shifted[0], shifted[1], shifted[2], rest_length, stiffness,
+                     &plus[0], &plus[1], &plus[2]);
+      shifted[j] = d[j] - h;
+      EvaluateSpring(shifted[0], shifted[1], shifted[2], rest_length, stiffness,
+                     &minus[0], &minus[1], &minus[2]);
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(analytic[i][j], (plus[i] - minus[i]) / (2 * h), 1e-8)
+            << "trial " << trial << " (" << i << ", " << j << ")";
+      }
+    }
+    // The gradient itself against differences of the energy.
+    double gradient[3];
+    EvaluateSpring(d[0], d[1], d[2], rest_length, stiffness, &gradient[0],
+                   &gradient[1], &gradient[2]);
+    for (int j = 0; j < 3; ++j) {
+      double shifted[3] = {d[0], d[1], d[2]};
+      double unused[3];
+      shifted[j] = d[j] + h;
+      const double plus =
+          EvaluateSpring(shifted[0], shifted[1], shifted[2], rest_length,
+                         stiffness, &unused[0], &unused[1], &unused[2]);
+      shifted[j] = d[j] - h;
+      const double minus =
+          EvaluateSpring(shifted[0], shifted[1], shifted[2], rest_length,
+                         stiffness, &unused[0], &unused[1], &unused[2]);
+      EXPECT_NEAR(gradient[j], (plus - minus) / (2 * h), 1e-8);
+    }
+  }
+  // In the plane z = 0 the 3D block is the 2D one, bit for bit.
+  const SpringHessianBlock3d flat = SpringHessian3dOf(
+      0.7, 0.4, 0.0, SpringLength(0.7, 0.4, 0.0), 1.3, 0.8, HessianKind::kFull);
+  const SpringHessianBlock plane = SpringHessianOf(
+      0.7, 0.4, SpringLength(0.7, 0.4), 1.3, 0.8, HessianKind::kFull);
+  EXPECT_EQ(flat.xx, plane.xx);
+  EXPECT_EQ(flat.xy, plane.xy);
+  EXPECT_EQ(flat.yy, plane.yy);
+  EXPECT_EQ(flat.xz, 0.0);
+  EXPECT_EQ(flat.yz, 0.0);
+  EXPECT_EQ(flat.zz, 0.8 * (1.0 - 1.3 / SpringLength(0.7, 0.4)));
+}
+
+TEST(SpringLaw, ThreeDimensionalZeroLengthSpringHasZeroGradientNotNaN) {
+  double gx = 1.0, gy = 1.0, gz = 1.0;
+  EXPECT_EQ(EvaluateSpring(0.0, 0.0, 0.0, 1.5, 2.0, &gx, &gy, &gz),
+            0.5 * 2.0 * 1.5 * 1.5);
+  EXPECT_EQ(gx, 0.0);
+  EXPECT_EQ(gy, 0.0);
+  EXPECT_EQ(gz, 0.0);
+  const SpringHessianBlock3d block =
+      SpringHessian3dOf(0.0, 0.0, 0.0, 0.0, 1.5, 2.0, HessianKind::kFull);
+  EXPECT_EQ(block.xx, 2.0);
+  EXPECT_EQ(block.zz, 2.0);
+  EXPECT_EQ(block.xz, 0.0);
+}
+
+// Central differences of a 3D residual against its analytic Jacobian.
+template <typename Cost>
+double WorstJacobianError3d(const Cost& cost, double* const* blocks,
+                            int num_blocks) {
+  const double* parameters[2] = {blocks[0],
+                                 num_blocks > 1 ? blocks[1] : nullptr};
+  double residual;
+  double jacobian[2][3];
+  double* jacobians[2] = {jacobian[0], jacobian[1]};
+  EXPECT_TRUE(cost.Evaluate(parameters, &residual, jacobians));
+  double worst = 0.0;
+  const double h = 1e-6;
+  for (int block = 0; block < num_blocks; ++block) {
+    for (int i = 0; i < 3; ++i) {
+      const double saved = blocks[block][i];
+      double plus = 0.0, minus = 0.0;
+      blocks[block][i] = saved + h;
+      EXPECT_TRUE(cost.Evaluate(parameters, &plus, nullptr));
+      blocks[block][i] = saved - h;
+      EXPECT_TRUE(cost.Evaluate(parameters, &minus, nullptr));
+      blocks[block][i] = saved;
+      worst = std::max(
+          worst, std::fabs(jacobian[block][i] - (plus - minus) / (2 * h)));
+    }
+  }
+  return worst;
+}
+
+TEST(SpringCost, ThreeDimensionalJacobiansAgreeWithCentralDifferences) {
+  std::mt19937_64 engine(11);
+  std::uniform_real_distribution<double> uniform(-0.3, 0.3);
+  for (int trial = 0; trial < 120; ++trial) {
+    double d[3];
+    ReferenceBondVector(static_cast<BondDirection>(trial % 6), &d[0], &d[1],
+                        &d[2]);
+    const double rest_length = 0.4 + 2.0 * (uniform(engine) + 0.3);
+    const double stiffness = 1.0 / rest_length;
+    SpringCost3d cost;
+    cost.Set(d[0], d[1], d[2], rest_length, stiffness);
+    double u_a[3] = {uniform(engine), uniform(engine), uniform(engine)};
+    double u_b[3] = {uniform(engine), uniform(engine), uniform(engine)};
+    double* blocks[2] = {u_a, u_b};
+    EXPECT_LT(WorstJacobianError3d(cost, blocks, 2), 1e-8) << trial;
+    // (1/2) r^2 is the spring's energy.
+    const double* parameters[2] = {u_a, u_b};
+    double residual;
+    cost.Evaluate(parameters, &residual, nullptr);
+    double g[3];
+    const double energy = EvaluateSpring(
+        d[0] + u_b[0] - u_a[0], d[1] + u_b[1] - u_a[1], d[2] + u_b[2] - u_a[2],
+        rest_length, stiffness, &g[0], &g[1], &g[2]);
+    EXPECT_NEAR(0.5 * residual * residual, energy, 1e-14 * (1.0 + energy));
+    FixedEndSpringCost3d fixed_end;
+    fixed_end.Set(d[0], d[1], d[2], rest_length, stiffness);
+    double* one_block[1] = {u_b};
+    EXPECT_LT(WorstJacobianError3d(fixed_end, one_block, 1), 1e-8) << trial;
+  }
+}
+
 }  // namespace
 }  // namespace gelnet

@@ -292,12 +292,11 @@ TEST(Relax, ObserverThatNeverAsksChangesNothing) {
   std::vector<double> plain, observed;
   const RelaxSummary a = Relax(network, options, &plain);
   int calls = 0;
-  const RelaxSummary b =
-      Relax(network, options, &observed, nullptr, nullptr, nullptr,
-            [&calls](const TracePoint&) {
-              ++calls;
-              return false;
-            });
+  const RelaxSummary b = Relax(network, options, &observed, nullptr, nullptr,
+                               nullptr, [&calls](const TracePoint&) {
+                                 ++calls;
+                                 return false;
+                               });
   // At least one call per iteration (a new segment observes its first
   // iteration again).
   EXPECT_GE(calls, b.iterations + 1);
@@ -659,6 +658,63 @@ TEST(MinimizerTable, HasOneRowPerMinimizerTypeWithDistinctNames) {
   EXPECT_EQ(MinimizerTypeNames(), seen);
   MinimizerType unused{};
   EXPECT_FALSE(StringToMinimizerType("lbfgs ", &unused));
+}
+
+// A small 3D network (FCC layers, network.dimension 3).
+Network SmallFccNetwork(double c, uint64_t seed) {
+  NetworkOptions options;
+  options.dimension = 3;
+  options.lx = 6;
+  options.ly = 6;
+  options.lz = 4;
+  options.vacancy_concentration = c;
+  return BuildNetwork(options, seed);
+}
+
+TEST(Relax, ThreeDimensionalNetworkConvergesWithLbfgs) {
+  for (const double c : {0.0, 0.3}) {
+    const Network network = SmallFccNetwork(c, 42);
+    RelaxOptions options;
+    EXPECT_TRUE(StringToMinimizerType("lbfgs", &options.minimizer));
+    options.display.quiet = true;
+    options.threads = 2;
+    options.force_tolerance = 1e-6;
+    std::vector<double> u;
+    const RelaxSummary summary = Relax(network, options, &u);
+    EXPECT_TRUE(summary.converged) << summary.BriefReport();
+    EXPECT_EQ(summary.termination, Termination::kForceTolerance);
+    ASSERT_EQ(u.size(), 3 * static_cast<size_t>(network.num_nodes()));
+    EXPECT_LT(summary.energy, summary.initial_energy);
+    // The recorded force is that of the returned displacements, and the
+    // fixed layer has not moved.
+    std::vector<double> gradient;
+    const double energy = NetworkEnergy(network, u, &gradient);
+    EXPECT_NEAR(summary.energy, energy, 1e-12 * energy);
+    EXPECT_LT(MaxFreeForce(network, gradient), 1e-6);
+    for (int64_t n = 0; n < network.num_nodes(); ++n) {
+      if (!network.node_fixed[n]) continue;
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(u[3 * n + k], 0.0);
+    }
+  }
+}
+
+TEST(Relax, ThreeDimensionalNetworkIsRefusedByTheTwoDimensionalMinimizers) {
+  const Network network = SmallFccNetwork(0.0, 1);
+  for (const MinimizerEntry& entry : MinimizerTable()) {
+    if (entry.type == MinimizerType::kLbfgs) continue;
+    RelaxOptions options;
+    options.minimizer = entry.type;
+    options.display.quiet = true;
+    std::vector<double> u;
+    try {
+      Relax(network, options, &u);
+      ADD_FAILURE() << entry.name << " relaxed a 3D network";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("relaxes 2D networks only"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(Relax, NetworkWithoutFreeNodesIsTriviallyConverged) {

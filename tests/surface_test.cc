@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -390,6 +391,171 @@ TEST(Surface, RejectsBadInput) {
   Network dangling = hand.network;
   dangling.spring_b[0] = 7;
   EXPECT_THROW(ExtractSurface(dangling, hand.position, options),
+               std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------
+// h(x, y) of a 3D network from its triangles.
+
+SurfaceTriangle Triangle(std::array<double, 3> a, std::array<double, 3> b,
+                         std::array<double, 3> c) {
+  return SurfaceTriangle{
+      {a[0], b[0], c[0]}, {a[1], b[1], c[1]}, {a[2], b[2], c[2]}};
+}
+
+TEST(Surface3d, OneTriangleIsItsPlaneOverItsProjectionAndZeroElsewhere) {
+  // Corners (0, 0, 1), (2, 0, 1), (0, 2, 3): the plane z = 1 + y over
+  // x, y >= 0, x + y <= 2 (edges included); 2 samples per unit on 4 x 3.
+  const HeightImage image = SurfaceFromTriangles(
+      {Triangle({0, 0, 1}, {2, 0, 1}, {0, 2, 3})}, 4.0, 3.0, 2);
+  ASSERT_EQ(image.nx, 8);
+  ASSERT_EQ(image.ny, 6);
+  EXPECT_EQ(image.dx, 0.5);
+  EXPECT_EQ(image.dy, 0.5);
+  for (int n = 0; n < 6; ++n) {
+    for (int m = 0; m < 8; ++m) {
+      const double x = 0.5 * m, y = 0.5 * n;
+      const double expected = x + y <= 2.0 ? 1.0 + y : 0.0;
+      EXPECT_EQ(image.at(m, n), expected) << m << ", " << n;
+    }
+  }
+}
+
+TEST(Surface3d, TrianglesAcrossBothSeamsWrapAndTheHigherOneShows) {
+  // A flat triangle at z = 2 from x = 3 to 5 and y = 2.5 to 4.5 on the
+  // 4 x 3 box wraps into columns x = 3, 3.5, 0, 0.5, 1 and rows y = 2.5, 0,
+  // 0.5, 1, 1.5; a lower one (z = 1) under part of it does not show, nor
+  // does one seen edge-on (all corners on x = 0.5) at z = 9.
+  const HeightImage image =
+      SurfaceFromTriangles({Triangle({3, 2.5, 2}, {5, 2.5, 2}, {3, 4.5, 2}),
+                            Triangle({3, 2.5, 1}, {4, 2.5, 1}, {3, 3.5, 1}),
+                            Triangle({0.5, 0, 9}, {0.5, 1, 9}, {0.5, 2, 9})},
+                           4.0, 3.0, 2);
+  for (int n = 0; n < 6; ++n) {
+    for (int m = 0; m < 8; ++m) {
+      // Unwrapped: x' = x + 4 for x < 3, y' = y + 3 for y < 2.5.
+      const double x = 0.5 * m + (m < 6 ? 4.0 : 0.0);
+      const double y = 0.5 * n + (n < 5 ? 3.0 : 0.0);
+      const bool inside = x >= 3 && y >= 2.5 && (x - 3) + (y - 2.5) <= 2;
+      EXPECT_EQ(image.at(m, n), inside ? 2.0 : 0.0) << m << ", " << n;
+    }
+  }
+}
+
+TEST(Surface3d, RefusesASpacingThatDoesNotDivideThePeriod) {
+  EXPECT_THROW(SurfaceFromTriangles({}, 4.5, 3.0, 1), std::invalid_argument);
+  EXPECT_THROW(SurfaceFromTriangles({}, 4.0, 3.0, 0), std::invalid_argument);
+  EXPECT_THROW(SurfaceFromTriangles({}, 4.0, 0.0, 2), std::invalid_argument);
+  // Rows: floor(period_y / d); 3.3 at d = 1/2 gives 6 rows.
+  EXPECT_EQ(SurfaceFromTriangles({}, 4.0, 3.3, 2).ny, 6);
+}
+
+// A 2D network embedded in 3D: each spring of the (x, y) network becomes a
+// ribbon in the plane of x and z = y, swept along the new y over a period
+// of 2, as two triangles. Its surface must be the 2D h(x) in every row.
+TEST(Surface3d, RibbonsOfA2dNetworkReduceToThe2dSurface) {
+  for (const double c : {0.0, 0.3}) {
+    NetworkOptions options;
+    options.lx = 12;
+    options.ly = 8;
+    options.vacancy_concentration = c;
+    const Network network = BuildNetwork(options, 9);
+    std::vector<double> position(2 * network.num_nodes());
+    Xoshiro256StarStar rng(5);
+    for (int64_t n = 0; n < network.num_nodes(); ++n) {
+      const bool fixed = network.node_fixed[n] != 0;
+      position[2 * n] = network.ReferenceX(n) +
+                        (fixed ? 0.0 : 0.6 * (rng.UniformDouble() - 0.5));
+      position[2 * n + 1] = network.ReferenceY(n) +
+                            (fixed ? 0.0 : 0.6 * (rng.UniformDouble() - 0.5));
+    }
+    SurfaceOptions surface_options;
+    surface_options.samples_per_unit = 16;
+    const HeightProfile profile =
+        ExtractSurface(network, position, surface_options);
+    std::vector<SurfaceTriangle> ribbons;
+    for (int64_t s = 0; s < network.num_springs(); ++s) {
+      const int32_t a = network.spring_a[s], b = network.spring_b[s];
+      const double xa = position[2 * a], za = position[2 * a + 1];
+      const double xb = position[2 * b] + network.spring_image_shift[s] * 12.0;
+      const double zb = position[2 * b + 1];
+      ribbons.push_back(Triangle({xa, 0, za}, {xb, 0, zb}, {xb, 2, zb}));
+      ribbons.push_back(Triangle({xa, 0, za}, {xb, 2, zb}, {xa, 2, za}));
+    }
+    const HeightImage image = SurfaceFromTriangles(ribbons, 12.0, 2.0, 16);
+    ASSERT_EQ(image.nx, profile.size());
+    ASSERT_EQ(image.ny, 32);
+    for (int n = 0; n < image.ny; ++n) {
+      for (int m = 0; m < image.nx; ++m) {
+        ASSERT_NEAR(image.at(m, n), profile.h[m], 1e-12)
+            << "c " << c << " sample " << m << ", row " << n;
+      }
+    }
+  }
+}
+
+NetworkOptions FccOptions(int lx, int ly, int lz, double c) {
+  NetworkOptions options;
+  options.dimension = 3;
+  options.lx = lx;
+  options.ly = ly;
+  options.lz = lz;
+  options.vacancy_concentration = c;
+  return options;
+}
+
+std::vector<double> ReferencePositions3d(const Network& network) {
+  std::vector<double> position(3 * network.num_nodes());
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    position[3 * n] = network.ReferenceX(n);
+    position[3 * n + 1] = network.ReferenceY(n);
+    position[3 * n + 2] = network.ReferenceZ(n);
+  }
+  return position;
+}
+
+TEST(Surface3d, FullFccLatticeHasTwoTrianglesPerLayerSiteAndSixPerGap) {
+  // By hand: 2 triangles per site in each triangular layer, and across each
+  // gap between layers one triangle per in-layer bond of either layer (3 per
+  // site each): 16 (2 x 3 + 6 x 2) = 288 on 4 x 4 x 3. Every side of every
+  // triangle, unwrapped, is a unit bond.
+  const Network network = BuildNetwork(FccOptions(4, 4, 3, 0.0), 1);
+  const std::vector<SurfaceTriangle> triangles =
+      NetworkTriangles(network, ReferencePositions3d(network));
+  EXPECT_EQ(triangles.size(), 288u);
+  for (const SurfaceTriangle& t : triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int l = (k + 1) % 3;
+      const double side = std::sqrt((t.x[l] - t.x[k]) * (t.x[l] - t.x[k]) +
+                                    (t.y[l] - t.y[k]) * (t.y[l] - t.y[k]) +
+                                    (t.z[l] - t.z[k]) * (t.z[l] - t.z[k]));
+      EXPECT_NEAR(side, 1.0, 1e-12);
+    }
+  }
+}
+
+TEST(Surface3d, UnrelaxedFccLatticeIsFlatAtTheTopLayer) {
+  // The top layer's triangles tile the plane at z = (lz - 1) sqrt(2/3) and
+  // nothing lies higher.
+  const Network network = BuildNetwork(FccOptions(6, 4, 4, 0.0), 1);
+  const HeightImage image =
+      ExtractSurface3d(network, ReferencePositions3d(network), 8);
+  ASSERT_EQ(image.nx, 48);
+  ASSERT_EQ(image.ny, static_cast<int>(std::floor(4 * kRowHeight * 8)));
+  for (const double h : image.z) {
+    EXPECT_NEAR(h, 3 * std::sqrt(2.0 / 3.0), 1e-12);
+  }
+}
+
+TEST(Surface3d, RefusesA2dNetworkAndPositionsOfTheWrongSize) {
+  NetworkOptions options;
+  options.lx = 4;
+  options.ly = 3;
+  const Network flat = BuildNetwork(options, 1);
+  EXPECT_THROW(NetworkTriangles(flat, std::vector<double>(3 * 12)),
+               std::invalid_argument);
+  const Network network = BuildNetwork(FccOptions(4, 4, 2, 0.0), 1);
+  EXPECT_THROW(NetworkTriangles(network, std::vector<double>(2 * 32)),
                std::invalid_argument);
 }
 

@@ -241,4 +241,155 @@ HeightProfile ExtractSurface(const Network& network,
   return profile;
 }
 
+// ---------------------------------------------------------------------------
+// 3D
+
+std::vector<SurfaceTriangle> NetworkTriangles(
+    const Network& network, const std::vector<double>& position) {
+  if (network.dimension != 3) {
+    throw std::invalid_argument("NetworkTriangles: the network is not 3D");
+  }
+  const int64_t num_nodes = network.num_nodes();
+  if (position.size() != 3 * static_cast<size_t>(num_nodes)) {
+    throw std::invalid_argument("NetworkTriangles: position has " +
+                                std::to_string(position.size()) +
+                                " entries, the network needs 3 per node = " +
+                                std::to_string(3 * num_nodes));
+  }
+  // Each node's neighbours with the vector from it to their image joined by
+  // the spring: position difference plus the spring's image shifts (from a
+  // to b; negated from b to a).
+  struct Neighbour {
+    int32_t node;
+    double dx, dy, dz;
+  };
+  std::vector<std::vector<Neighbour>> neighbours(num_nodes);
+  const double period_x = network.period_x();
+  const double period_y = network.period_y();
+  for (int64_t s = 0; s < network.num_springs(); ++s) {
+    const int32_t a = network.spring_a[s];
+    const int32_t b = network.spring_b[s];
+    const double dx = position[3 * b] - position[3 * a] +
+                      network.spring_image_shift[s] * period_x;
+    const double dy = position[3 * b + 1] - position[3 * a + 1] +
+                      network.ImageShiftY(s) * period_y;
+    const double dz = position[3 * b + 2] - position[3 * a + 2];
+    neighbours[a].push_back({b, dx, dy, dz});
+    neighbours[b].push_back({a, -dx, -dy, -dz});
+  }
+  for (std::vector<Neighbour>& list : neighbours) {
+    std::sort(
+        list.begin(), list.end(),
+        [](const Neighbour& p, const Neighbour& q) { return p.node < q.node; });
+  }
+  std::vector<SurfaceTriangle> triangles;
+  for (int32_t a = 0; a < num_nodes; ++a) {
+    const std::vector<Neighbour>& around = neighbours[a];
+    for (size_t i = 0; i < around.size(); ++i) {
+      const int32_t b = around[i].node;
+      if (b <= a) continue;
+      for (size_t j = i + 1; j < around.size(); ++j) {
+        const int32_t c = around[j].node;
+        // b and c joined: a triangle a < b < c.
+        const std::vector<Neighbour>& of_b = neighbours[b];
+        const auto it = std::lower_bound(
+            of_b.begin(), of_b.end(), c,
+            [](const Neighbour& p, int32_t node) { return p.node < node; });
+        if (it == of_b.end() || it->node != c) continue;
+        SurfaceTriangle triangle;
+        triangle.x[0] = position[3 * a];
+        triangle.y[0] = position[3 * a + 1];
+        triangle.z[0] = position[3 * a + 2];
+        for (int k = 1; k < 3; ++k) {
+          const Neighbour& corner = k == 1 ? around[i] : around[j];
+          triangle.x[k] = triangle.x[0] + corner.dx;
+          triangle.y[k] = triangle.y[0] + corner.dy;
+          triangle.z[k] = triangle.z[0] + corner.dz;
+        }
+        triangles.push_back(triangle);
+      }
+    }
+  }
+  return triangles;
+}
+
+HeightImage SurfaceFromTriangles(const std::vector<SurfaceTriangle>& triangles,
+                                 double period_x, double period_y,
+                                 int samples_per_unit) {
+  if (samples_per_unit < 1 || !(period_x > 0.0) || !(period_y > 0.0)) {
+    throw std::invalid_argument(
+        "SurfaceFromTriangles: needs samples_per_unit >= 1 and positive "
+        "periods");
+  }
+  const double d = 1.0 / samples_per_unit;
+  const double columns = period_x * samples_per_unit;
+  if (std::fabs(columns - std::round(columns)) > 1e-9 * columns) {
+    throw std::invalid_argument("SurfaceFromTriangles: the sample spacing 1/" +
+                                std::to_string(samples_per_unit) +
+                                " must divide period_x");
+  }
+  HeightImage image;
+  image.nx = static_cast<int>(std::llround(columns));
+  image.ny = static_cast<int>(std::floor(period_y * samples_per_unit));
+  image.dx = d;
+  image.dy = d;
+  // -inf until a triangle crosses; the bare substrate (0) where none does.
+  image.z.assign(static_cast<size_t>(image.nx) * image.ny,
+                 -std::numeric_limits<double>::infinity());
+  const auto nx = static_cast<int64_t>(image.nx);
+  const auto ny = static_cast<int64_t>(image.ny);
+  for (const SurfaceTriangle& t : triangles) {
+    // Twice the signed area of the projection; edge-on triangles cross no
+    // vertical line.
+    const double ax = t.x[1] - t.x[0], ay = t.y[1] - t.y[0];
+    const double bx = t.x[2] - t.x[0], by = t.y[2] - t.y[0];
+    const double area = ax * by - ay * bx;
+    if (area == 0.0) continue;
+    const double x_low = std::min({t.x[0], t.x[1], t.x[2]});
+    const double x_high = std::max({t.x[0], t.x[1], t.x[2]});
+    const double y_low = std::min({t.y[0], t.y[1], t.y[2]});
+    const double y_high = std::max({t.y[0], t.y[1], t.y[2]});
+    // The y images of the triangle that can reach [0, ny d): shifted by
+    // whole periods so that y_low lies in [0, period_y), then also one
+    // period down.
+    const double y_shift = -std::floor(y_low / period_y) * period_y;
+    const int64_t m_low = static_cast<int64_t>(std::ceil(x_low / d));
+    const int64_t m_high = static_cast<int64_t>(std::floor(x_high / d));
+    for (const double shift : {y_shift, y_shift - period_y}) {
+      const int64_t n_low = std::max<int64_t>(
+          0, static_cast<int64_t>(std::ceil((y_low + shift) / d)));
+      const int64_t n_high = std::min<int64_t>(
+          ny - 1, static_cast<int64_t>(std::floor((y_high + shift) / d)));
+      for (int64_t n = n_low; n <= n_high; ++n) {
+        const double py = n * d - shift - t.y[0];
+        for (int64_t m = m_low; m <= m_high; ++m) {
+          const double px = m * d - t.x[0];
+          // Barycentric coordinates of the sample in the projection.
+          const double u = (px * by - py * bx) / area;
+          const double v = (ax * py - ay * px) / area;
+          if (u < 0.0 || v < 0.0 || u + v > 1.0) continue;
+          const double z =
+              t.z[0] + u * (t.z[1] - t.z[0]) + v * (t.z[2] - t.z[0]);
+          int64_t column = m % nx;
+          if (column < 0) column += nx;
+          double& h = image.z[static_cast<size_t>(n * nx + column)];
+          h = std::max(h, z);
+        }
+      }
+    }
+  }
+  for (double& h : image.z) {
+    if (std::isinf(h)) h = 0.0;
+  }
+  return image;
+}
+
+HeightImage ExtractSurface3d(const Network& network,
+                             const std::vector<double>& position,
+                             int samples_per_unit) {
+  return SurfaceFromTriangles(NetworkTriangles(network, position),
+                              network.period_x(), network.period_y(),
+                              samples_per_unit);
+}
+
 }  // namespace gelnet

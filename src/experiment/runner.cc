@@ -126,10 +126,10 @@ void PrepareRunDirectory(const ExperimentConfig& config,
                          const std::string& out_dir, bool overwrite) {
   if (config.network.dimension == 3) {
     throw RunSetupError(
-        "network.dimension 3: the 3D network is built (BuildNetwork) but an "
-        "experiment cannot yet relax and analyse it (issue 28: the 3D "
-        "energy kernels and the surface h(x, y) are still to come); nothing "
-        "was written");
+        "network.dimension 3: the 3D network is built (BuildNetwork) and "
+        "relaxed by lbfgs (Relax), but an experiment cannot yet analyse and "
+        "write it (issue 28: the surface h(x, y) and the 3D outputs are "
+        "still to come); nothing was written");
   }
   for (size_t i = 0; i < config.vacancy_concentrations.size(); ++i) {
     for (size_t k = 0; k < i; ++k) {

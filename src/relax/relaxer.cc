@@ -247,13 +247,19 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
                    const IterationObserver& observer) {
   std::string error;
   if (!requested.IsValid(&error)) throw std::invalid_argument(error);
-  if (network.dimension != 2) {
+  // 3D (network.dimension 3): only the Ceres residual path, whose costs
+  // and energy kernels are written for both dimensions; gelnet's own
+  // kernels (fused energy, Hessian assembly, preconditioner) are 2D.
+  if (network.dimension == 3 && requested.minimizer != MinimizerType::kLbfgs) {
     throw std::invalid_argument(
-        "a network of dimension " + std::to_string(network.dimension) +
-        ": the minimisers relax 2D networks only (the 3D energy kernels of "
-        "issue 28 are still to come)");
+        std::string("relax.minimizer ") +
+        MinimizerTypeToString(requested.minimizer) +
+        " relaxes 2D networks only; a 3D network (network.dimension 3) is "
+        "relaxed by lbfgs");
   }
-  const size_t size = 2 * static_cast<size_t>(network.num_nodes());
+  const int64_t dimension = network.dimension == 3 ? 3 : 2;
+  const size_t size =
+      static_cast<size_t>(dimension) * static_cast<size_t>(network.num_nodes());
   RelaxOptions options = requested;
   if (resume != nullptr) {
     if (resume->minimizer != requested.minimizer) {
@@ -278,12 +284,13 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
   if (displacement->size() != size) {
     throw std::invalid_argument(
         "displacement has " + std::to_string(displacement->size()) +
-        " entries, the network needs 2 per node = " + std::to_string(size));
+        " entries, the network needs " + std::to_string(dimension) +
+        " per node = " + std::to_string(size));
   }
   for (int64_t n = 0; n < network.num_nodes(); ++n) {
-    if (network.node_fixed[n]) {
-      (*displacement)[2 * n] = 0.0;
-      (*displacement)[2 * n + 1] = 0.0;
+    if (!network.node_fixed[n]) continue;
+    for (int64_t c = 0; c < dimension; ++c) {
+      (*displacement)[dimension * n + c] = 0.0;
     }
   }
 

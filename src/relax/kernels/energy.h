@@ -69,6 +69,19 @@ inline double EvaluateSpring(double dx, double dy, double rest_length,
   return SpringEnergy(stiffness, stretch);
 }
 
+// The same spring in 3D, d = (dx, dy, dz):
+//   E = (1/2) k (l - l0)^2,   dE/dd = k (l - l0) d / l,   l = |d|.
+inline double EvaluateSpring(double dx, double dy, double dz,
+                             double rest_length, double stiffness,
+                             double* gradient_x, double* gradient_y,
+                             double* gradient_z) {
+  const double length = SpringLength(dx, dy, dz);
+  const double stretch = SpringStretch(length, rest_length);
+  SpringGradient(dx, dy, dz, SpringTension(stiffness, stretch), length,
+                 gradient_x, gradient_y, gradient_z);
+  return SpringEnergy(stiffness, stretch);
+}
+
 // The bond vector of spring s for node displacements u (2 per node):
 //   d_s = D_s + u_b - u_a,
 // D_s the exact reference vector of the spring's orientation. Forming d from
@@ -84,6 +97,18 @@ inline void SpringVector(const Network& network, int64_t s, const double* u,
   *dy += u[2 * b + 1] - u[2 * a + 1];
 }
 
+// The same in 3D, u with 3 per node: d_s = D_s + u_b - u_a, D_s of the FCC
+// orientation (lattice.h).
+inline void SpringVector(const Network& network, int64_t s, const double* u,
+                         double* dx, double* dy, double* dz) {
+  ReferenceBondVector(network.spring_direction[s], dx, dy, dz);
+  const int64_t a = network.spring_a[s];
+  const int64_t b = network.spring_b[s];
+  *dx += u[3 * b] - u[3 * a];
+  *dy += u[3 * b + 1] - u[3 * a + 1];
+  *dz += u[3 * b + 2] - u[3 * a + 2];
+}
+
 // Relaxed position of node n: reference position plus displacement.
 inline void NodePosition(const Network& network, int64_t n, const double* u,
                          double* x, double* y) {
@@ -96,7 +121,8 @@ inline void NodePosition(const Network& network, int64_t n, const double* u,
 // summed with compensation (the weight terms only if g = network.gravity is
 // not 0). If gradient is not null it is resized to 2 num_nodes and receives
 // dE/du: the springs' gradient plus g on the y component of every free node,
-// zeros on fixed nodes.
+// zeros on fixed nodes. In 3D (network.dimension 3) u and the gradient have
+// 3 components per node and there is no weight.
 double NetworkEnergy(const Network& network, const std::vector<double>& u,
                      std::vector<double>* gradient);
 
@@ -105,7 +131,8 @@ double NetworkEnergy(const Network& network, const std::vector<double>& u,
 // gravity.
 double GravityEnergy(const Network& network, const std::vector<double>& u);
 
-// max |dE/du_i| over the coordinates of free nodes.
+// max |dE/du_i| over the coordinates of free nodes (network.dimension per
+// node).
 double MaxFreeForce(const Network& network,
                     const std::vector<double>& gradient);
 

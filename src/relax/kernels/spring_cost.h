@@ -98,6 +98,83 @@ class FixedEndSpringCost final : public ceres::SizedCostFunction<1, 2> {
   double sqrt_stiffness_ = 0.0;
 };
 
+// The 3D spring between two free nodes, parameterised by their
+// displacements u_a, u_b (3 each):
+//   d = D + u_b - u_a,   r = sqrt(k) (|d| - l0),   so (1/2) r^2 = E_spring,
+//   dr/du_b = sqrt(k) d / |d| = -dr/du_a;
+// zero Jacobian at |d| = 0.
+class SpringCost3d final : public ceres::SizedCostFunction<1, 3, 3> {
+ public:
+  SpringCost3d() = default;
+  void Set(double reference_dx, double reference_dy, double reference_dz,
+           double rest_length, double stiffness) {
+    reference_[0] = reference_dx;
+    reference_[1] = reference_dy;
+    reference_[2] = reference_dz;
+    rest_length_ = rest_length;
+    sqrt_stiffness_ = SpringResidualScale(stiffness);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* u_a = parameters[0];
+    const double* u_b = parameters[1];
+    double d[3];
+    for (int c = 0; c < 3; ++c) d[c] = reference_[c] + u_b[c] - u_a[c];
+    const double length = SpringLength(d[0], d[1], d[2]);
+    const double stretch = SpringStretch(length, rest_length_);
+    residuals[0] = SpringResidual(sqrt_stiffness_, stretch);
+    if (jacobians == nullptr) return true;
+    const double scale = LengthGradientScale(sqrt_stiffness_, length);
+    for (int c = 0; c < 3; ++c) {
+      if (jacobians[0] != nullptr) jacobians[0][c] = -scale * d[c];
+      if (jacobians[1] != nullptr) jacobians[1][c] = scale * d[c];
+    }
+    return true;
+  }
+
+ private:
+  double reference_[3] = {0.0, 0.0, 0.0};
+  double rest_length_ = 0.0;
+  double sqrt_stiffness_ = 0.0;
+};
+
+// The 3D spring with one fixed end, parameterised by the free end's
+// displacement u (3):
+//   d = D' + u,   r = sqrt(k) (|d| - l0),   dr/du = sqrt(k) d / |d|,
+// D' the reference vector from the fixed end to the free one.
+class FixedEndSpringCost3d final : public ceres::SizedCostFunction<1, 3> {
+ public:
+  FixedEndSpringCost3d() = default;
+  void Set(double reference_dx, double reference_dy, double reference_dz,
+           double rest_length, double stiffness) {
+    reference_[0] = reference_dx;
+    reference_[1] = reference_dy;
+    reference_[2] = reference_dz;
+    rest_length_ = rest_length;
+    sqrt_stiffness_ = SpringResidualScale(stiffness);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* u = parameters[0];
+    double d[3];
+    for (int c = 0; c < 3; ++c) d[c] = reference_[c] + u[c];
+    const double length = SpringLength(d[0], d[1], d[2]);
+    const double stretch = SpringStretch(length, rest_length_);
+    residuals[0] = SpringResidual(sqrt_stiffness_, stretch);
+    if (jacobians == nullptr || jacobians[0] == nullptr) return true;
+    const double scale = LengthGradientScale(sqrt_stiffness_, length);
+    for (int c = 0; c < 3; ++c) jacobians[0][c] = scale * d[c];
+    return true;
+  }
+
+ private:
+  double reference_[3] = {0.0, 0.0, 0.0};
+  double rest_length_ = 0.0;
+  double sqrt_stiffness_ = 0.0;
+};
+
 // The weight of a free node (gravity_law.h) as a least-squares residual,
 // parameterised by the node's displacement u:
 //   h = (u_y - u_ref) + M,   r = sqrt(2 g h),   dr/du = (0, g / r),

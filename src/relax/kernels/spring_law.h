@@ -154,6 +154,65 @@ inline SpringHessianBlock SpringHessianOf(double dx, double dy, double length,
   return block;
 }
 
+// ---------------------------------------------------------------------------
+// The same law in 3D (network.dimension 3): d = (dx, dy, dz). Only the
+// length and the direction gain a component; stretch, energy, tension and
+// residual are the functions above.
+
+// l = |d| = sqrt(dx^2 + dy^2 + dz^2).
+inline double SpringLength(double dx, double dy, double dz) {
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+// dE/dd = T d / l, T = k (l - l0); zero at l = 0 (a valid subgradient).
+inline void SpringGradient(double dx, double dy, double dz, double tension,
+                           double length, double* gradient_x,
+                           double* gradient_y, double* gradient_z) {
+  if (length > 0.0) {
+    const double scale = tension / length;
+    *gradient_x = scale * dx;
+    *gradient_y = scale * dy;
+    *gradient_z = scale * dz;
+  } else {
+    *gradient_x = 0.0;
+    *gradient_y = 0.0;
+    *gradient_z = 0.0;
+  }
+}
+
+// The symmetric 3 x 3 block d^2E/dd^2 of one spring in 3D.
+struct SpringHessianBlock3d {
+  double xx, xy, xz, yy, yz, zz;
+};
+
+// As SpringHessianOf in 3D:
+//   d^2E/dd^2 = k [ g I + (1 - g) n n^T ],   g = 1 - l0/l,   n = d/l,
+// g clipped to at least transverse_floor for kClipped; k I at l = 0.
+inline SpringHessianBlock3d SpringHessian3dOf(double dx, double dy, double dz,
+                                              double length, double rest_length,
+                                              double stiffness,
+                                              HessianKind kind,
+                                              double transverse_floor = 0.0) {
+  const double k = stiffness;
+  SpringHessianBlock3d block{k, 0.0, 0.0, k, 0.0, k};
+  if (length > 0.0) {
+    const double nx = dx / length, ny = dy / length, nz = dz / length;
+    double geometric = 1.0 - rest_length / length;
+    if (kind == HessianKind::kClipped) {
+      geometric = std::max(transverse_floor, geometric);
+    }
+    // Factored as in SpringHessianOf, so that in the plane z = 0 the xx, xy
+    // and yy entries are the 2D block's bit for bit.
+    block.xx = k * (geometric + (1.0 - geometric) * nx * nx);
+    block.xy = k * (1.0 - geometric) * nx * ny;
+    block.xz = k * (1.0 - geometric) * nx * nz;
+    block.yy = k * (geometric + (1.0 - geometric) * ny * ny);
+    block.yz = k * (1.0 - geometric) * ny * nz;
+    block.zz = k * (geometric + (1.0 - geometric) * nz * nz);
+  }
+  return block;
+}
+
 }  // namespace gelnet
 
 #endif  // GELNET_RELAX_KERNELS_SPRING_LAW_H_

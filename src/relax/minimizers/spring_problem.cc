@@ -26,8 +26,15 @@ SpringProblem::SpringProblem(const Network& network, std::vector<double>* u)
     }
   }
   const int64_t num_weights = static_cast<int64_t>(weight_nodes_.size());
-  spring_costs_ = std::make_unique<SpringCost[]>(num_two_free);
-  fixed_end_costs_ = std::make_unique<FixedEndSpringCost[]>(num_one_free);
+  const bool three_d = network.dimension == 3;
+  const int64_t dimension = three_d ? 3 : 2;
+  spring_costs_ = std::make_unique<SpringCost[]>(three_d ? 0 : num_two_free);
+  fixed_end_costs_ =
+      std::make_unique<FixedEndSpringCost[]>(three_d ? 0 : num_one_free);
+  spring_costs_3d_ =
+      std::make_unique<SpringCost3d[]>(three_d ? num_two_free : 0);
+  fixed_end_costs_3d_ =
+      std::make_unique<FixedEndSpringCost3d[]>(three_d ? num_one_free : 0);
   weight_costs_ = std::make_unique<WeightCost[]>(num_weights);
   references_ = std::make_unique<ReferencedEnergyLoss[]>(
       num_two_free + num_one_free + num_weights);
@@ -42,12 +49,37 @@ SpringProblem::SpringProblem(const Network& network, std::vector<double>* u)
   double* displacement = u->data();
   for (int64_t n = 0; n < network.num_nodes(); ++n) {
     if (!network.node_fixed[n]) {
-      problem_->AddParameterBlock(displacement + 2 * n, 2);
+      problem_->AddParameterBlock(displacement + dimension * n,
+                                  static_cast<int>(dimension));
     }
   }
   int64_t next_spring_cost = 0;
   int64_t next_fixed_end_cost = 0;
-  for (int64_t s = 0; s < network.num_springs(); ++s) {
+  for (int64_t s = 0; three_d && s < network.num_springs(); ++s) {
+    const int64_t a = network.spring_a[s];
+    const int64_t b = network.spring_b[s];
+    const bool a_free = !network.node_fixed[a];
+    const bool b_free = !network.node_fixed[b];
+    double dx, dy, dz;
+    ReferenceBondVector(network.spring_direction[s], &dx, &dy, &dz);
+    ReferencedEnergyLoss* loss = &references_[blocks_.size()];
+    if (a_free && b_free) {
+      SpringCost3d* cost = &spring_costs_3d_[next_spring_cost++];
+      cost->Set(dx, dy, dz, network.rest_length[s], network.stiffness[s]);
+      problem_->AddResidualBlock(cost, loss, displacement + 3 * a,
+                                 displacement + 3 * b);
+      blocks_.push_back({cost, {displacement + 3 * a, displacement + 3 * b}});
+    } else if (a_free || b_free) {
+      const double sign = b_free ? 1.0 : -1.0;
+      double* free_end = displacement + 3 * (b_free ? b : a);
+      FixedEndSpringCost3d* cost = &fixed_end_costs_3d_[next_fixed_end_cost++];
+      cost->Set(sign * dx, sign * dy, sign * dz, network.rest_length[s],
+                network.stiffness[s]);
+      problem_->AddResidualBlock(cost, loss, free_end);
+      blocks_.push_back({cost, {free_end, nullptr}});
+    }
+  }
+  for (int64_t s = 0; !three_d && s < network.num_springs(); ++s) {
     const int64_t a = network.spring_a[s];
     const int64_t b = network.spring_b[s];
     const bool a_free = !network.node_fixed[a];

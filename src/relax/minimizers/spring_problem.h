@@ -82,6 +82,9 @@ class SpringProblem {
   const Network& network_;
   std::unique_ptr<SpringCost[]> spring_costs_;
   std::unique_ptr<FixedEndSpringCost[]> fixed_end_costs_;
+  // The same in 3D (network.dimension 3; the 2D arrays are then empty).
+  std::unique_ptr<SpringCost3d[]> spring_costs_3d_;
+  std::unique_ptr<FixedEndSpringCost3d[]> fixed_end_costs_3d_;
   // One per free node with gravity, in node order: blocks_[num_spring_blocks_
   // + i] is weight_costs_[i] of free node weight_nodes_[i].
   std::unique_ptr<WeightCost[]> weight_costs_;
