@@ -399,6 +399,26 @@ TEST(Runner, RejectsATaskThatDoesNotExistBeforeWritingAnything) {
   EXPECT_FALSE(Exists(options.out_dir));
 }
 
+TEST(Runner, RefusesAThreeDimensionalExperimentBeforeWritingAnything) {
+  // The 3D network is built and relaxed, but an experiment's outputs are not
+  // yet written for it (docs/model.md, "The three-dimensional model").
+  const ExperimentConfig config = ParseExperimentConfig(
+      "network: {dimension: 3, lx: 4, ly: 4, lz: 2}\n"
+      "relax: {minimizer: lbfgs, quiet: true, threads: 1}\n",
+      "three_d.yaml");
+  RunOptions options;
+  options.out_dir = FreshDirectory("three_d");
+  try {
+    RunExperiment(config, options);
+    ADD_FAILURE() << "a 3D experiment ran";
+  } catch (const RunSetupError& e) {
+    EXPECT_NE(std::string(e.what()).find("network.dimension 3"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(Exists(options.out_dir));
+}
+
 TEST(Tasks, CsvListsEveryTaskWithItsState) {
   const ExperimentConfig config = SmallConfig();
   RunOptions options;
