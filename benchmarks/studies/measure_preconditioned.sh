@@ -44,6 +44,9 @@ variant_sets() {
     pcl_half) echo "relax.minimizer=preconditioned_lbfgs relax.factor_precision=half" ;;
     pcl_single) echo "relax.minimizer=preconditioned_lbfgs relax.factor_precision=single" ;;
     pcl_warmup300) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioned_warmup_iterations=300" ;;
+    # Plain L-BFGS until max force 1e-2, then preconditioned (issue 27, the
+    # c = 0 question).
+    pcl_warmup_force_1e-2) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioned_warmup_force=1e-2 relax.preconditioned_warmup_iterations=0" ;;
     pcl_rank20) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioned_lbfgs_rank=20" ;;
     pcl_openblas) echo "relax.minimizer=preconditioned_lbfgs" ;;
     pcl_1thread) echo "relax.minimizer=preconditioned_lbfgs relax.threads=1" ;;

@@ -19,8 +19,12 @@
 # the directory, so then use a new OUT or benchmarks/studies/paired_statistics.py
 # directly). Env: REALIZATIONS
 # (16), CONCENTRATIONS (the nine of Table I), GELNET (build/gelnet), MAX_WALL
-# per network (600 s). The reference runs beside the variants (which run one
-# after another), one thread each.
+# per network (600 s), SEED (the experiment seed; default the config's,
+# 12345), REFERENCE (a stored reference CSV#RUN, e.g.
+# data/relax_vacancies/paired_64x48_networks.csv#fused_lbfgs, compared
+# against instead of running fused_lbfgs again; it must be of the same seed,
+# size and realisations). The reference runs beside the variants (which run
+# one after another), one thread each.
 set -euo pipefail
 usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
 case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
@@ -48,21 +52,26 @@ run() {
     --set network.realizations="${REALIZATIONS:-16}" --set relax.threads=1 \
     --set relax.max_iterations=100000000 \
     --set relax.max_wall_seconds="${MAX_WALL:-600}" \
+    ${SEED:+--set seed="$SEED"} \
     --set output.network=false "${sets[@]}" >> "$out/$name.log" 2>&1
   echo "== $name done ($(date -u +%H:%M:%S))"
 }
 names=()
-(
-  run fused_lbfgs relax.minimizer=fused_lbfgs
-) &
-reference_pid=$!
+reference=${REFERENCE:-$out/fused_lbfgs}
+reference_pid=
+if [ -z "${REFERENCE:-}" ]; then
+  (
+    run fused_lbfgs relax.minimizer=fused_lbfgs
+  ) &
+  reference_pid=$!
+fi
 for spec in "${variants[@]}"; do
   name=${spec%%=*}
   IFS=, read -ra sets <<< "${spec#*=}"
   run "$name" "${sets[@]}"
   names+=("$out/$name")
 done
-wait "$reference_pid"
-/usr/bin/python3 "$root/benchmarks/studies/paired_statistics.py" "$out/fused_lbfgs" \
+[ -z "$reference_pid" ] || wait "$reference_pid"
+/usr/bin/python3 "$root/benchmarks/studies/paired_statistics.py" "$reference" \
   "${names[@]}" --gelnet "$gelnet" --csv "$out/paired_statistics.csv" \
   --networks-csv "$out/paired_networks.csv"
