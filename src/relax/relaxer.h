@@ -463,6 +463,14 @@ struct PreconditionerOptions {
     // The free nodes the shift acts on: all, or only those of floppy parts
     // (ShiftScope::kFloppy; the rigid ones then get intact.shift).
     ShiftScope shift_scope;
+    // The shift of the first factorisation only (until the first refresh),
+    // in place of `shift`; 0 = `shift` from the start. A large first shift
+    // leaves the modes softer than it (wavelengths beyond about
+    // 1 / sqrt(initial_shift) spacings) to plain-gradient-like steps while
+    // the short ones are preconditioned, so that the local frustration
+    // relaxes first, as under plain L-BFGS (issue 27, the c = 0 question).
+    // Requires >= 0.
+    double initial_shift = 0.0;
   };
   PerNetwork intact{1e-6, 0, 0, 0.0, ShiftScope::kAll};
   // With vacancies: the shift on the floppy nodes only, the floor on every

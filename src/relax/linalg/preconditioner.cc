@@ -15,6 +15,7 @@ CholeskyPreconditioner::CholeskyPreconditioner(const Network& network,
       shift_(options.preconditioned.ForNetwork(network).shift),
       transverse_floor_(
           options.preconditioned.ForNetwork(network).transverse_stiffness),
+      initial_shift_(options.preconditioned.ForNetwork(network).initial_shift),
       options_(options) {
   // The pebble game (network/rigidity.h) finds the parts not rigid with a
   // substrate: the fixed nodes as one immovable body, a finite framework's
@@ -54,13 +55,17 @@ bool CholeskyPreconditioner::Refresh(const double* x) {
     ok = factor_->Factorize(hessian_);
     if (ok) ++full_factorizations_;
   }
+  // The first factorisation may have a shift of its own (initial_shift).
+  const bool first = factorizations_ == 0 && initial_shift_ > 0.0;
   for (int attempt = 0; attempt < 6 && !ok; ++attempt) {
-    hessian_.Assemble(x, HessianKind::kClipped, shift_, transverse_floor_,
-                      floppy_.empty() ? nullptr : &floppy_, rigid_shift_);
+    hessian_.Assemble(x, HessianKind::kClipped, first ? initial_shift_ : shift_,
+                      transverse_floor_, floppy_.empty() ? nullptr : &floppy_,
+                      rigid_shift_);
     ++factorizations_;
     ok = factor_->Factorize(hessian_);
     if (!ok) {
       shift_ *= 100.0;
+      initial_shift_ *= 100.0;
       rigid_shift_ *= 100.0;
     }
   }

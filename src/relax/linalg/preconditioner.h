@@ -65,6 +65,9 @@ class CholeskyPreconditioner final : public Preconditioner {
   SpringHessian hessian_;
   double shift_;
   double transverse_floor_;
+  // PerNetwork::initial_shift: the shift of the first factorisation (0:
+  // shift_).
+  double initial_shift_;
   // shift_scope floppy: per free node 1 if it is in a floppy part (gets
   // shift_), 0 if rigid with the substrate (gets rigid_shift_).
   std::vector<uint8_t> floppy_;
