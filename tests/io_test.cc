@@ -226,6 +226,8 @@ RealizationResult SampleResult() {
   result.relax.linear_solver_seconds = 0.75;
   result.relax.solve_seconds = 1.0 / 3.0;
   result.relax.flow_steps = 1234;
+  result.relax.hessian_vector_products = 98765;
+  result.relax.rejected_steps = 43;
   result.relax.flow_rejected_steps = 56;
   result.relax.flow_time = 1.0 / 9.0 * 1e6;
   result.relax.refreshes.push_back({1200, 1.0 / 7.0, 1.0 / 7.0, 9.5e-3});
@@ -265,6 +267,9 @@ TEST(SummaryFile, RoundTripsEveryFieldExactly) {
             result.relax.linear_solver_seconds);
   EXPECT_EQ(read.relax.solve_seconds, result.relax.solve_seconds);
   EXPECT_EQ(read.relax.flow_steps, result.relax.flow_steps);
+  EXPECT_EQ(read.relax.hessian_vector_products,
+            result.relax.hessian_vector_products);
+  EXPECT_EQ(read.relax.rejected_steps, result.relax.rejected_steps);
   EXPECT_EQ(read.relax.flow_rejected_steps, result.relax.flow_rejected_steps);
   EXPECT_EQ(read.relax.flow_time, result.relax.flow_time);
   ASSERT_EQ(read.relax.refreshes.size(), result.relax.refreshes.size());

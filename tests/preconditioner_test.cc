@@ -1,6 +1,7 @@
 // Tests of the spring Hessian, the CHOLMOD factor and its triangular solves,
 // the preconditioned function of preconditioned_lbfgs, its refresh rule, and
-// the jacobi and newton variants.
+// the jacobi and newton variants, and the Steihaug-Toint subproblem of
+// newton_trust_region.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -16,6 +17,7 @@
 #include "relax/kernels/fused_energy.h"
 #include "relax/kernels/spring_hessian.h"
 #include "relax/linalg/sparse_cholesky.h"
+#include "relax/linalg/steihaug_cg.h"
 #include "relax/linalg/supernodal_kernels.h"
 #include "relax/minimizers/preconditioned_lbfgs.h"
 #include "relax/relaxer.h"
@@ -88,6 +90,50 @@ Network TwoSprings() {
   network.rest_length = {2.0, 0.5};
   network.stiffness = {0.5, 2.0};
   return network;
+}
+
+TEST(SpringHessian, ProductIsTheFiniteDifferenceOfTheGradientAlongV) {
+  // newton_trust_region's model curvature: H v by Multiply() on the
+  // assembled kFull values must be the directional derivative of the fused
+  // gradient, (g(x + h v) - g(x - h v)) / 2h, to O(h^2) plus rounding, at
+  // a strained point of a network with vacancies (compressed springs: H
+  // indefinite) and of a periodic one.
+  for (const bool periodic : {false, true}) {
+    SCOPED_TRACE(periodic ? "periodic" : "substrate");
+    const Network network = periodic ? MakePeriodicNetwork(8, 6, 0.2, 3)
+                                     : MakeNetwork(9, 7, 0.2, 3);
+    const FusedEnergy energy(network, 1);
+    const int64_t n = energy.num_parameters();
+    const std::vector<double> x = RandomVector(n, 0.2, 5);
+    const std::vector<double> v = RandomVector(n, 1.0, 6);
+    SpringHessian hessian(network);
+    hessian.Assemble(x.data(), HessianKind::kFull, 0.0);
+    std::vector<double> hv(n);
+    hessian.Multiply(v.data(), hv.data());
+    const double h = 1e-5;
+    std::vector<double> xp(n), xm(n), gp(n), gm(n);
+    for (int64_t i = 0; i < n; ++i) {
+      xp[i] = x[i] + h * v[i];
+      xm[i] = x[i] - h * v[i];
+    }
+    energy.Evaluate(xp.data(), gp.data());
+    energy.Evaluate(xm.data(), gm.data());
+    double largest = 0.0;
+    for (int64_t i = 0; i < n; ++i) {
+      const double fd = (gp[i] - gm[i]) / (2 * h);
+      largest = std::max(largest, std::fabs(hv[i]));
+      EXPECT_NEAR(hv[i], fd, 1e-6 * (1.0 + std::fabs(fd)))
+          << "coordinate " << i;
+    }
+    EXPECT_GT(largest, 1.0);  // a product that is there to check
+    // The same as the dense matrix of the stored triangle times v.
+    const auto a = Dense(hessian);
+    for (int64_t i = 0; i < n; ++i) {
+      double sum = 0.0;
+      for (int64_t j = 0; j < n; ++j) sum += a[i][j] * v[j];
+      EXPECT_NEAR(hv[i], sum, 1e-12 * (1.0 + std::fabs(sum)));
+    }
+  }
 }
 
 TEST(SpringHessian, TwoSpringBlocksMatchTheHandComputedClippedAndFullForms) {
@@ -1284,6 +1330,127 @@ TEST(PreconditionedLbfgs, NetworksWithVacanciesGetTheVacancyKeys) {
   // were after a network with vacancies.
   EXPECT_EQ(options.preconditioned.intact.shift, 1e-6);
   EXPECT_EQ(options.preconditioned.ForNetwork(intact_network).shift, 1e-6);
+}
+
+// A dense symmetric operator for the subproblem tests.
+LinearOperator DenseOperator(const std::vector<std::vector<double>>& a) {
+  return [a](const double* v, double* y) {
+    for (size_t i = 0; i < a.size(); ++i) {
+      y[i] = 0.0;
+      for (size_t j = 0; j < a.size(); ++j) y[i] += a[i][j] * v[j];
+    }
+  };
+}
+
+// The model m(p) = g'p + p'A p / 2 and the P-norm, computed directly.
+double Model(const std::vector<std::vector<double>>& a,
+             const std::vector<double>& g, const std::vector<double>& p) {
+  double m = 0.0;
+  for (size_t i = 0; i < g.size(); ++i) {
+    m += g[i] * p[i];
+    for (size_t j = 0; j < g.size(); ++j) m += 0.5 * p[i] * a[i][j] * p[j];
+  }
+  return m;
+}
+
+TEST(SteihaugCg, WithAWideRadiusItIsPreconditionedCgOnTheNewtonSystem) {
+  // A positive definite A and a diagonal P: far inside the region the step
+  // solves A p = -g to the relative tolerance (in the P^-1 norm), and the
+  // reported model value, curvature and P-norm are those of the step.
+  const int n = 12;
+  std::mt19937_64 engine(7);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<std::vector<double>> b(n, std::vector<double>(n)), a = b;
+  for (auto& row : b)
+    for (double& value : row) value = uniform(engine);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < n; ++k) a[i][j] += b[k][i] * b[k][j];
+    }
+    a[i][i] += 0.1 * (i + 1);
+  }
+  std::vector<double> g(n), diagonal(n), p(n);
+  for (int i = 0; i < n; ++i) {
+    g[i] = uniform(engine);
+    diagonal[i] = a[i][i];
+  }
+  const LinearOperator precondition = [&](const double* r, double* z) {
+    for (int i = 0; i < n; ++i) z[i] = r[i] / diagonal[i];
+  };
+  SteihaugOptions options;
+  options.relative_tolerance = 1e-10;
+  options.max_iterations = 200;
+  const SteihaugResult result = SolveTrustRegionSubproblem(
+      n, g.data(), DenseOperator(a), precondition, 1e6, options, p.data());
+  EXPECT_EQ(result.exit, SteihaugExit::kConverged);
+  EXPECT_GE(result.products, 2);
+  std::vector<double> residual(n);
+  DenseOperator(a)(p.data(), residual.data());
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(residual[i], -g[i], 1e-8);
+  EXPECT_NEAR(result.model_value, Model(a, g, p), 1e-10);
+  double pp = 0.0;
+  for (int i = 0; i < n; ++i) pp += diagonal[i] * p[i] * p[i];
+  EXPECT_NEAR(result.step_norm, std::sqrt(pp), 1e-9 * std::sqrt(pp));
+  EXPECT_LT(result.model_value, 0.0);
+}
+
+TEST(SteihaugCg, NegativeCurvatureIsFollowedToTheBoundary) {
+  // A = diag(1, -1, 2): along the second axis the model has no minimum.
+  // The step must end on the boundary ||p||_P = radius (P = I here) with a
+  // model value below that of the Cauchy point, and say why it stopped.
+  const std::vector<std::vector<double>> a = {
+      {1.0, 0.0, 0.0}, {0.0, -1.0, 0.0}, {0.0, 0.0, 2.0}};
+  const std::vector<double> g = {1.0, 0.5, -1.0};
+  const LinearOperator identity = [](const double* r, double* z) {
+    for (int i = 0; i < 3; ++i) z[i] = r[i];
+  };
+  for (const double radius : {0.3, 2.0, 50.0}) {
+    SCOPED_TRACE(radius);
+    std::vector<double> p(3);
+    const SteihaugResult result =
+        SolveTrustRegionSubproblem(3, g.data(), DenseOperator(a), identity,
+                                   radius, SteihaugOptions(), p.data());
+    const double norm = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    EXPECT_NEAR(norm, radius, 1e-12 * radius);
+    EXPECT_NEAR(result.step_norm, radius, 1e-12 * radius);
+    EXPECT_TRUE(result.exit == SteihaugExit::kNegativeCurvature ||
+                result.exit == SteihaugExit::kBoundary)
+        << SteihaugExitToString(result.exit);
+    EXPECT_NEAR(result.model_value, Model(a, g, p),
+                1e-12 * (1 + radius * radius));
+    // The Cauchy point: the model's minimum along -g within the region
+    // (g'A g = 1 - 0.25 + 2 = 2.75 > 0).
+    const double gg = 1.0 + 0.25 + 1.0, gag = 2.75;
+    const double t = std::min(gg / gag, radius / std::sqrt(gg));
+    const double cauchy = -t * gg + 0.5 * t * t * gag;
+    EXPECT_LE(result.model_value, cauchy + 1e-12);
+  }
+  // With a wide radius the iterates leave along the negative-curvature
+  // axis: the step grows with the radius instead of converging.
+  std::vector<double> p(3);
+  const SteihaugResult wide =
+      SolveTrustRegionSubproblem(3, g.data(), DenseOperator(a), identity, 50.0,
+                                 SteihaugOptions(), p.data());
+  EXPECT_EQ(wide.exit, SteihaugExit::kNegativeCurvature);
+  EXPECT_GT(std::fabs(p[1]), 0.8 * 50.0);
+}
+
+TEST(SteihaugCg, AZeroGradientGivesAZeroStep) {
+  const std::vector<std::vector<double>> a = {{2.0, 0.0}, {0.0, 3.0}};
+  const std::vector<double> g = {0.0, 0.0};
+  std::vector<double> p = {1.0, 1.0};
+  const LinearOperator identity = [](const double* r, double* z) {
+    z[0] = r[0];
+    z[1] = r[1];
+  };
+  const SteihaugResult result =
+      SolveTrustRegionSubproblem(2, g.data(), DenseOperator(a), identity, 1.0,
+                                 SteihaugOptions(), p.data());
+  EXPECT_EQ(result.exit, SteihaugExit::kZeroGradient);
+  EXPECT_EQ(result.products, 0);
+  EXPECT_EQ(p[0], 0.0);
+  EXPECT_EQ(p[1], 0.0);
+  EXPECT_EQ(result.model_value, 0.0);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "glog/logging.h"
 #include "gtest/gtest.h"
 #include "network/network.h"
+#include "network/rigidity.h"
 #include "relax/kernels/energy.h"
 #include "relax/kernels/fused_energy.h"
 #include "relax/kernels/thread_pool.h"
@@ -638,9 +639,10 @@ INSTANTIATE_TEST_SUITE_P(Minimizers, RelaxEveryMinimizer,
                          });
 
 TEST(MinimizerTable, HasOneRowPerMinimizerTypeWithDistinctNames) {
-  // The enum is dense from kLbfgs to kGradientFlow: every value has exactly one
-  // row (with a function), and names convert both ways through the table.
-  const int last = static_cast<int>(MinimizerType::kGradientFlow);
+  // The enum is dense from kLbfgs to kNewtonTrustRegion: every value has
+  // exactly one row (with a function), and names convert both ways through
+  // the table.
+  const int last = static_cast<int>(MinimizerType::kNewtonTrustRegion);
   ASSERT_EQ(MinimizerTable().size(), static_cast<size_t>(last + 1));
   std::vector<std::string> seen;
   for (int value = 0; value <= last; ++value) {
@@ -1386,6 +1388,98 @@ TEST(PaperLbfgsPasses, SumsAreTheSameBitsOnAnyThreadCountAndInstructionSet) {
   double largest = 0.0;
   for (const double v : gradient[0]) largest = std::max(largest, std::fabs(v));
   EXPECT_EQ(first.sums[dots + 2], largest);
+}
+
+// Three nodes in a row of a 4 x 2 lattice, the outer two fixed, joined by two
+// springs of rest length 1 and k = 1 (unstressed in the reference): the
+// middle node displaced by d across the row has E = 2 (k/2) (sqrt(1 + d^2)
+// - 1)^2 = d^4 / 4 + O(d^6), quartic, with no harmonic part at all.
+Network TautString() {
+  Network network;
+  network.lx = 4;
+  network.ly = 2;
+  network.node_site = {4, 5, 6};
+  network.node_fixed = {1, 0, 1};
+  network.spring_a = {0, 1};
+  network.spring_b = {1, 2};
+  network.spring_image_shift = {0, 0};
+  network.spring_direction = {BondDirection::kRight, BondDirection::kRight};
+  network.rest_length = {1.0, 1.0};
+  network.stiffness = {1.0, 1.0};
+  return network;
+}
+
+TEST(NewtonTrustRegion, ShrinksAQuarticDisplacementByTwoThirdsPerStep) {
+  // The argument for the exact Hessian: for E = a d^4 a Newton step is
+  // d -> d - E'/E'' = 2d/3, so E falls by (2/3)^4 = 0.1975 per step, a fixed
+  // rate, where the clipped Hessian plus a shift (and so a gradient step)
+  // slows down as d^2 does. Every accepted step must show that rate (to 2%:
+  // the O(d^6) terms and the first steps' trust region) and the run must
+  // take the 12 steps (2/3)^k from d = 0.1 to force d^3 < 1e-9 needs.
+  const Network network = TautString();
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kNewtonTrustRegion;
+  options.display.quiet = true;
+  options.threads = 1;
+  options.force_tolerance = 1e-9;
+  std::vector<double> u(2 * network.num_nodes(), 0.0);
+  u[3] = 0.1;
+  std::vector<TracePoint> seen;
+  const RelaxSummary summary = Relax(network, options, &u, nullptr, nullptr,
+                                     nullptr, [&seen](const TracePoint& point) {
+                                       seen.push_back(point);
+                                       return false;
+                                     });
+  ASSERT_TRUE(summary.converged) << summary.BriefReport();
+  EXPECT_EQ(summary.rejected_steps, 0) << summary.termination_message;
+  EXPECT_GE(summary.iterations, 11);
+  EXPECT_LE(summary.iterations, 13);
+  ASSERT_GE(seen.size(), 6u);
+  for (size_t i = 1; i < seen.size(); ++i) {
+    EXPECT_NEAR(seen[i].energy / seen[i - 1].energy, 16.0 / 81.0,
+                0.02 * 16.0 / 81.0)
+        << "step " << i;
+  }
+  EXPECT_NEAR(u[3], 0.0, 2e-3);
+  EXPECT_NEAR(u[2], 0.0, 1e-9);
+}
+
+TEST(NewtonTrustRegion, RelaxesAFloppyNetworkInFewStepsWithExactCurvature) {
+  // Most nodes of a network at c = 0.4 are floppy (pebble game): there
+  // plain L-BFGS needs thousands of iterations and its minima drift along
+  // flat valleys. The trust-region Newton method must reach a tight force
+  // tolerance (checked by the independent evaluation) in far fewer steps,
+  // with the work it reports: Hessian-vector products, one factorisation
+  // per accepted step by default, the pebble game's count of floppy nodes.
+  const Network network = MakeNetwork(16, 12, 0.4, 2);
+  const RigidityAnalysis rigidity = AnalyzeRigidity(network);
+  ASSERT_GT(network.num_free_nodes() - rigidity.rigid_free_nodes,
+            network.num_free_nodes() / 2);
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kNewtonTrustRegion;
+  options.display.quiet = true;
+  options.threads = 1;
+  options.force_tolerance = 1e-9;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  ASSERT_TRUE(summary.converged) << summary.BriefReport();
+  EXPECT_LT(EvaluateIndependently(network, u).max_force, 1e-9);
+  EXPECT_GT(summary.hessian_vector_products, summary.iterations);
+  // At the start and after every accepted step but the last.
+  EXPECT_EQ(summary.factorizations, summary.iterations)
+      << summary.termination_message;
+  EXPECT_EQ(summary.floppy_nodes,
+            network.num_free_nodes() - rigidity.rigid_free_nodes);
+  // Plain L-BFGS stalls at its rounding floor above 1e-9 here: to 1e-7.
+  options.minimizer = MinimizerType::kFusedLbfgs;
+  options.force_tolerance = 1e-7;
+  options.max_iterations = 10000000;
+  std::vector<double> plain;
+  const RelaxSummary lbfgs = Relax(network, options, &plain);
+  ASSERT_TRUE(lbfgs.converged) << lbfgs.BriefReport();
+  EXPECT_LT(5 * summary.iterations, lbfgs.iterations)
+      << summary.BriefReport() << "\n"
+      << lbfgs.BriefReport();
 }
 
 // The largest distance between the nodes of two configurations.

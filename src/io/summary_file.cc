@@ -119,6 +119,10 @@ std::string SummaryYaml(const RealizationResult& result) {
   out << YAML::Key << "flow_rejected_steps" << YAML::Value
       << relax.flow_rejected_steps;
   out << YAML::Key << "flow_time" << YAML::Value << Exact(relax.flow_time);
+  // newton_trust_region's work (zeros for the other minimisers).
+  out << YAML::Key << "hessian_vector_products" << YAML::Value
+      << relax.hessian_vector_products;
+  out << YAML::Key << "rejected_steps" << YAML::Value << relax.rejected_steps;
   out << YAML::Key << "refreshes" << YAML::Value << YAML::BeginSeq;
   for (const RelaxSummary::Refresh& refresh : relax.refreshes) {
     out << YAML::Flow << YAML::BeginMap;
@@ -269,6 +273,12 @@ RealizationResult ParseSummaryYaml(const std::string& text,
       relax.flow_rejected_steps =
           Field<int64_t>(work, "flow_rejected_steps", source);
       relax.flow_time = Field<double>(work, "flow_time", source);
+    }
+    // Written since newton_trust_region; older summaries: zeros.
+    if (work["hessian_vector_products"]) {
+      relax.hessian_vector_products =
+          Field<int64_t>(work, "hessian_vector_products", source);
+      relax.rejected_steps = Field<int64_t>(work, "rejected_steps", source);
     }
     const YAML::Node refreshes = work["refreshes"];
     if (!refreshes || !refreshes.IsSequence()) {

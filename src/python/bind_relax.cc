@@ -179,6 +179,8 @@ py::dict SummaryDict(const RealizationResult& result) {
   preconditioner["flow_steps"] = relax.flow_steps;
   preconditioner["flow_rejected_steps"] = relax.flow_rejected_steps;
   preconditioner["flow_time"] = relax.flow_time;
+  preconditioner["hessian_vector_products"] = relax.hessian_vector_products;
+  preconditioner["rejected_steps"] = relax.rejected_steps;
   py::list refreshes;
   for (const RelaxSummary::Refresh& refresh : relax.refreshes) {
     py::dict r;

@@ -20,11 +20,13 @@ add_library(gelnet_relax
   minimizers/gradient_flow.cc
   minimizers/preconditioned_lbfgs.cc
   minimizers/newton.cc
+  minimizers/newton_trust_region.cc
   minimizers/more_thuente.cc
   minimizers/paper_lbfgs.cc
   minimizers/paper_lbfgs_passes.cc
   linalg/preconditioner.cc
   linalg/sparse_cholesky.cc
+  linalg/steihaug_cg.cc
   linalg/supernodal_kernels.cc
   kernels/energy.cc
   kernels/fused_energy.cc

@@ -56,6 +56,13 @@ enum class MinimizerType {
   // subproblem solved by L-BFGS preconditioned by the clipped Hessian plus
   // the step's 1/h (RelaxOptions::flow, relax/minimizers/gradient_flow.h).
   kGradientFlow,
+  // Trust-region Newton with the exact spring Hessian: each step
+  // approximately minimises the quadratic model within a trust region in the
+  // norm of the clipped-Hessian preconditioner P by Steihaug-Toint truncated
+  // conjugate gradients preconditioned by P's Cholesky factor, following
+  // directions of negative curvature to the boundary
+  // (RelaxOptions::newton_tr, relax/minimizers/newton_trust_region.h).
+  kNewtonTrustRegion,
 };
 
 // The preconditioner of preconditioned_lbfgs.
@@ -333,11 +340,39 @@ struct FireOptions {
   int n_negative_max = 2000;
 };
 
-// Minimizer newton.
+// Minimizer newton (max_step: newton_trust_region too).
 struct NewtonOptions {
   // Largest change of any coordinate in one Newton step (the step is scaled
   // down to it). Requires > 0.
   double max_step = 0.25;
+};
+
+// Minimizer newton_trust_region (relax/minimizers/newton_trust_region.h).
+// The model of a step p at x is m(p) = g'p + p'H p / 2 with the exact spring
+// Hessian H; the trust region is ||p||_P = sqrt(p'P p) <= radius, P the
+// preconditioner of preconditioned_lbfgs (the clipped Hessian with the
+// network's floor and shift, RelaxOptions::preconditioned), which also
+// preconditions the conjugate gradients.
+struct NewtonTrustRegionOptions {
+  // The first radius, in units of ||P^-1 g||_P = sqrt(g'P^-1 g) at the
+  // start: 1 allows the full preconditioned gradient step. Requires > 0.
+  double initial_radius = 1.0;
+  // A step is accepted when the actual decrease of E is more than this
+  // fraction of the model's, rho = (E(x) - E(x + p)) / -m(p) > accept_ratio;
+  // the radius shrinks to a quarter of the step for rho < 1/4 and doubles
+  // for rho > 3/4 at the boundary (Nocedal and Wright, Algorithm 4.1).
+  // Requires >= 0 and < 0.25.
+  double accept_ratio = 0.01;
+  // The conjugate gradients stop when the model's gradient has fallen by
+  // min(cg_tolerance, sqrt(max force)) in the P^-1 norm (an inexact Newton
+  // step whose forcing term vanishes with the force: superlinear
+  // convergence). Requires > 0 and < 1.
+  double cg_tolerance = 0.5;
+  // ... or after this many Hessian-vector products. Requires >= 1.
+  int max_cg_iterations = 1000;
+  // Re-factorise P at the current point every this many accepted steps (1:
+  // at every step). Requires >= 1.
+  int refactorize_every = 1;
 };
 
 // Minimizer gradient_flow: backward Euler on dx/dt = -grad E,
@@ -567,6 +602,7 @@ struct RelaxOptions {
   PaperLbfgsOptions paper;
   PreconditionerOptions preconditioned;
   NewtonOptions newton;
+  NewtonTrustRegionOptions newton_tr;
   GradientFlowOptions flow;
   DisplayOptions display;
 
@@ -648,6 +684,11 @@ struct RelaxSummary {
   // found in floppy parts (-1: not analysed), and the time it took.
   int64_t floppy_nodes = -1;
   double rigidity_seconds = 0.0;
+  // newton_trust_region: products of the exact Hessian with a vector (the
+  // conjugate-gradient iterations), and trust-region steps rejected (not
+  // counted in iterations, which are the accepted steps).
+  int64_t hessian_vector_products = 0;
+  int64_t rejected_steps = 0;
   // gradient_flow: accepted and repeated steps, and the time of the
   // dynamics reached (the sum of the accepted h_n).
   int64_t flow_steps = 0;

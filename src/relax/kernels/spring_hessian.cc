@@ -124,6 +124,26 @@ void SpringHessian::Assemble(const double* x, HessianKind kind,
   }
 }
 
+// y = A v, A = U + U' - diag(U) for the stored upper triangle U.
+void SpringHessian::Multiply(const double* v, double* y) const {
+  const int64_t n = size();
+  std::fill(y, y + n, 0.0);
+  const int64_t* begin = column_begin_.data();
+  const int64_t* row = row_index_.data();
+  const double* a = values_.data();
+  for (int64_t j = 0; j < n; ++j) {
+    const double vj = v[j];
+    double yj = 0.0;
+    const int64_t last = begin[j + 1] - 1;  // rows ascend: the diagonal
+    for (int64_t p = begin[j]; p < last; ++p) {
+      const int64_t i = row[p];
+      y[i] += a[p] * vj;
+      yj += a[p] * v[i];
+    }
+    y[j] += yj + a[last] * vj;
+  }
+}
+
 void SpringHessian::AddToDiagonal(double shift) {
   for (int64_t n = 0; n < num_free_; ++n) {
     values_[diagonal00_[n]] += shift;

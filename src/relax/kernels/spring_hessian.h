@@ -49,6 +49,12 @@ class SpringHessian {
   // Adds `shift` (absolute) to every diagonal entry.
   void AddToDiagonal(double shift);
 
+  // y = A v with the assembled values (A symmetric, stored as its upper
+  // triangle): for every stored entry a_ij (i <= j) y_i += a_ij v_j and, off
+  // the diagonal, y_j += a_ij v_i. With kFull this is the exact Hessian-vector
+  // product of the spring energy at the assembled point. Single-threaded.
+  void Multiply(const double* v, double* y) const;
+
   // The mean diagonal entry of the last Assemble() before its shift.
   double mean_diagonal() const { return mean_diagonal_; }
 

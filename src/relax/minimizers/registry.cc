@@ -5,6 +5,7 @@
 #include "relax/minimizers/gradient_flow.h"
 #include "relax/minimizers/lbfgs.h"
 #include "relax/minimizers/newton.h"
+#include "relax/minimizers/newton_trust_region.h"
 #include "relax/minimizers/paper_lbfgs.h"
 #include "relax/minimizers/preconditioned_lbfgs.h"
 #include "relax/minimizers/trust_region.h"
@@ -34,6 +35,8 @@ const std::vector<MinimizerEntry>& MinimizerTable() {
      "the paper's protocol: Liu-Nocedal L-BFGS (m 5, More-Thuente line search), at most 3e4 evaluations"},
     {MinimizerType::kGradientFlow, "gradient_flow", RelaxWithGradientFlow,
      "backward Euler on the overdamped dynamics dx/dt = -dE/dx with adaptive steps, each a preconditioned proximal subproblem"},
+    {MinimizerType::kNewtonTrustRegion, "newton_trust_region", RelaxWithNewtonTrustRegion,
+     "trust-region Newton with the exact spring Hessian: Steihaug-Toint CG preconditioned by the clipped-Hessian Cholesky factor"},
   };
   // clang-format on
   return *kTable;
