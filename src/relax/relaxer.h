@@ -373,6 +373,13 @@ struct NewtonTrustRegionOptions {
   // Re-factorise P at the current point every this many accepted steps (1:
   // at every step). Requires >= 1.
   int refactorize_every = 1;
+  // Relax first by plain L-BFGS on the fused path (fused_lbfgs, rank
+  // line_search.lbfgs_rank) until the max force falls below this, then by
+  // trust-region Newton steps (0: no warm-up). The early path decides which
+  // minimum a frustrated network ends in: from the lattice the Newton steps'
+  // minima are 1-3% higher in energy than plain L-BFGS's (issue 27).
+  // Requires >= 0.
+  double warmup_force = 0.0;
 };
 
 // Minimizer gradient_flow: backward Euler on dx/dt = -grad E,

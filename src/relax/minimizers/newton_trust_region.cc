@@ -11,6 +11,7 @@
 #include "relax/linalg/preconditioner.h"
 #include "relax/linalg/sparse_cholesky.h"
 #include "relax/linalg/steihaug_cg.h"
+#include "relax/minimizers/gradient.h"
 #include "util/clock.h"
 
 namespace gelnet {
@@ -39,6 +40,23 @@ void RelaxWithNewtonTrustRegion(const Network& network,
                                 ConvergenceMonitor* monitor,
                                 std::vector<double>* u, RelaxSummary* summary) {
   const NewtonTrustRegionOptions& tr = options.newton_tr;
+  int64_t warmup_iterations = 0;
+  if (tr.warmup_force > options.force_tolerance) {
+    // Plain L-BFGS first, on the same monitor (clock, trace, progress).
+    RelaxOptions warmup = options;
+    warmup.minimizer = MinimizerType::kFusedLbfgs;
+    warmup.force_tolerance = tr.warmup_force;
+    monitor->set_force_tolerance(warmup.force_tolerance);
+    RelaxWithGradientProblem(network, warmup, monitor, u, summary);
+    monitor->set_force_tolerance(options.force_tolerance);
+    warmup_iterations = summary->iterations;
+    summary->warmup_iterations = warmup_iterations;
+    if (monitor->stop_requested() ||
+        summary->termination == Termination::kMaxWallSeconds ||
+        summary->termination == Termination::kMaxIterations) {
+      return;
+    }
+  }
   const FusedEnergy energy(network, options.threads);
   const int64_t n = energy.num_parameters();
   std::vector<double> x(n), g(n), p(n), trial(n), trial_g(n), z(n);
@@ -71,7 +89,7 @@ void RelaxWithNewtonTrustRegion(const Network& network,
 
   CompensatedSum e = evaluate(x, &g);
   double radius = -1.0;  // set from the first preconditioned gradient
-  int64_t iteration = 0;
+  int64_t iteration = warmup_iterations;
   int rejections_in_a_row = 0;
   int accepted_since_factorization = tr.refactorize_every;
   bool assembled = false;
