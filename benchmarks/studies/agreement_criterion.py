@@ -1,36 +1,46 @@
 #!/usr/bin/python3
 """The agreement criterion for fast relaxation paths (docs/minimizers.md,
 "When a fast path agrees with the reference"), applied to stored paired
-statistics.
+networks.
 
-    /usr/bin/python3 benchmarks/studies/agreement_criterion.py [PAIRED.csv ...]
-        [--out data/relax_vacancies/agreement_criterion.csv] [--markdown]
+    /usr/bin/python3 benchmarks/studies/agreement_criterion.py [NETWORKS.csv ...]
+        [--reference fused_lbfgs] [--controls lbfgs,fused_lbfgs_rank10,fused_lbfgs_force_1e-7]
+        [--level 0.05] [--out data/relax_vacancies/agreement_criterion.csv] [--markdown]
 
-PAIRED.csv are tables of benchmarks/studies/paired_statistics.py (columns run,
-reference?, vacancy_concentration, statistic, paired_difference,
-standard_error, ...); only rows against the reference `fused_lbfgs` are used
-(a file without a `reference` column is taken to be against it). Default:
-data/relax_vacancies/paired_64x48.csv and paired_64x48_protocols.csv (16
-paired 64 x 48 networks per concentration, the same networks in both).
+NETWORKS.csv are per-network tables of benchmarks/studies/paired_statistics.py
+(--networks-csv: run, concentration, realization, energy_per_spring, H_q,
+w_sat, Csat_q, ...), all of the same networks (config, seed, size): a run is
+paired with the reference network by network. Default: data/relax_vacancies/
+paired_64x48_networks.csv, paired_64x48_protocols_networks.csv and
+paired_64x48_issue27_networks.csv (16 networks of 64 x 48 per concentration,
+seed 12345).
 
-Per concentration, with z = paired_difference / standard_error over the
-twelve statistics (energy per spring, H_q and C_sat^(1/q) for five q, w_sat):
-  - the controls are the reference's own variants: `lbfgs` (the same
-    algorithm through Ceres' residual path, other rounding) and
-    `fused_lbfgs_rank10` (plain L-BFGS of rank 10);
-  - where the reference is not unique (c = 0.4: its high-q exponents still
-    move between max force 1e-5 and 1e-7), a run agrees if (a) it has no
-    more statistics with |z| > 2 than the control with the most, and (b) its
-    largest |z| is no larger than the largest |z| of the controls (the
-    statistics have different units, so "the largest difference" is compared
-    in standard errors);
-  - elsewhere the reference is unique and a run agrees if it is consistent
-    with zero: no statistic with |z| > 2.
-The controls are judged by the same rule, so that the table shows how often
-the reference's own variants meet it.
+The criterion, per run and concentration, over the twelve statistics s
+(energy per spring in per cent, H_q at L = 2^-3.5 and C_sat^(1/q) for
+q = 0.5 .. 2.5, w_sat), with d_s the mean paired difference run - reference
+and e_s its standard error over the N networks:
 
-Writes one row per (concentration, run): beyond_2se, max_abs_z, the rule,
-agrees; --markdown prints the table docs/minimizers.md shows.
+  - tolerance: t_s = max |d_s| over the reference's own variants (the
+    controls: plain L-BFGS with other rounding, with rank 10, and continued
+    to max force 1e-7), at that concentration. The reference is defined only
+    up to them.
+  - excess:    x = max_s (|d_s| - t_s) / e_s, in standard errors.
+  - critical value k: the (1 - level) quantile of max_s |d*_s| / e*_s over
+    the 2^N sign flips of the run's per-network differences (exact for
+    N <= 16, else 65536 random flips), i.e. a max-T randomisation test over
+    the twelve correlated statistics. Over a sweep of concentrations (a
+    setting judged "at every concentration") k is the quantile of the
+    largest of the concentrations' independent maxima, so that a setting
+    within tolerance everywhere fails somewhere with probability at most
+    `level`. c = 0 (no vacancy setting acts there) is a family of its own.
+  - the run agrees at c if x <= k.
+
+The controls meet it by construction (their |d_s| <= t_s); for them, and
+for every run, the table also gives p_zero, the max-T p-value of "all twelve
+differences zero", which shows whether the run's end points differ at all.
+
+Writes one row per (concentration, run); --markdown prints the tables of
+docs/minimizers.md.
 """
 import argparse
 import collections
@@ -39,86 +49,209 @@ import math
 import os
 import sys
 
+import numpy as np
+
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 DEFAULT_INPUTS = [os.path.join(ROOT, "data", "relax_vacancies", f)
-                  for f in ("paired_64x48.csv", "paired_64x48_protocols.csv")]
-REFERENCE = "fused_lbfgs"
-CONTROLS = ("lbfgs", "fused_lbfgs_rank10")
-# The concentrations where the reference moves with its own stopping force
-# (docs/notes/2026-12-17-protocols-and-the-references-drift.md).
-NOT_UNIQUE = {0.4}
+                  for f in ("paired_64x48_networks.csv",
+                            "paired_64x48_protocols_networks.csv",
+                            "paired_64x48_issue27_networks.csv")]
+STATISTICS = ["energy_per_spring", "H_0.5", "H_1", "H_1.5", "H_2", "H_2.5",
+              "w_sat", "Csat_0.5", "Csat_1", "Csat_1.5", "Csat_2", "Csat_2.5"]
+# The same minimum to round-off (paired_statistics.py's floors): a mean
+# difference below 1e-5 per cent of the energy or 1e-6 counts as zero.
+FLOORS = np.array([1e-5] + [1e-6] * (len(STATISTICS) - 1))
+RANDOM_FLIPS = 65536
+
+
+def fail(message):
+    sys.exit(f"agreement_criterion.py: {message}")
 
 
 def read(paths):
-    """{(c, run): {statistic: z}}"""
+    """{(run, c): {realisation: values}}"""
     table = collections.defaultdict(dict)
+    read_any = False
     for path in paths:
+        if not os.path.exists(path) and path in DEFAULT_INPUTS[2:]:
+            continue  # an optional default
         try:
             with open(path, newline="") as f:
                 rows = list(csv.DictReader(f))
         except OSError as e:
-            sys.exit(f"agreement_criterion.py: cannot read {path}: {e.strerror}")
+            fail(f"cannot read {path}: {e.strerror}")
+        read_any = True
         for line, row in enumerate(rows, start=2):
-            if row.get("reference", REFERENCE) != REFERENCE:
-                continue
             try:
-                c = round(float(row["vacancy_concentration"]), 6)
-                difference = float(row["paired_difference"])
-                error = float(row["standard_error"])
+                c = round(float(row["concentration"]), 6)
+                values = np.array([float(row[s]) for s in STATISTICS])
+                key = int(row["realization"])
             except (KeyError, TypeError, ValueError):
-                sys.exit(f"agreement_criterion.py: {path}:{line}: needs numeric "
-                         "vacancy_concentration, paired_difference, standard_error")
-            z = difference / error if error > 0 else (0.0 if difference == 0 else math.inf)
-            table[(c, row["run"])][row["statistic"]] = z
+                fail(f"{path}:{line}: needs run, concentration, realization and "
+                     f"numeric {', '.join(STATISTICS)}")
+            table[(row["run"], c)][key] = values
+    if not read_any:
+        fail("no input file")
     return table
 
 
-def judge(table):
+def differences(table, run, reference, c):
+    """Per-network differences (N x 12): the energy in per cent."""
+    ref = table[(reference, c)]
+    mine = table[(run, c)]
+    keys = sorted(set(ref) & set(mine))
+    if len(keys) < 2:
+        return None
+    d = np.array([mine[k] - ref[k] for k in keys])
+    d[:, 0] = 100.0 * d[:, 0] / np.array([ref[k][0] for k in keys])
+    return d
+
+
+def mean_and_error(d):
+    n = d.shape[0]
+    mean = d.mean(axis=0)
+    error = d.std(axis=0, ddof=1) / math.sqrt(n)
+    mean = np.where(np.abs(mean) <= FLOORS, 0.0, mean)
+    return mean, error
+
+
+def sign_flip_maxima(d):
+    """max_s |z*_s| for every sign flip of the rows of d (exact up to 16
+    networks, else RANDOM_FLIPS random flips with a fixed seed)."""
+    n = d.shape[0]
+    if n <= 16:
+        codes = np.arange(2 ** n, dtype=np.int64)
+        signs = 1.0 - 2.0 * ((codes[:, None] >> np.arange(n)) & 1)
+    else:
+        rng = np.random.default_rng(27)
+        signs = rng.choice([-1.0, 1.0], size=(RANDOM_FLIPS, n))
+    means = signs @ d / n
+    squares = (d ** 2).sum(axis=0) / n
+    variance = np.maximum(squares - means ** 2, 0.0) * n / (n - 1) / n
+    varying = d.std(axis=0) > 0
+    z = np.zeros_like(means)
+    z[:, varying] = np.abs(means[:, varying]) / np.sqrt(
+        np.maximum(variance[:, varying], 1e-300))
+    return np.sort(z.max(axis=1))
+
+
+def quantile(sorted_values, level):
+    """The smallest value v with P(max <= v) >= 1 - level."""
+    index = int(math.ceil((1.0 - level) * len(sorted_values))) - 1
+    return sorted_values[min(max(index, 0), len(sorted_values) - 1)]
+
+
+def sweep_critical_value(null_maxima, level):
+    """k with prod_c P(max_c <= k) = 1 - level, the maxima independent (other
+    networks at every concentration)."""
+    candidates = np.unique(np.concatenate(null_maxima))
+    lo, hi = 0, len(candidates) - 1
+    def coverage(k):
+        return np.prod([np.searchsorted(m, k, side="right") / len(m) for m in null_maxima])
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if coverage(candidates[mid]) >= 1.0 - level:
+            hi = mid
+        else:
+            lo = mid + 1
+    return candidates[lo]
+
+
+def judge(table, reference, controls, level):
+    concentrations = sorted({c for run, c in table if run == reference})
+    runs = sorted({run for run, _ in table if run != reference})
+    tolerance = {}
+    for c in concentrations:
+        t = np.zeros(len(STATISTICS))
+        found = False
+        for control in controls:
+            if (control, c) in table:
+                d = differences(table, control, reference, c)
+                if d is not None:
+                    t = np.maximum(t, np.abs(mean_and_error(d)[0]))
+                    found = True
+        if found:
+            tolerance[c] = t
     rows = []
-    for c in sorted({c for c, _ in table}):
-        controls = [table[(c, r)] for r in CONTROLS if (c, r) in table]
-        if len(controls) != len(CONTROLS):
-            continue
-        most_beyond = max(sum(abs(z) > 2 for z in s.values()) for s in controls)
-        largest = max(max(abs(z) for z in s.values()) for s in controls)
-        for run in sorted(r for cc, r in table if cc == c):
-            z = table[(c, run)]
-            beyond = sum(abs(v) > 2 for v in z.values())
-            max_z = max(abs(v) for v in z.values())
-            if c in NOT_UNIQUE:
-                rule = "controls"
-                agrees = beyond <= most_beyond and max_z <= largest
-            else:
-                rule = "zero"
-                agrees = beyond == 0
-            rows.append({"vacancy_concentration": c, "run": run,
-                         "control": run in CONTROLS, "statistics": len(z),
-                         "beyond_2se": beyond, "max_abs_z": max_z, "rule": rule,
-                         "controls_most_beyond_2se": most_beyond,
-                         "controls_max_abs_z": largest, "agrees": agrees})
+    for run in runs:
+        cells = []
+        for c in concentrations:
+            if (run, c) not in table or c not in tolerance:
+                continue
+            d = differences(table, run, reference, c)
+            if d is None:
+                continue
+            mean, error = mean_and_error(d)
+            excess_value = np.abs(mean) - tolerance[c]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                excess = np.where(error > 0, excess_value / error,
+                                  np.where(excess_value > 0, np.inf, -np.inf))
+                z = np.where(error > 0, np.abs(mean) / error,
+                             np.where(mean != 0, np.inf, 0.0))
+            worst = int(np.argmax(excess))
+            maxima = sign_flip_maxima(d)
+            p_zero = float((maxima >= z.max() - 1e-12).mean())
+            cells.append({"c": c, "mean": mean, "error": error, "excess": excess,
+                          "worst": worst, "maxima": maxima, "z": z, "p_zero": p_zero,
+                          "networks": d.shape[0]})
+        # The families: c = 0 alone, the concentrations with vacancies together.
+        families = [[x for x in cells if x["c"] == 0.0], [x for x in cells if x["c"] > 0.0]]
+        for family in families:
+            if not family:
+                continue
+            k = sweep_critical_value([x["maxima"] for x in family], level)
+            for x in family:
+                i = x["worst"]
+                rows.append({
+                    "vacancy_concentration": x["c"], "run": run,
+                    "control": run in controls, "networks": x["networks"],
+                    "worst_statistic": STATISTICS[i] if i else "energy_per_spring_percent",
+                    "paired_difference": x["mean"][i], "standard_error": x["error"][i],
+                    "tolerance": tolerance[x["c"]][i], "excess_se": x["excess"][i],
+                    "critical_value": k, "family_concentrations": len(family),
+                    "critical_value_alone": quantile(x["maxima"], level),
+                    "p_zero": x["p_zero"], "beyond_2se": int((x["z"] > 2).sum()),
+                    "max_abs_z": x["z"].max(),
+                    "agrees": bool(x["excess"][i] <= k)})
+    rows.sort(key=lambda r: (r["vacancy_concentration"], r["run"]))
     return rows
+
+
+def fmt(value):
+    if isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, float):
+        return "inf" if math.isinf(value) else f"{value:.4g}"
+    return value
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("inputs", nargs="*", default=DEFAULT_INPUTS)
+    parser.add_argument("--reference", default="fused_lbfgs")
+    parser.add_argument("--controls", default="lbfgs,fused_lbfgs_rank10,fused_lbfgs_force_1e-7")
+    parser.add_argument("--level", type=float, default=0.05)
     parser.add_argument("--out")
     parser.add_argument("--markdown", action="store_true")
     args = parser.parse_args()
-    rows = judge(read(args.inputs))
+    if not 0.0 < args.level < 1.0:
+        fail(f"--level must be in (0, 1), not {args.level}")
+    controls = [c for c in args.controls.split(",") if c]
+    table = read(args.inputs)
+    if not any(run == args.reference for run, _ in table):
+        fail(f"no rows of the reference {args.reference}")
+    rows = judge(table, args.reference, controls, args.level)
     if not rows:
-        sys.exit("agreement_criterion.py: no concentration has both controls")
+        fail("no concentration has a control and a run")
     if args.out:
         with open(args.out, "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=list(rows[0]))
             writer.writeheader()
             for row in rows:
-                writer.writerow({k: (f"{v:.3f}" if isinstance(v, float) and k != "vacancy_concentration"
-                                     else str(v).lower() if isinstance(v, bool) else v)
-                                 for k, v in row.items()})
+                writer.writerow({k: fmt(v) for k, v in row.items()})
     if args.markdown:
         cs = sorted({r["vacancy_concentration"] for r in rows})
-        runs = sorted({r["run"] for r in rows}, key=lambda r: (r not in CONTROLS, r))
+        runs = sorted({r["run"] for r in rows}, key=lambda r: (r not in controls, r))
         cell = {(r["vacancy_concentration"], r["run"]): r for r in rows}
         print("| run | " + " | ".join(f"c = {c:g}" for c in cs) + " |")
         print("|---|" + "---|" * len(cs))
@@ -126,13 +259,20 @@ def main():
             cells = []
             for c in cs:
                 r = cell.get((c, run))
-                cells.append("" if r is None else
-                             f"{'**yes**' if r['agrees'] else 'no'} {r['beyond_2se']}, {r['max_abs_z']:.1f}")
+                if r is None:
+                    cells.append("")
+                else:
+                    x = r["excess_se"]
+                    text = "-" if math.isinf(x) and x < 0 else f"{x:.1f}"
+                    cells.append(f"{'**yes**' if r['agrees'] else 'no'} {text} / {r['critical_value']:.1f}")
             print(f"| `{run}` | " + " | ".join(cells) + " |")
     else:
         for r in rows:
-            print(f"c = {r['vacancy_concentration']:<6g} {r['run']:<34} beyond 2 SE "
-                  f"{r['beyond_2se']:>2}  max |z| {r['max_abs_z']:5.2f}  ({r['rule']}) "
+            print(f"c = {r['vacancy_concentration']:<6g} {r['run']:<34} "
+                  f"{r['worst_statistic']:<26} {r['paired_difference']:+.4f} +- "
+                  f"{r['standard_error']:.4f} (tolerance {r['tolerance']:.4f}): "
+                  f"excess {r['excess_se']:5.2f} SE, critical {r['critical_value']:.2f} "
+                  f"(alone {r['critical_value_alone']:.2f}), p_zero {r['p_zero']:.3f} "
                   f"{'agrees' if r['agrees'] else 'no'}")
 
 
