@@ -4,40 +4,50 @@
 networks.
 
     /usr/bin/python3 benchmarks/studies/agreement_criterion.py [NETWORKS.csv ...]
-        [--reference fused_lbfgs] [--controls lbfgs,fused_lbfgs_rank10,fused_lbfgs_force_1e-7]
-        [--level 0.05] [--out data/relax_vacancies/agreement_criterion.csv] [--markdown]
+        [--reference fused_lbfgs] [--controls lbfgs,fused_lbfgs_rank10]
+        [--tolerance-controls lbfgs,fused_lbfgs_rank10,fused_lbfgs_force_1e-7]
+        [--level 0.05] [--out data/relax_vacancies/agreement_criterion.csv]
+        [--markdown]
 
 NETWORKS.csv are per-network tables of benchmarks/studies/paired_statistics.py
 (--networks-csv: run, concentration, realization, energy_per_spring, H_q,
 w_sat, Csat_q, ...), all of the same networks (config, seed, size): a run is
 paired with the reference network by network. Default: data/relax_vacancies/
 paired_64x48_networks.csv, paired_64x48_protocols_networks.csv and
-paired_64x48_issue27_networks.csv (16 networks of 64 x 48 per concentration,
-seed 12345).
+paired_64x48_newton_tr_networks.csv (16 networks of 64 x 48 per
+concentration, seed 12345).
 
-The criterion, per run and concentration, over the twelve statistics s
-(energy per spring in per cent, H_q at L = 2^-3.5 and C_sat^(1/q) for
-q = 0.5 .. 2.5, w_sat), with d_s the mean paired difference run - reference
-and e_s its standard error over the N networks:
+Over the twelve statistics s (energy per spring in per cent, H_q at
+L = 2^-3.5 and C_sat^(1/q) for q = 0.5 .. 2.5, w_sat), with d_s the mean
+paired difference run - reference, e_s its standard error over the N
+networks and z_s = |d_s| / e_s:
 
-  - tolerance: t_s = max |d_s| over the reference's own variants (the
-    controls: plain L-BFGS with other rounding, with rank 10, and continued
-    to max force 1e-7), at that concentration. The reference is defined only
-    up to them.
+The decision (`agrees`): issue 27's rule (a)/(b), applied at every
+concentration (the issue applies it at c = 0.4 only and asks "consistent
+with zero" elsewhere; the controls themselves fail that at c = 0, 0.1, 0.45
+and 0.495, and the reference continued to max force 1e-7 at c = 0.2 and
+0.4, so the reference is unique nowhere at the z level). The controls are
+the reference's own variants (`--controls`: plain L-BFGS through Ceres'
+residual path, other rounding; plain L-BFGS of rank 10). At c a run agrees
+if (a) its number of statistics with z_s > 2 is at most that of the control
+with the most, and (b) its largest z_s is at most the largest z_s of the
+controls (the statistics have different units, so "the largest difference"
+is compared in standard errors).
+
+A second, statistical reading (`tolerance_agrees`, reported, not deciding):
+  - tolerance: t_s = max |d_s| over `--tolerance-controls` (the controls and
+    the reference continued to max force 1e-7), at that concentration.
   - excess:    x = max_s (|d_s| - t_s) / e_s, in standard errors.
   - critical value k: the (1 - level) quantile of max_s |d*_s| / e*_s over
     the 2^N sign flips of the run's per-network differences (exact for
     N <= 16, else 65536 random flips), i.e. a max-T randomisation test over
-    the twelve correlated statistics. Over a sweep of concentrations (a
-    setting judged "at every concentration") k is the quantile of the
-    largest of the concentrations' independent maxima, so that a setting
-    within tolerance everywhere fails somewhere with probability at most
-    `level`. c = 0 (no vacancy setting acts there) is a family of its own.
+    the twelve correlated statistics. Over a sweep of concentrations k is the
+    quantile of the largest of the concentrations' independent maxima, so
+    that a setting within tolerance everywhere fails somewhere with
+    probability at most `level`. c = 0 (no vacancy setting acts there) is a
+    family of its own.
   - the run agrees at c if x <= k.
-
-The controls meet it by construction (their |d_s| <= t_s); for them, and
-for every run, the table also gives p_zero, the max-T p-value of "all twelve
-differences zero", which shows whether the run's end points differ at all.
+p_zero is the max-T p-value of "all twelve differences zero".
 
 Writes one row per (concentration, run); --markdown prints the tables of
 docs/minimizers.md.
@@ -55,7 +65,7 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 DEFAULT_INPUTS = [os.path.join(ROOT, "data", "relax_vacancies", f)
                   for f in ("paired_64x48_networks.csv",
                             "paired_64x48_protocols_networks.csv",
-                            "paired_64x48_issue27_networks.csv")]
+                            "paired_64x48_newton_tr_networks.csv")]
 STATISTICS = ["energy_per_spring", "H_0.5", "H_1", "H_1.5", "H_2", "H_2.5",
               "w_sat", "Csat_0.5", "Csat_1", "Csat_1.5", "Csat_2", "Csat_2.5"]
 # The same minimum to round-off (paired_statistics.py's floors): a mean
@@ -157,14 +167,21 @@ def sweep_critical_value(null_maxima, level):
     return candidates[lo]
 
 
-def judge(table, reference, controls, level):
+def z_values(mean, error):
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(error > 0, np.abs(mean) / error,
+                        np.where(mean != 0, np.inf, 0.0))
+
+
+def judge(table, reference, controls, tolerance_controls, level):
     concentrations = sorted({c for run, c in table if run == reference})
     runs = sorted({run for run, _ in table if run != reference})
     tolerance = {}
+    control_counts = {}
     for c in concentrations:
         t = np.zeros(len(STATISTICS))
         found = False
-        for control in controls:
+        for control in tolerance_controls:
             if (control, c) in table:
                 d = differences(table, control, reference, c)
                 if d is not None:
@@ -172,11 +189,20 @@ def judge(table, reference, controls, level):
                     found = True
         if found:
             tolerance[c] = t
+        counts = []
+        for control in controls:
+            if (control, c) in table:
+                d = differences(table, control, reference, c)
+                if d is not None:
+                    z = z_values(*mean_and_error(d))
+                    counts.append((int((z > 2).sum()), float(z.max())))
+        if counts:
+            control_counts[c] = (max(n for n, _ in counts), max(z for _, z in counts))
     rows = []
     for run in runs:
         cells = []
         for c in concentrations:
-            if (run, c) not in table or c not in tolerance:
+            if (run, c) not in table or c not in tolerance or c not in control_counts:
                 continue
             d = differences(table, run, reference, c)
             if d is None:
@@ -186,8 +212,7 @@ def judge(table, reference, controls, level):
             with np.errstate(divide="ignore", invalid="ignore"):
                 excess = np.where(error > 0, excess_value / error,
                                   np.where(excess_value > 0, np.inf, -np.inf))
-                z = np.where(error > 0, np.abs(mean) / error,
-                             np.where(mean != 0, np.inf, 0.0))
+            z = z_values(mean, error)
             worst = int(np.argmax(excess))
             maxima = sign_flip_maxima(d)
             p_zero = float((maxima >= z.max() - 1e-12).mean())
@@ -202,17 +227,23 @@ def judge(table, reference, controls, level):
             k = sweep_critical_value([x["maxima"] for x in family], level)
             for x in family:
                 i = x["worst"]
+                most, largest = control_counts[x["c"]]
+                beyond = int((x["z"] > 2).sum())
+                top = int(np.argmax(x["z"]))
                 rows.append({
                     "vacancy_concentration": x["c"], "run": run,
                     "control": run in controls, "networks": x["networks"],
+                    "beyond_2se": beyond, "max_abs_z": float(x["z"].max()),
+                    "max_abs_z_statistic": STATISTICS[top] if top else "energy_per_spring_percent",
+                    "controls_most_beyond_2se": most, "controls_max_abs_z": largest,
+                    "agrees": bool(beyond <= most and x["z"].max() <= largest),
                     "worst_statistic": STATISTICS[i] if i else "energy_per_spring_percent",
                     "paired_difference": x["mean"][i], "standard_error": x["error"][i],
                     "tolerance": tolerance[x["c"]][i], "excess_se": x["excess"][i],
                     "critical_value": k, "family_concentrations": len(family),
                     "critical_value_alone": quantile(x["maxima"], level),
-                    "p_zero": x["p_zero"], "beyond_2se": int((x["z"] > 2).sum()),
-                    "max_abs_z": x["z"].max(),
-                    "agrees": bool(x["excess"][i] <= k)})
+                    "p_zero": x["p_zero"],
+                    "tolerance_agrees": bool(x["excess"][i] <= k)})
     rows.sort(key=lambda r: (r["vacancy_concentration"], r["run"]))
     return rows
 
@@ -225,11 +256,60 @@ def fmt(value):
     return value
 
 
+def markdown(rows, controls):
+    cs = sorted({r["vacancy_concentration"] for r in rows})
+    runs = sorted({r["run"] for r in rows}, key=lambda r: (r not in controls, r))
+    cell = {(r["vacancy_concentration"], r["run"]): r for r in rows}
+    header = "| run | " + " | ".join(f"c = {c:g}" for c in cs) + " | c > 0 |"
+    rule = "|---|" + "---|" * (len(cs) + 1)
+    print("The decision, rule (a)/(b): beyond 2 SE, largest z (**yes** if both "
+          "are at most the controls')\n")
+    print(header)
+    print(rule)
+    print("| controls (most, largest) | " + " | ".join(
+        "{} / {:.2f}".format(*next((r["controls_most_beyond_2se"], r["controls_max_abs_z"])
+                                   for r in rows if r["vacancy_concentration"] == c))
+        for c in cs) + " | |")
+    for run in runs:
+        cells = []
+        every = []
+        for c in cs:
+            r = cell.get((c, run))
+            if r is None:
+                cells.append("")
+                continue
+            if c > 0:
+                every.append(r["agrees"])
+            cells.append(f"{'**yes**' if r['agrees'] else 'no'} {r['beyond_2se']} / {r['max_abs_z']:.2f}")
+        total = f"{sum(every)} of {len(every)}" if every else ""
+        print(f"| `{run}` | " + " | ".join(cells) + f" | {total} |")
+    print("\nThe statistical reading: excess over the tolerance / critical value, in SE\n")
+    print(header)
+    print(rule)
+    for run in runs:
+        cells = []
+        every = []
+        for c in cs:
+            r = cell.get((c, run))
+            if r is None:
+                cells.append("")
+                continue
+            if c > 0:
+                every.append(r["tolerance_agrees"])
+            x = r["excess_se"]
+            text = "-" if math.isinf(x) and x < 0 else f"{x:.1f}"
+            cells.append(f"{'**yes**' if r['tolerance_agrees'] else 'no'} {text} / {r['critical_value']:.1f}")
+        total = f"{sum(every)} of {len(every)}" if every else ""
+        print(f"| `{run}` | " + " | ".join(cells) + f" | {total} |")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("inputs", nargs="*", default=DEFAULT_INPUTS)
     parser.add_argument("--reference", default="fused_lbfgs")
-    parser.add_argument("--controls", default="lbfgs,fused_lbfgs_rank10,fused_lbfgs_force_1e-7")
+    parser.add_argument("--controls", default="lbfgs,fused_lbfgs_rank10")
+    parser.add_argument("--tolerance-controls",
+                        default="lbfgs,fused_lbfgs_rank10,fused_lbfgs_force_1e-7")
     parser.add_argument("--level", type=float, default=0.05)
     parser.add_argument("--out")
     parser.add_argument("--markdown", action="store_true")
@@ -237,10 +317,13 @@ def main():
     if not 0.0 < args.level < 1.0:
         fail(f"--level must be in (0, 1), not {args.level}")
     controls = [c for c in args.controls.split(",") if c]
+    tolerance_controls = [c for c in args.tolerance_controls.split(",") if c]
+    if not controls or not tolerance_controls:
+        fail("--controls and --tolerance-controls need at least one run each")
     table = read(args.inputs)
     if not any(run == args.reference for run, _ in table):
         fail(f"no rows of the reference {args.reference}")
-    rows = judge(table, args.reference, controls, args.level)
+    rows = judge(table, args.reference, controls, tolerance_controls, args.level)
     if not rows:
         fail("no concentration has a control and a run")
     if args.out:
@@ -250,30 +333,16 @@ def main():
             for row in rows:
                 writer.writerow({k: fmt(v) for k, v in row.items()})
     if args.markdown:
-        cs = sorted({r["vacancy_concentration"] for r in rows})
-        runs = sorted({r["run"] for r in rows}, key=lambda r: (r not in controls, r))
-        cell = {(r["vacancy_concentration"], r["run"]): r for r in rows}
-        print("| run | " + " | ".join(f"c = {c:g}" for c in cs) + " |")
-        print("|---|" + "---|" * len(cs))
-        for run in runs:
-            cells = []
-            for c in cs:
-                r = cell.get((c, run))
-                if r is None:
-                    cells.append("")
-                else:
-                    x = r["excess_se"]
-                    text = "-" if math.isinf(x) and x < 0 else f"{x:.1f}"
-                    cells.append(f"{'**yes**' if r['agrees'] else 'no'} {text} / {r['critical_value']:.1f}")
-            print(f"| `{run}` | " + " | ".join(cells) + " |")
+        markdown(rows, controls)
     else:
         for r in rows:
             print(f"c = {r['vacancy_concentration']:<6g} {r['run']:<34} "
-                  f"{r['worst_statistic']:<26} {r['paired_difference']:+.4f} +- "
-                  f"{r['standard_error']:.4f} (tolerance {r['tolerance']:.4f}): "
-                  f"excess {r['excess_se']:5.2f} SE, critical {r['critical_value']:.2f} "
-                  f"(alone {r['critical_value_alone']:.2f}), p_zero {r['p_zero']:.3f} "
-                  f"{'agrees' if r['agrees'] else 'no'}")
+                  f"(a)/(b): {r['beyond_2se']:2d} beyond 2 SE, max z {r['max_abs_z']:5.2f} "
+                  f"(controls {r['controls_most_beyond_2se']}, {r['controls_max_abs_z']:.2f}) "
+                  f"{'agrees' if r['agrees'] else 'no    '} | tolerance: "
+                  f"{r['worst_statistic']} excess {r['excess_se']:5.2f} SE, critical "
+                  f"{r['critical_value']:.2f}, p_zero {r['p_zero']:.3f} "
+                  f"{'agrees' if r['tolerance_agrees'] else 'no'}")
 
 
 if __name__ == "__main__":

@@ -61,6 +61,14 @@ variant_sets() {
     # well as plain L-BFGS of rank 10 does
     # (docs/notes/2026-12-18-larger-floppy-shift.md).
     floppy_shift_1e-1) echo "relax.minimizer=preconditioned_lbfgs relax.preconditioner_vacancy_shift=1e-1" ;;
+    # Trust-region Newton with the exact spring Hessian (Steihaug-Toint CG
+    # preconditioned by the clipped-Hessian factor), its defaults; with the
+    # factor refreshed every 10 accepted steps; and the globally shifted
+    # Newton steps, on the same networks (issue 27,
+    # benchmarks/studies/newton_tr_study.sh).
+    newton_trust_region) echo "relax.minimizer=newton_trust_region" ;;
+    newton_trust_region_refactorize_10) echo "relax.minimizer=newton_trust_region relax.newton_tr_refactorize_every=10" ;;
+    newton) echo "relax.minimizer=newton" ;;
     custom) echo "" ;;
     *) echo "unknown variant $1" >&2; exit 2 ;;
   esac
