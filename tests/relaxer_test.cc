@@ -1482,6 +1482,33 @@ TEST(NewtonTrustRegion, RelaxesAFloppyNetworkInFewStepsWithExactCurvature) {
       << lbfgs.BriefReport();
 }
 
+TEST(NewtonTrustRegion, WarmupForceRunsPlainLbfgsUntilThatForceFirst) {
+  // newton_tr_warmup_force: plain L-BFGS (fused_lbfgs) on the same monitor
+  // until the max force falls below it, then trust-region Newton steps to
+  // the force tolerance; the summary counts both, the warm-up apart. A
+  // warm-up force at or below the tolerance means no warm-up.
+  const Network network = MakeNetwork(16, 12, 0.4, 2);
+  RelaxOptions options;
+  options.minimizer = MinimizerType::kNewtonTrustRegion;
+  options.display.quiet = true;
+  options.threads = 1;
+  options.force_tolerance = 1e-8;
+  options.newton_tr.warmup_force = 1e-2;
+  std::vector<double> u;
+  const RelaxSummary summary = Relax(network, options, &u);
+  ASSERT_TRUE(summary.converged) << summary.BriefReport();
+  EXPECT_LT(EvaluateIndependently(network, u).max_force, 1e-8);
+  EXPECT_GT(summary.warmup_iterations, 0);
+  EXPECT_LT(summary.warmup_iterations, summary.iterations);
+  EXPECT_GT(summary.hessian_vector_products, 0);
+
+  options.newton_tr.warmup_force = options.force_tolerance;
+  std::vector<double> v;
+  const RelaxSummary none = Relax(network, options, &v);
+  ASSERT_TRUE(none.converged) << none.BriefReport();
+  EXPECT_EQ(none.warmup_iterations, 0);
+}
+
 // The largest distance between the nodes of two configurations.
 double LargestNodeDistance(const std::vector<double>& u,
                            const std::vector<double>& v) {

@@ -13,9 +13,10 @@ NETWORKS.csv are per-network tables of benchmarks/studies/paired_statistics.py
 (--networks-csv: run, concentration, realization, energy_per_spring, H_q,
 w_sat, Csat_q, ...), all of the same networks (config, seed, size): a run is
 paired with the reference network by network. Default: data/relax_vacancies/
-paired_64x48_networks.csv, paired_64x48_protocols_networks.csv and
-paired_64x48_newton_tr_networks.csv (16 networks of 64 x 48 per
-concentration, seed 12345).
+paired_64x48_networks.csv, paired_64x48_protocols_networks.csv,
+paired_64x48_newton_tr_networks.csv and paired_64x48_initial_shift_networks.csv
+(16 networks of 64 x 48 per concentration, seed 12345; the last two are
+optional).
 
 Over the twelve statistics s (energy per spring in per cent, H_q at
 L = 2^-3.5 and C_sat^(1/q) for q = 0.5 .. 2.5, w_sat), with d_s the mean
@@ -65,7 +66,8 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 DEFAULT_INPUTS = [os.path.join(ROOT, "data", "relax_vacancies", f)
                   for f in ("paired_64x48_networks.csv",
                             "paired_64x48_protocols_networks.csv",
-                            "paired_64x48_newton_tr_networks.csv")]
+                            "paired_64x48_newton_tr_networks.csv",
+                            "paired_64x48_initial_shift_networks.csv")]
 STATISTICS = ["energy_per_spring", "H_0.5", "H_1", "H_1.5", "H_2", "H_2.5",
               "w_sat", "Csat_0.5", "Csat_1", "Csat_1.5", "Csat_2", "Csat_2.5"]
 # The same minimum to round-off (paired_statistics.py's floors): a mean

@@ -682,8 +682,9 @@ struct RelaxSummary {
   // full Hessian that succeeded (included in factorizations).
   int full_factorizations = 0;
   int64_t factor_nonzeros = 0;
-  // preconditioned_lbfgs: iterations of the plain L-BFGS warm-up
-  // (PreconditionerOptions::warmup_force), included in iterations.
+  // preconditioned_lbfgs and newton_trust_region: iterations of the plain
+  // L-BFGS warm-up (PreconditionerOptions::warmup_force,
+  // NewtonTrustRegionOptions::warmup_force), included in iterations.
   int64_t warmup_iterations = 0;
   // preconditioned_lbfgs: time in the triangular solves.
   double solve_seconds = 0.0;
