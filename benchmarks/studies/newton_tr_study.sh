@@ -9,14 +9,14 @@
 #
 #   bash benchmarks/studies/newton_tr_study.sh CSV SIZES CONCENTRATIONS SEEDS [VARIANT ...]
 #   e.g. THREADS=1 MAX_WALL=600 bash benchmarks/studies/newton_tr_study.sh \
-#          data/relax_vacancies/newton_tr_cost.csv 128x96,256x192 0.3 1
+#          data/relax_vacancies/newton_tr_cost.csv 64x48,128x96,256x192 0.3,0.4 1
 #
 # Default variants: floppy (the default path), newton_trust_region,
 # newton_trust_region_refactorize_10, newton. Rows already in CSV are not
 # run again (measure_vacancies.sh). Env as measure_vacancies.sh: GELNET,
-# THREADS (2), MAX_WALL (1800 s), WORK. Iterations per doubling of the
-# linear size: benchmarks/studies/iteration_growth.py-like ratios are
-# printed at the end from CSV.
+# THREADS (2), MAX_WALL (1800 s), WORK. At the end it prints, from CSV, per
+# variant and concentration the iterations and wall time per size and
+# their ratios per doubling of the linear size (where both runs converged).
 set -euo pipefail
 usage() { sed -n '2,/^set -e/p' "$0" | sed 's/^# \{0,1\}//;/^set -e/d'; }
 case ${1:-} in -h|--help) usage; exit 0 ;; -*) echo "$(basename "$0"): unknown option $1" >&2; usage >&2; exit 2 ;; esac
