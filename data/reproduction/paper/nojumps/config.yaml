@@ -11,9 +11,9 @@ network:
   realizations_by_concentration: [10, 10, 10, 10, 10, 10, 10, 10, 13]
 relax:
   minimizer: paper_lbfgs
-  force_tolerance: 1e-06
+  force_tolerance: 1.0e-06
   max_iterations: 200000
-  max_wall_seconds: 1e+09
+  max_wall_seconds: 1.0e+09
   checkpoint_seconds: 300
   memory_limit_gb: 0
   lbfgs_rank: 20
@@ -25,14 +25,14 @@ relax:
   max_step_contraction: 0.001
   min_step_contraction: 0.6
   max_step_expansion: 10
-  min_step_size: 1e-09
+  min_step_size: 1.0e-09
   max_line_search_iterations: 20
   max_direction_restarts: 5
   nonlinear_cg: polak_ribiere
   trust_region_strategy: levenberg_marquardt
   fire_dt_start: 0.002
   fire_dt_max: 0.02
-  fire_dt_min: 4e-05
+  fire_dt_min: 4.0e-05
   fire_n_delay: 20
   fire_f_inc: 1.1
   fire_f_dec: 0.5
@@ -46,8 +46,10 @@ relax:
   preconditioner: cholesky_clipped
   factor_ordering: metis
   factor_precision: half
-  preconditioner_shift: 1e-06
+  preconditioner_shift: 1.0e-06
   preconditioner_vacancy_shift: 0.01
+  preconditioner_initial_shift: 0
+  preconditioner_vacancy_initial_shift: 0
   refresh_forces: [0.01, 0.0001]
   preconditioner_transverse_stiffness: 0
   preconditioner_vacancy_transverse_stiffness: 0.1
@@ -60,6 +62,12 @@ relax:
   preconditioned_warmup_iterations: 0
   preconditioned_vacancy_warmup_iterations: 300
   newton_max_step: 0.25
+  newton_tr_initial_radius: 1
+  newton_tr_accept_ratio: 0.01
+  newton_tr_cg_tolerance: 0.5
+  newton_tr_max_cg_iterations: 1000
+  newton_tr_warmup_force: 0
+  newton_tr_refactorize_every: 1
   flow_initial_time_step: 0.02
   flow_error_tolerance: 0.01
   flow_max_step_growth: 4
