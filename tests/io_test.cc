@@ -414,27 +414,6 @@ TEST(CheckpointFile, IdentityNamesTheSeedAndTheConfigurationButNotTheDisplay) {
   EXPECT_NE(CheckpointIdentity(config, 5), base);
 }
 
-// The identity a checkpoint of an earlier build carries (gelnet 5792769,
-// before numbers with an exponent were written "1.0e-06"): read from the
-// header of the checkpoint.bin it wrote for this configuration,
-//   name: identity, network: {lx: 256, ly: 192, vacancy_concentrations: [0.3],
-//   realizations: 1}
-// at its task's seed. A resumed run must accept such files.
-TEST(CheckpointFile, IdentityIsThatOfCheckpointsOfEarlierBuilds) {
-  const ExperimentConfig config = ParseExperimentConfig(
-      "name: identity\n"
-      "network:\n"
-      "  lx: 256\n"
-      "  ly: 192\n"
-      "  vacancy_concentrations: [0.3]\n"
-      "  realizations: 1\n",
-      "identity.yaml");
-  const std::vector<ExperimentTask> tasks = ExperimentTasks(config);
-  ASSERT_EQ(tasks.size(), 1u);
-  ASSERT_EQ(tasks[0].seed, 3380913220764318883ull);
-  EXPECT_EQ(CheckpointIdentity(config, tasks[0].seed), 0xd60ae68eaa557bcaull);
-}
-
 TEST(SummaryFile, MissingFieldIsAnErrorNamingTheSourceAndField) {
   try {
     ParseSummaryYaml("seed: 1\n", "some/summary.yaml");

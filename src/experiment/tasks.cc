@@ -4,7 +4,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <regex>
 #include <sstream>
 
 #include "io/files.h"
@@ -133,14 +132,7 @@ std::string TasksCsv(const std::vector<ExperimentTask>& tasks,
 }
 
 uint64_t CheckpointIdentity(const ExperimentConfig& config, uint64_t seed) {
-  // The hash is of the resolved YAML as written before 2026-12-22, when a
-  // number with an exponent had no point ("1e-06", now "1.0e-06"): the
-  // checkpoints written before then stay readable. YamlFloatText only ever
-  // inserts ".0" right before an exponent, so removing it is exact.
-  static const std::regex kInsertedPoint("([0-9])\\.0([eE][-+])");
-  const std::string resolved =
-      std::regex_replace(ResolvedConfigYaml(ResultDefiningConfig(config)),
-                         kInsertedPoint, "$1$2");
+  const std::string resolved = ResolvedConfigYaml(ResultDefiningConfig(config));
   return Fnv1a64(&seed, sizeof(seed),
                  Fnv1a64(resolved.data(), resolved.size()));
 }
