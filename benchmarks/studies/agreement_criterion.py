@@ -175,29 +175,34 @@ def z_values(mean, error):
                         np.where(mean != 0, np.inf, 0.0))
 
 
+def paired_means(table, runs, reference, c):
+    """mean_and_error() of the paired differences at c of each of `runs`
+    that has two networks or more in common with the reference there."""
+    result = []
+    for run in runs:
+        if (run, c) in table:
+            d = differences(table, run, reference, c)
+            if d is not None:
+                result.append(mean_and_error(d))
+    return result
+
+
 def judge(table, reference, controls, tolerance_controls, level):
     concentrations = sorted({c for run, c in table if run == reference})
     runs = sorted({run for run, _ in table if run != reference})
     tolerance = {}
     control_counts = {}
     for c in concentrations:
-        t = np.zeros(len(STATISTICS))
-        found = False
-        for control in tolerance_controls:
-            if (control, c) in table:
-                d = differences(table, control, reference, c)
-                if d is not None:
-                    t = np.maximum(t, np.abs(mean_and_error(d)[0]))
-                    found = True
-        if found:
+        tolerance_means = paired_means(table, tolerance_controls, reference, c)
+        if tolerance_means:
+            t = np.zeros(len(STATISTICS))
+            for mean, _ in tolerance_means:
+                t = np.maximum(t, np.abs(mean))
             tolerance[c] = t
         counts = []
-        for control in controls:
-            if (control, c) in table:
-                d = differences(table, control, reference, c)
-                if d is not None:
-                    z = z_values(*mean_and_error(d))
-                    counts.append((int((z > 2).sum()), float(z.max())))
+        for mean, error in paired_means(table, controls, reference, c):
+            z = z_values(mean, error)
+            counts.append((int((z > 2).sum()), float(z.max())))
         if counts:
             control_counts[c] = (max(n for n, _ in counts), max(z for _, z in counts))
     rows = []
@@ -262,32 +267,33 @@ def markdown(rows, controls):
     cs = sorted({r["vacancy_concentration"] for r in rows})
     runs = sorted({r["run"] for r in rows}, key=lambda r: (r not in controls, r))
     cell = {(r["vacancy_concentration"], r["run"]): r for r in rows}
-    header = "| run | " + " | ".join(f"c = {c:g}" for c in cs) + " | c > 0 |"
-    rule = "|---|" + "---|" * (len(cs) + 1)
     print("The decision, rule (a)/(b): beyond 2 SE, largest z (**yes** if both "
           "are at most the controls')\n")
-    print(header)
-    print(rule)
-    print("| controls (most, largest) | " + " | ".join(
+    controls_line = "| controls (most, largest) | " + " | ".join(
         "{} / {:.2f}".format(*next((r["controls_most_beyond_2se"], r["controls_max_abs_z"])
                                    for r in rows if r["vacancy_concentration"] == c))
-        for c in cs) + " | |")
-    for run in runs:
-        cells = []
-        every = []
-        for c in cs:
-            r = cell.get((c, run))
-            if r is None:
-                cells.append("")
-                continue
-            if c > 0:
-                every.append(r["agrees"])
-            cells.append(f"{'**yes**' if r['agrees'] else 'no'} {r['beyond_2se']} / {r['max_abs_z']:.2f}")
-        total = f"{sum(every)} of {len(every)}" if every else ""
-        print(f"| `{run}` | " + " | ".join(cells) + f" | {total} |")
+        for c in cs) + " | |"
+    table(runs, cs, cell, "agrees",
+          lambda r: f"{r['beyond_2se']} / {r['max_abs_z']:.2f}", controls_line)
     print("\nThe statistical reading: excess over the tolerance / critical value, in SE\n")
-    print(header)
-    print(rule)
+    table(runs, cs, cell, "tolerance_agrees", excess_text)
+
+
+def excess_text(r):
+    x = r["excess_se"]
+    text = "-" if math.isinf(x) and x < 0 else f"{x:.1f}"
+    return f"{text} / {r['critical_value']:.1f}"
+
+
+def table(runs, cs, cell, verdict, text, first_line=None):
+    """A markdown table, a row per run and a column per concentration: each
+    cell '**yes**' or 'no' by the row's `verdict` column and text(row), the
+    last column how many of the c > 0 cells agree; `first_line` (if any)
+    before the runs' rows."""
+    print("| run | " + " | ".join(f"c = {c:g}" for c in cs) + " | c > 0 |")
+    print("|---|" + "---|" * (len(cs) + 1))
+    if first_line is not None:
+        print(first_line)
     for run in runs:
         cells = []
         every = []
@@ -297,10 +303,8 @@ def markdown(rows, controls):
                 cells.append("")
                 continue
             if c > 0:
-                every.append(r["tolerance_agrees"])
-            x = r["excess_se"]
-            text = "-" if math.isinf(x) and x < 0 else f"{x:.1f}"
-            cells.append(f"{'**yes**' if r['tolerance_agrees'] else 'no'} {text} / {r['critical_value']:.1f}")
+                every.append(r[verdict])
+            cells.append(f"{'**yes**' if r[verdict] else 'no'} {text(r)}")
         total = f"{sum(every)} of {len(every)}" if every else ""
         print(f"| `{run}` | " + " | ".join(cells) + f" | {total} |")
 
