@@ -6,6 +6,57 @@
 
 namespace gelnet {
 
+const char* StopMessage(Termination termination) {
+  switch (termination) {
+    case Termination::kForceTolerance:
+      return "max force below force_tolerance";
+    case Termination::kFunctionTolerance:
+      return "function tolerance reached";
+    case Termination::kMaxIterations:
+      return "Maximum number of iterations reached.";
+    case Termination::kMaxWallSeconds:
+      return "Maximum solver time reached.";
+    default:
+      break;
+  }
+  return TerminationToString(termination);
+}
+
+std::string StopSentence(const char* minimizer, Termination termination,
+                         const RelaxOptions& options, double max_force) {
+  char buffer[256];
+  switch (termination) {
+    case Termination::kForceTolerance:
+      std::snprintf(buffer, sizeof(buffer),
+                    "%s met the force tolerance: max force %.3e < %.1e.",
+                    minimizer, max_force, options.force_tolerance);
+      break;
+    case Termination::kFunctionTolerance:
+      std::snprintf(buffer, sizeof(buffer),
+                    "%s met the function tolerance %g with max force %.3e.",
+                    minimizer, options.function_tolerance, max_force);
+      break;
+    case Termination::kMaxIterations:
+      std::snprintf(buffer, sizeof(buffer),
+                    "%s reached the iteration limit of %.0f with max force "
+                    "%.3e.",
+                    minimizer, static_cast<double>(options.max_iterations),
+                    max_force);
+      break;
+    case Termination::kMaxWallSeconds:
+      std::snprintf(buffer, sizeof(buffer),
+                    "%s reached the wall-clock limit of %g s with max force "
+                    "%.3e.",
+                    minimizer, options.max_wall_seconds, max_force);
+      break;
+    default:
+      std::snprintf(buffer, sizeof(buffer), "%s: %s with max force %.3e.",
+                    minimizer, TerminationToString(termination), max_force);
+      break;
+  }
+  return buffer;
+}
+
 ConvergenceMonitor::ConvergenceMonitor(const RelaxOptions& options,
                                        int64_t num_springs,
                                        ProgressSink progress)
@@ -63,11 +114,10 @@ bool ConvergenceMonitor::Observe(int64_t session_iteration, double energy,
   // warm-up, observes its first iteration again, possibly much later, after
   // a factorisation: kept once).
   const bool record =
-      trace_.empty() ||
-      (iteration > trace_.back().iteration &&
-       (trace_every_iteration_ ||
-        iteration >= trace_.back().iteration * 1.02 + 1 ||
-        seconds >= trace_.back().seconds * 1.02 + 0.01));
+      trace_.empty() || (iteration > trace_.back().iteration &&
+                         (trace_every_iteration_ ||
+                          iteration >= trace_.back().iteration * 1.02 + 1 ||
+                          seconds >= trace_.back().seconds * 1.02 + 0.01));
   if (record) {
     trace_.push_back({iteration, seconds, energy, max_force});
   }
@@ -101,6 +151,13 @@ bool ConvergenceMonitor::Observe(int64_t session_iteration, double energy,
     stop_requested_ = true;
   }
   return stop_requested_ || max_force < force_tolerance_;
+}
+
+std::optional<Termination> ConvergenceMonitor::StopTest(
+    bool converged, int64_t iteration, const RelaxOptions& options) const {
+  return gelnet::StopTest(
+      converged, function_tolerance_met_, iteration >= options.max_iterations,
+      [&] { return ElapsedSeconds() >= options.max_wall_seconds; });
 }
 
 void ConvergenceMonitor::Finish() {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +15,34 @@
 #include "relax/relaxer.h"
 
 namespace gelnet {
+
+// The stop test every minimiser makes at an iterate, in this order:
+// `converged` (the force criterion, or an observer's stop request:
+// Observe() returned true) gives kForceTolerance, then
+// `function_tolerance_met` kFunctionTolerance, `iterations_used_up`
+// kMaxIterations and `time_used_up()` kMaxWallSeconds; std::nullopt when
+// none holds and the minimiser goes on. `time_used_up` is called only when
+// the tests before it fail (it reads the clock).
+template <typename TimeUsedUp>
+std::optional<Termination> StopTest(bool converged, bool function_tolerance_met,
+                                    bool iterations_used_up,
+                                    TimeUsedUp&& time_used_up) {
+  if (converged) return Termination::kForceTolerance;
+  if (function_tolerance_met) return Termination::kFunctionTolerance;
+  if (iterations_used_up) return Termination::kMaxIterations;
+  if (time_used_up()) return Termination::kMaxWallSeconds;
+  return std::nullopt;
+}
+
+// The termination messages of newton and newton_trust_region (Ceres'
+// wording for the limits) for the terminations StopTest() returns.
+const char* StopMessage(Termination termination);
+
+// FIRE's and paper_lbfgs' sentence for a termination StopTest() returns,
+// naming `minimizer` and the max force, e.g. "FIRE met the force tolerance:
+// max force 9.876e-11 < 1.0e-10."
+std::string StopSentence(const char* minimizer, Termination termination,
+                         const RelaxOptions& options, double max_force);
 
 class ConvergenceMonitor {
  public:
@@ -37,6 +66,13 @@ class ConvergenceMonitor {
   // The test is on the total energy, not on a minimiser's re-referenced
   // cost, whose magnitude is only the decrease since the last restart.
   bool function_tolerance_met() const { return function_tolerance_met_; }
+
+  // StopTest() at `iteration` (this session's count, as given to Observe())
+  // with this monitor's function tolerance and clock and the limits
+  // RelaxOptions::max_iterations and max_wall_seconds; `converged` is what
+  // Observe() returned for the iterate (false where it was not observed).
+  std::optional<Termination> StopTest(bool converged, int64_t iteration,
+                                      const RelaxOptions& options) const;
 
   // Prints a last progress line for the final state (unless quiet).
   void Finish();

@@ -1,5 +1,6 @@
 #include "relax/minimizers/ceres_common.h"
 
+#include <optional>
 #include <stdexcept>
 
 namespace gelnet {
@@ -84,20 +85,16 @@ void RunSegments(const RelaxOptions& options, ConvergenceMonitor* monitor,
     summary->termination_message +=
         " (after " + std::to_string(summary->restarts) + " restarts)";
   }
-  if (callback->met()) {
-    summary->termination = Termination::kForceTolerance;
-  } else if (callback->function_tolerance_met()) {
-    summary->termination = Termination::kFunctionTolerance;
-  } else if (last.termination_type == ceres::NO_CONVERGENCE) {
-    // Ceres ends a healthy run with NO_CONVERGENCE at its iteration or its
-    // time limit only; every segment was handed the iterations left, so the
-    // iteration cap is the one reached if the count is used up.
-    summary->termination = summary->iterations >= options.max_iterations
-                               ? Termination::kMaxIterations
-                               : Termination::kMaxWallSeconds;
-  } else {
-    summary->termination = Termination::kStalled;
-  }
+  // Ceres ends a healthy run with NO_CONVERGENCE at its iteration or its
+  // time limit only; every segment was handed the iterations left, so the
+  // iteration cap is the one reached if the count is used up. Any other end
+  // before the criteria is a stall.
+  const bool at_limit = last.termination_type == ceres::NO_CONVERGENCE;
+  summary->termination =
+      StopTest(callback->met(), callback->function_tolerance_met(),
+               at_limit && summary->iterations >= options.max_iterations,
+               [at_limit] { return at_limit; })
+          .value_or(Termination::kStalled);
 }
 
 }  // namespace gelnet

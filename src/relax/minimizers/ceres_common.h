@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "ceres/first_order_function.h"
@@ -49,17 +50,17 @@ class ForceToleranceCallback final : public ceres::IterationCallback {
                         : iteration.line_search_function_evaluations;
     lowest_max_force_ =
         std::min(lowest_max_force_, iteration.gradient_max_norm);
-    if (monitor_->Observe(
-            iteration_offset_ + iteration.iteration,
-            iteration.cost + reference_energy_, iteration.gradient_max_norm,
-            iteration.iteration == 0 || iteration.step_is_successful)) {
-      met_ = true;
-      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
-    }
-    if (monitor_->function_tolerance_met()) {
-      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
-    }
-    return ceres::SOLVER_CONTINUE;
+    const bool converged = monitor_->Observe(
+        iteration_offset_ + iteration.iteration,
+        iteration.cost + reference_energy_, iteration.gradient_max_norm,
+        iteration.iteration == 0 || iteration.step_is_successful);
+    // Ceres applies the iteration and time limits itself.
+    const std::optional<Termination> stop =
+        StopTest(converged, monitor_->function_tolerance_met(),
+                 /*iterations_used_up=*/false, [] { return false; });
+    if (!stop) return ceres::SOLVER_CONTINUE;
+    met_ = *stop == Termination::kForceTolerance;
+    return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
   }
 
   // The force criterion held.

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -119,28 +120,12 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
   double e = evaluate();
   bool converged = monitor->Observe(0, e, max_force);
 
-  while (!converged) {
-    if (monitor->function_tolerance_met()) {
-      summary->termination = Termination::kFunctionTolerance;
+  for (;;) {
+    if (const std::optional<Termination> stop =
+            monitor->StopTest(converged, iteration, options)) {
+      summary->termination = *stop;
       summary->termination_message =
-          Sentence("FIRE met the function tolerance %g with max force %.3e.",
-                   options.function_tolerance, max_force);
-      break;
-    }
-    if (iteration >= options.max_iterations) {
-      summary->termination = Termination::kMaxIterations;
-      summary->termination_message = Sentence(
-          "FIRE reached the iteration limit of %.0f with max force "
-          "%.3e.",
-          static_cast<double>(options.max_iterations), max_force);
-      break;
-    }
-    if (monitor->ElapsedSeconds() >= options.max_wall_seconds) {
-      summary->termination = Termination::kMaxWallSeconds;
-      summary->termination_message = Sentence(
-          "FIRE reached the wall-clock limit of %g s with max force "
-          "%.3e.",
-          options.max_wall_seconds, max_force);
+          StopSentence("FIRE", *stop, options, max_force);
       break;
     }
     ++iteration;
@@ -228,12 +213,6 @@ void RelaxWithFire(const Network& network, const RelaxOptions& options,
     converged = monitor->Observe(iteration, e, max_force);
   }
 
-  if (converged) {
-    summary->termination = Termination::kForceTolerance;
-    summary->termination_message =
-        Sentence("FIRE met the force tolerance: max force %.3e < %.1e.",
-                 max_force, options.force_tolerance);
-  }
   summary->iterations = iteration;
   summary->evaluations = evaluations;
   summary->gradient_evaluations = evaluations;

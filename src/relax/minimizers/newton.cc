@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "relax/kernels/fused_energy.h"
 #include "relax/kernels/spring_hessian.h"
@@ -48,24 +49,11 @@ void RelaxWithNewton(const Network& network, const RelaxOptions& options,
   double tau = 0.0;
   int64_t iteration = 0;
   for (;;) {
-    if (monitor->Observe(iteration, e.Result(), MaxAbs(g))) {
-      summary->termination = Termination::kForceTolerance;
-      summary->termination_message = "max force below force_tolerance";
-      break;
-    }
-    if (monitor->function_tolerance_met()) {
-      summary->termination = Termination::kFunctionTolerance;
-      summary->termination_message = "function tolerance reached";
-      break;
-    }
-    if (iteration >= options.max_iterations) {
-      summary->termination = Termination::kMaxIterations;
-      summary->termination_message = "Maximum number of iterations reached.";
-      break;
-    }
-    if (monitor->ElapsedSeconds() >= options.max_wall_seconds) {
-      summary->termination = Termination::kMaxWallSeconds;
-      summary->termination_message = "Maximum solver time reached.";
+    const bool converged = monitor->Observe(iteration, e.Result(), MaxAbs(g));
+    if (const std::optional<Termination> stop =
+            monitor->StopTest(converged, iteration, options)) {
+      summary->termination = *stop;
+      summary->termination_message = StopMessage(*stop);
       break;
     }
     // Modified Newton: the smallest tried shift that factorises.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "relax/kernels/fused_energy.h"
 #include "relax/kernels/spring_hessian.h"
@@ -95,27 +96,14 @@ void RelaxWithNewtonTrustRegion(const Network& network,
   bool assembled = false;
   SteihaugExit last_exit = SteihaugExit::kZeroGradient;
   for (;;) {
-    if (rejections_in_a_row == 0) {
-      const double force = MaxAbs(g);
-      if (monitor->Observe(iteration, e.Result(), force)) {
-        summary->termination = Termination::kForceTolerance;
-        summary->termination_message = "max force below force_tolerance";
-        break;
-      }
-      if (monitor->function_tolerance_met()) {
-        summary->termination = Termination::kFunctionTolerance;
-        summary->termination_message = "function tolerance reached";
-        break;
-      }
-    }
-    if (iteration >= options.max_iterations) {
-      summary->termination = Termination::kMaxIterations;
-      summary->termination_message = "Maximum number of iterations reached.";
-      break;
-    }
-    if (monitor->ElapsedSeconds() >= options.max_wall_seconds) {
-      summary->termination = Termination::kMaxWallSeconds;
-      summary->termination_message = "Maximum solver time reached.";
+    // A rejected step left the point as it was observed: it is not
+    // observed again (nor can the function tolerance have come to hold).
+    const bool converged = rejections_in_a_row == 0 &&
+                           monitor->Observe(iteration, e.Result(), MaxAbs(g));
+    if (const std::optional<Termination> stop =
+            monitor->StopTest(converged, iteration, options)) {
+      summary->termination = *stop;
+      summary->termination_message = StopMessage(*stop);
       break;
     }
     if (accepted_since_factorization >= tr.refactorize_every) {

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <limits>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -379,29 +380,12 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
   // pairs and the gradients of their iterates, oldest first.
   std::vector<const double*> directions(m), gradients(m + 1);
   std::vector<double> trial_dots(5 + 4 * m);
-  while (!converged) {
-    if (monitor->function_tolerance_met()) {
-      summary->termination = Termination::kFunctionTolerance;
-      summary->termination_message = Sentence(
-          "paper_lbfgs met the function tolerance %g with max force "
-          "%.3e.",
-          options.function_tolerance, max_force);
-      break;
-    }
-    if (iteration >= options.max_iterations) {
-      summary->termination = Termination::kMaxIterations;
-      summary->termination_message = Sentence(
-          "paper_lbfgs reached the iteration limit of %.0f with max force "
-          "%.3e.",
-          static_cast<double>(options.max_iterations), max_force);
-      break;
-    }
-    if (monitor->ElapsedSeconds() >= options.max_wall_seconds) {
-      summary->termination = Termination::kMaxWallSeconds;
-      summary->termination_message = Sentence(
-          "paper_lbfgs reached the wall-clock limit of %g s with max force "
-          "%.3e.",
-          options.max_wall_seconds, max_force);
+  for (;;) {
+    if (const std::optional<Termination> stop =
+            monitor->StopTest(converged, iteration, options)) {
+      summary->termination = *stop;
+      summary->termination_message =
+          StopSentence("paper_lbfgs", *stop, options, max_force);
       break;
     }
     if (!budget_left()) {
@@ -545,12 +529,6 @@ void RelaxWithPaperLbfgs(const Network& network, const RelaxOptions& options,
     converged = monitor->Observe(iteration, reference.Result(), max_force);
   }
 
-  if (converged) {
-    summary->termination = Termination::kForceTolerance;
-    summary->termination_message =
-        Sentence("paper_lbfgs met the force tolerance: max force %.3e < %.1e.",
-                 max_force, options.force_tolerance);
-  }
   summary->iterations = iteration;
   summary->evaluations = evaluations;
   summary->gradient_evaluations = evaluations;
