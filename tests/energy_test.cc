@@ -93,23 +93,24 @@ TEST(SpringCost, ResidualIsSqrtStiffnessTimesStretch) {
   EXPECT_DOUBLE_EQ(jacobian_a[1], -jacobian_b[1]);
 }
 
-// Central differences of a residual w.r.t. every parameter, against the
-// analytic Jacobian. (ceres::GradientChecker's Ridders differences disagreed
-// with both the analytic and the central-difference derivative by up to 4e-4
-// on 2 of 100 random springs of this test, so gelnet checks its own way.)
-template <typename Cost>
+// Central differences of a residual w.r.t. every parameter (blocks of
+// kDimension, 2 or 3), against the analytic Jacobian.
+// (ceres::GradientChecker's Ridders differences disagreed with both the
+// analytic and the central-difference derivative by up to 4e-4 on 2 of 100
+// random springs of this test, so gelnet checks its own way.)
+template <int kDimension = 2, typename Cost>
 double WorstJacobianError(const Cost& cost, double* const* blocks,
                           int num_blocks) {
   const double* parameters[2] = {blocks[0],
                                  num_blocks > 1 ? blocks[1] : nullptr};
   double residual;
-  double jacobian[2][2];
+  double jacobian[2][kDimension];
   double* jacobians[2] = {jacobian[0], jacobian[1]};
   EXPECT_TRUE(cost.Evaluate(parameters, &residual, jacobians));
   double worst = 0.0;
   const double h = 1e-6;
   for (int block = 0; block < num_blocks; ++block) {
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < kDimension; ++i) {
       const double saved = blocks[block][i];
       double plus = 0.0, minus = 0.0;
       blocks[block][i] = saved + h;
@@ -1215,34 +1216,6 @@ TEST(SpringLaw, ThreeDimensionalZeroLengthSpringHasZeroGradientNotNaN) {
   EXPECT_EQ(block.xz, 0.0);
 }
 
-// Central differences of a 3D residual against its analytic Jacobian.
-template <typename Cost>
-double WorstJacobianError3d(const Cost& cost, double* const* blocks,
-                            int num_blocks) {
-  const double* parameters[2] = {blocks[0],
-                                 num_blocks > 1 ? blocks[1] : nullptr};
-  double residual;
-  double jacobian[2][3];
-  double* jacobians[2] = {jacobian[0], jacobian[1]};
-  EXPECT_TRUE(cost.Evaluate(parameters, &residual, jacobians));
-  double worst = 0.0;
-  const double h = 1e-6;
-  for (int block = 0; block < num_blocks; ++block) {
-    for (int i = 0; i < 3; ++i) {
-      const double saved = blocks[block][i];
-      double plus = 0.0, minus = 0.0;
-      blocks[block][i] = saved + h;
-      EXPECT_TRUE(cost.Evaluate(parameters, &plus, nullptr));
-      blocks[block][i] = saved - h;
-      EXPECT_TRUE(cost.Evaluate(parameters, &minus, nullptr));
-      blocks[block][i] = saved;
-      worst = std::max(
-          worst, std::fabs(jacobian[block][i] - (plus - minus) / (2 * h)));
-    }
-  }
-  return worst;
-}
-
 TEST(SpringCost, ThreeDimensionalJacobiansAgreeWithCentralDifferences) {
   std::mt19937_64 engine(11);
   std::uniform_real_distribution<double> uniform(-0.3, 0.3);
@@ -1257,7 +1230,7 @@ TEST(SpringCost, ThreeDimensionalJacobiansAgreeWithCentralDifferences) {
     double u_a[3] = {uniform(engine), uniform(engine), uniform(engine)};
     double u_b[3] = {uniform(engine), uniform(engine), uniform(engine)};
     double* blocks[2] = {u_a, u_b};
-    EXPECT_LT(WorstJacobianError3d(cost, blocks, 2), 1e-8) << trial;
+    EXPECT_LT(WorstJacobianError<3>(cost, blocks, 2), 1e-8) << trial;
     // (1/2) r^2 is the spring's energy.
     const double* parameters[2] = {u_a, u_b};
     double residual;
@@ -1270,7 +1243,7 @@ TEST(SpringCost, ThreeDimensionalJacobiansAgreeWithCentralDifferences) {
     FixedEndSpringCost3d fixed_end;
     fixed_end.Set(d[0], d[1], d[2], rest_length, stiffness);
     double* one_block[1] = {u_b};
-    EXPECT_LT(WorstJacobianError3d(fixed_end, one_block, 1), 1e-8) << trial;
+    EXPECT_LT(WorstJacobianError<3>(fixed_end, one_block, 1), 1e-8) << trial;
   }
 }
 

@@ -11,169 +11,115 @@
 
 namespace gelnet {
 
+// |d| for a bond vector of kDimension (2 or 3) components.
+template <int kDimension>
+inline double SpringLengthOf(const double* d) {
+  static_assert(kDimension == 2 || kDimension == 3, "2D or 3D");
+  if constexpr (kDimension == 2) {
+    return SpringLength(d[0], d[1]);
+  } else {
+    return SpringLength(d[0], d[1], d[2]);
+  }
+}
+
 // The residual form of the spring law (spring_law.h). A spring between two
-// free nodes a and b, parameterised by their displacements u_a, u_b (2 each):
+// free nodes a and b, parameterised by their displacements u_a, u_b
+// (kDimension each, 2 or 3):
 //   d = D + u_b - u_a,   r = sqrt(k) (|d| - l0),   so (1/2) r^2 = E_spring,
 //   dr/du_b = sqrt(k) d / |d| = -dr/du_a.
 // D is the exact reference bond vector (with its image shift). At |d| = 0 the
 // Jacobian is zero (no direction; a valid subgradient), never NaN.
-class SpringCost final : public ceres::SizedCostFunction<1, 2, 2> {
+template <int kDimension>
+class BasicSpringCost final
+    : public ceres::SizedCostFunction<1, kDimension, kDimension> {
  public:
   // Cost functions are not copyable; gelnet keeps them in one array,
   // default-constructed and then Set().
-  SpringCost() = default;
-  void Set(double reference_dx, double reference_dy, double rest_length,
-           double stiffness) {
-    reference_dx_ = reference_dx;
-    reference_dy_ = reference_dy;
-    rest_length_ = rest_length;
-    sqrt_stiffness_ = SpringResidualScale(stiffness);
+  BasicSpringCost() = default;
+  // Set(D_x, D_y[, D_z], l0, k).
+  template <typename... Values>
+  void Set(Values... values) {
+    static_assert(sizeof...(Values) == kDimension + 2,
+                  "Set(the kDimension components of D, l0, k)");
+    const double v[] = {static_cast<double>(values)...};
+    for (int c = 0; c < kDimension; ++c) reference_[c] = v[c];
+    rest_length_ = v[kDimension];
+    sqrt_stiffness_ = SpringResidualScale(v[kDimension + 1]);
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const double* u_a = parameters[0];
     const double* u_b = parameters[1];
-    const double dx = reference_dx_ + u_b[0] - u_a[0];
-    const double dy = reference_dy_ + u_b[1] - u_a[1];
-    const double length = SpringLength(dx, dy);
+    double d[kDimension];
+    for (int c = 0; c < kDimension; ++c) d[c] = reference_[c] + u_b[c] - u_a[c];
+    const double length = SpringLengthOf<kDimension>(d);
     const double stretch = SpringStretch(length, rest_length_);
     residuals[0] = SpringResidual(sqrt_stiffness_, stretch);
     if (jacobians == nullptr) return true;
     const double scale = LengthGradientScale(sqrt_stiffness_, length);
     if (jacobians[0] != nullptr) {
-      jacobians[0][0] = -scale * dx;
-      jacobians[0][1] = -scale * dy;
+      for (int c = 0; c < kDimension; ++c) jacobians[0][c] = -scale * d[c];
     }
     if (jacobians[1] != nullptr) {
-      jacobians[1][0] = scale * dx;
-      jacobians[1][1] = scale * dy;
+      for (int c = 0; c < kDimension; ++c) jacobians[1][c] = scale * d[c];
     }
     return true;
   }
 
  private:
-  double reference_dx_ = 0.0;
-  double reference_dy_ = 0.0;
+  double reference_[kDimension] = {};
   double rest_length_ = 0.0;
   double sqrt_stiffness_ = 0.0;
 };
 
-// A spring with one fixed end, parameterised by the free end's displacement u:
+// A spring with one fixed end, parameterised by the free end's displacement u
+// (kDimension, 2 or 3):
 //   d = D' + u,   r = sqrt(k) (|d| - l0),   dr/du = sqrt(k) d / |d|,
 // where D' is the reference vector pointing from the fixed end to the free
 // one (D if b is free, -D if a is free).
-class FixedEndSpringCost final : public ceres::SizedCostFunction<1, 2> {
+template <int kDimension>
+class BasicFixedEndSpringCost final
+    : public ceres::SizedCostFunction<1, kDimension> {
  public:
   // Cost functions are not copyable; gelnet keeps them in one array,
   // default-constructed and then Set().
-  FixedEndSpringCost() = default;
-  void Set(double reference_dx, double reference_dy, double rest_length,
-           double stiffness) {
-    reference_dx_ = reference_dx;
-    reference_dy_ = reference_dy;
-    rest_length_ = rest_length;
-    sqrt_stiffness_ = SpringResidualScale(stiffness);
+  BasicFixedEndSpringCost() = default;
+  // Set(D'_x, D'_y[, D'_z], l0, k).
+  template <typename... Values>
+  void Set(Values... values) {
+    static_assert(sizeof...(Values) == kDimension + 2,
+                  "Set(the kDimension components of D', l0, k)");
+    const double v[] = {static_cast<double>(values)...};
+    for (int c = 0; c < kDimension; ++c) reference_[c] = v[c];
+    rest_length_ = v[kDimension];
+    sqrt_stiffness_ = SpringResidualScale(v[kDimension + 1]);
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const double* u = parameters[0];
-    const double dx = reference_dx_ + u[0];
-    const double dy = reference_dy_ + u[1];
-    const double length = SpringLength(dx, dy);
+    double d[kDimension];
+    for (int c = 0; c < kDimension; ++c) d[c] = reference_[c] + u[c];
+    const double length = SpringLengthOf<kDimension>(d);
     const double stretch = SpringStretch(length, rest_length_);
     residuals[0] = SpringResidual(sqrt_stiffness_, stretch);
     if (jacobians == nullptr || jacobians[0] == nullptr) return true;
     const double scale = LengthGradientScale(sqrt_stiffness_, length);
-    jacobians[0][0] = scale * dx;
-    jacobians[0][1] = scale * dy;
+    for (int c = 0; c < kDimension; ++c) jacobians[0][c] = scale * d[c];
     return true;
   }
 
  private:
-  double reference_dx_ = 0.0;
-  double reference_dy_ = 0.0;
+  double reference_[kDimension] = {};
   double rest_length_ = 0.0;
   double sqrt_stiffness_ = 0.0;
 };
 
-// The 3D spring between two free nodes, parameterised by their
-// displacements u_a, u_b (3 each):
-//   d = D + u_b - u_a,   r = sqrt(k) (|d| - l0),   so (1/2) r^2 = E_spring,
-//   dr/du_b = sqrt(k) d / |d| = -dr/du_a;
-// zero Jacobian at |d| = 0.
-class SpringCost3d final : public ceres::SizedCostFunction<1, 3, 3> {
- public:
-  SpringCost3d() = default;
-  void Set(double reference_dx, double reference_dy, double reference_dz,
-           double rest_length, double stiffness) {
-    reference_[0] = reference_dx;
-    reference_[1] = reference_dy;
-    reference_[2] = reference_dz;
-    rest_length_ = rest_length;
-    sqrt_stiffness_ = SpringResidualScale(stiffness);
-  }
-
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
-    const double* u_a = parameters[0];
-    const double* u_b = parameters[1];
-    double d[3];
-    for (int c = 0; c < 3; ++c) d[c] = reference_[c] + u_b[c] - u_a[c];
-    const double length = SpringLength(d[0], d[1], d[2]);
-    const double stretch = SpringStretch(length, rest_length_);
-    residuals[0] = SpringResidual(sqrt_stiffness_, stretch);
-    if (jacobians == nullptr) return true;
-    const double scale = LengthGradientScale(sqrt_stiffness_, length);
-    for (int c = 0; c < 3; ++c) {
-      if (jacobians[0] != nullptr) jacobians[0][c] = -scale * d[c];
-      if (jacobians[1] != nullptr) jacobians[1][c] = scale * d[c];
-    }
-    return true;
-  }
-
- private:
-  double reference_[3] = {0.0, 0.0, 0.0};
-  double rest_length_ = 0.0;
-  double sqrt_stiffness_ = 0.0;
-};
-
-// The 3D spring with one fixed end, parameterised by the free end's
-// displacement u (3):
-//   d = D' + u,   r = sqrt(k) (|d| - l0),   dr/du = sqrt(k) d / |d|,
-// D' the reference vector from the fixed end to the free one.
-class FixedEndSpringCost3d final : public ceres::SizedCostFunction<1, 3> {
- public:
-  FixedEndSpringCost3d() = default;
-  void Set(double reference_dx, double reference_dy, double reference_dz,
-           double rest_length, double stiffness) {
-    reference_[0] = reference_dx;
-    reference_[1] = reference_dy;
-    reference_[2] = reference_dz;
-    rest_length_ = rest_length;
-    sqrt_stiffness_ = SpringResidualScale(stiffness);
-  }
-
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
-    const double* u = parameters[0];
-    double d[3];
-    for (int c = 0; c < 3; ++c) d[c] = reference_[c] + u[c];
-    const double length = SpringLength(d[0], d[1], d[2]);
-    const double stretch = SpringStretch(length, rest_length_);
-    residuals[0] = SpringResidual(sqrt_stiffness_, stretch);
-    if (jacobians == nullptr || jacobians[0] == nullptr) return true;
-    const double scale = LengthGradientScale(sqrt_stiffness_, length);
-    for (int c = 0; c < 3; ++c) jacobians[0][c] = scale * d[c];
-    return true;
-  }
-
- private:
-  double reference_[3] = {0.0, 0.0, 0.0};
-  double rest_length_ = 0.0;
-  double sqrt_stiffness_ = 0.0;
-};
+using SpringCost = BasicSpringCost<2>;
+using FixedEndSpringCost = BasicFixedEndSpringCost<2>;
+using SpringCost3d = BasicSpringCost<3>;
+using FixedEndSpringCost3d = BasicFixedEndSpringCost<3>;
 
 // The weight of a free node (gravity_law.h) as a least-squares residual,
 // parameterised by the node's displacement u:
