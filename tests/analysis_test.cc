@@ -12,18 +12,10 @@
 #include "analysis/synthetic.h"
 #include "gtest/gtest.h"
 #include "network/network.h"
+#include "test_networks.h"
 
 namespace gelnet {
 namespace {
-
-std::vector<double> ReferencePositions(const Network& network) {
-  std::vector<double> position(2 * network.num_nodes());
-  for (int64_t n = 0; n < network.num_nodes(); ++n) {
-    position[2 * n] = network.ReferenceX(n);
-    position[2 * n + 1] = network.ReferenceY(n);
-  }
-  return position;
-}
 
 TEST(AnalyzeProfile, AgreesWithTheModulesCalledDirectly) {
   HeightProfile profile;

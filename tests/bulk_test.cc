@@ -29,15 +29,6 @@ BulkOptions SingleBox(double side, double band_bottom = 0.0,
   return options;
 }
 
-std::vector<double> ReferencePositions(const Network& network) {
-  std::vector<double> position(2 * network.num_nodes());
-  for (int64_t n = 0; n < network.num_nodes(); ++n) {
-    position[2 * n] = network.ReferenceX(n);
-    position[2 * n + 1] = network.ReferenceY(n);
-  }
-  return position;
-}
-
 Network Lattice(int lx, int ly, double vacancy_concentration = 0.0,
                 uint64_t seed = 1) {
   return MakeNetwork(lx, ly, vacancy_concentration, seed);

@@ -1059,13 +1059,7 @@ TEST(NetworkEnergy,
 // 3D (network.dimension 3): the same spring law on the FCC network.
 
 Network SmallFccNetwork(double c, uint64_t seed) {
-  NetworkOptions options;
-  options.dimension = 3;
-  options.lx = 4;
-  options.ly = 4;
-  options.lz = 3;
-  options.vacancy_concentration = c;
-  return BuildNetwork(options, seed);
+  return MakeFccNetwork(4, 4, 3, c, seed);
 }
 
 // Random displacements of free nodes (3 per node), fixed nodes at zero.

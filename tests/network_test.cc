@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "network/lattice.h"
+#include "test_networks.h"
 
 namespace gelnet {
 namespace {
@@ -815,16 +816,6 @@ std::vector<LatticeBond> AllBonds(const FccLattice& lattice) {
   return bonds;
 }
 
-NetworkOptions Options3d(int lx, int ly, int lz, double c) {
-  NetworkOptions options;
-  options.dimension = 3;
-  options.lx = lx;
-  options.ly = ly;
-  options.lz = lz;
-  options.vacancy_concentration = c;
-  return options;
-}
-
 const std::vector<std::array<int, 3>>& FccSizes() {
   static const std::vector<std::array<int, 3>> sizes = {
       {3, 4, 2}, {3, 4, 3}, {4, 4, 4}, {5, 6, 3}, {6, 4, 7}};
@@ -965,7 +956,7 @@ TEST(FccLattice, BackBondOfTheCornerWrapsInXAndY) {
 }
 
 TEST(BuildNetwork, FullFccNetworkHasEveryNodeAndSpringAndLayerZeroFixed) {
-  const Network net = BuildNetwork(Options3d(5, 6, 4, 0.0), 3);
+  const Network net = BuildNetwork(FccOptions(5, 6, 4, 0.0), 3);
   EXPECT_EQ(net.dimension, 3);
   EXPECT_EQ(net.lz, 4);
   EXPECT_EQ(net.num_nodes(), 5 * 6 * 4);
@@ -988,7 +979,7 @@ TEST(BuildNetwork, FullFccNetworkHasEveryNodeAndSpringAndLayerZeroFixed) {
 }
 
 TEST(BuildNetwork, MaxwellRestLengthsHaveTheRayleighLawsMeanHalfPi) {
-  const Network net = BuildNetwork(Options3d(16, 16, 8, 0.0), 2002);
+  const Network net = BuildNetwork(FccOptions(16, 16, 8, 0.0), 2002);
   double sum = 0.0;
   for (const double l0 : net.rest_length) sum += l0;
   const double mean = sum / static_cast<double>(net.num_springs());
@@ -1001,7 +992,7 @@ TEST(BuildNetwork, MaxwellRestLengthsHaveTheRayleighLawsMeanHalfPi) {
 
 TEST(BuildNetwork, FccVacanciesLeaveOnlyClustersConnectedToLayerZero) {
   for (const double c : {0.3, 0.6, 0.75}) {
-    const Network net = BuildNetwork(Options3d(6, 6, 6, c), 17);
+    const Network net = BuildNetwork(FccOptions(6, 6, 6, c), 17);
     const int64_t sites = 6 * 6 * 6;
     EXPECT_EQ(net.vacancies, std::llround(c * sites));
     EXPECT_EQ(net.num_nodes(), sites - net.vacancies - net.discarded_nodes);
@@ -1042,7 +1033,7 @@ TEST(BuildNetwork, FccVacanciesLeaveOnlyClustersConnectedToLayerZero) {
   }
   // At c = 0.75 (occupation 0.25, near FCC's threshold 0.199) clusters are
   // cut off.
-  EXPECT_GT(BuildNetwork(Options3d(6, 6, 6, 0.75), 17).discarded_nodes, 0);
+  EXPECT_GT(BuildNetwork(FccOptions(6, 6, 6, 0.75), 17).discarded_nodes, 0);
 }
 
 TEST(BuildNetwork, TwoDimensionalNetworkIsUntouchedByTheThreeDimensionalKeys) {
@@ -1063,25 +1054,25 @@ TEST(BuildNetwork, TwoDimensionalNetworkIsUntouchedByTheThreeDimensionalKeys) {
 TEST(NetworkOptions,
      ThreeDimensionalNeedsAnEvenLyOfFourAndNoTwoDimensionalKeys) {
   std::string error;
-  EXPECT_TRUE(Options3d(3, 4, 2, 0.0).IsValid(&error)) << error;
-  NetworkOptions rayleigh = Options3d(3, 4, 2, 0.0);
+  EXPECT_TRUE(FccOptions(3, 4, 2, 0.0).IsValid(&error)) << error;
+  NetworkOptions rayleigh = FccOptions(3, 4, 2, 0.0);
   rayleigh.rest_length_distribution = RestLengthDistribution::kRayleigh;
   EXPECT_TRUE(rayleigh.IsValid(&error)) << error;
-  NetworkOptions periodic = Options3d(4, 4, 3, 0.0);
+  NetworkOptions periodic = FccOptions(4, 4, 3, 0.0);
   periodic.periodic_y = true;
-  NetworkOptions heavy = Options3d(4, 4, 3, 0.0);
+  NetworkOptions heavy = FccOptions(4, 4, 3, 0.0);
   heavy.gravity = 0.01;
   NetworkOptions maxwell_2d = Options(5, 5, 0.0);
   maxwell_2d.rest_length_distribution = RestLengthDistribution::kMaxwell;
-  NetworkOptions dimension_4 = Options3d(4, 4, 3, 0.0);
+  NetworkOptions dimension_4 = FccOptions(4, 4, 3, 0.0);
   dimension_4.dimension = 4;
   NetworkOptions dimension_1 = Options(4, 4, 0.0);
   dimension_1.dimension = 1;
   const std::vector<std::pair<NetworkOptions, std::string>> invalid = {
-      {Options3d(4, 5, 3, 0.0), "even ly"},
-      {Options3d(4, 2, 3, 0.0), "even ly"},
-      {Options3d(4, 4, 1, 0.0), "lz"},
-      {Options3d(2, 4, 3, 0.0), "lx"},
+      {FccOptions(4, 5, 3, 0.0), "even ly"},
+      {FccOptions(4, 2, 3, 0.0), "even ly"},
+      {FccOptions(4, 4, 1, 0.0), "lz"},
+      {FccOptions(2, 4, 3, 0.0), "lx"},
       {periodic, "periodic_y"},
       {heavy, "gravity"},
       {maxwell_2d, "maxwell"},

@@ -667,13 +667,7 @@ TEST(MinimizerTable, HasOneRowPerMinimizerTypeWithDistinctNames) {
 
 // A small 3D network (FCC layers, network.dimension 3).
 Network SmallFccNetwork(double c, uint64_t seed) {
-  NetworkOptions options;
-  options.dimension = 3;
-  options.lx = 6;
-  options.ly = 6;
-  options.lz = 4;
-  options.vacancy_concentration = c;
-  return BuildNetwork(options, seed);
+  return MakeFccNetwork(6, 6, 4, c, seed);
 }
 
 TEST(Relax, ThreeDimensionalNetworkConvergesWithLbfgs) {

@@ -17,6 +17,7 @@
 #include "network/lattice.h"
 #include "network/network.h"
 #include "network/random.h"
+#include "test_networks.h"
 
 namespace gelnet {
 namespace {
@@ -492,26 +493,6 @@ TEST(Surface3d, RibbonsOfA2dNetworkReduceToThe2dSurface) {
       }
     }
   }
-}
-
-NetworkOptions FccOptions(int lx, int ly, int lz, double c) {
-  NetworkOptions options;
-  options.dimension = 3;
-  options.lx = lx;
-  options.ly = ly;
-  options.lz = lz;
-  options.vacancy_concentration = c;
-  return options;
-}
-
-std::vector<double> ReferencePositions3d(const Network& network) {
-  std::vector<double> position(3 * network.num_nodes());
-  for (int64_t n = 0; n < network.num_nodes(); ++n) {
-    position[3 * n] = network.ReferenceX(n);
-    position[3 * n + 1] = network.ReferenceY(n);
-    position[3 * n + 2] = network.ReferenceZ(n);
-  }
-  return position;
 }
 
 TEST(Surface3d, FullFccLatticeHasTwoTrianglesPerLayerSiteAndSixPerGap) {
