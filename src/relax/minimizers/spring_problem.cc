@@ -1,10 +1,33 @@
 #include "relax/minimizers/spring_problem.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <utility>
 
 #include "relax/kernels/energy.h"
 
 namespace gelnet {
+namespace {
+
+// The reference bond vector D of `direction`, kDimension (2 or 3)
+// components.
+template <int kDimension>
+void ReferenceBond(BondDirection direction, double* d) {
+  if constexpr (kDimension == 2) {
+    ReferenceBondVector(direction, &d[0], &d[1]);
+  } else {
+    ReferenceBondVector(direction, &d[0], &d[1], &d[2]);
+  }
+}
+
+// cost->Set(sign D_x, sign D_y[, sign D_z], l0, k).
+template <typename Cost, size_t... c>
+void SetSpringCost(Cost* cost, double sign, const double* d, double rest_length,
+                   double stiffness, std::index_sequence<c...>) {
+  cost->Set(sign * d[c]..., rest_length, stiffness);
+}
+
+}  // namespace
 
 double SpringProblem::WeightMargin(const Network& network) {
   return std::max(1.0, (network.ly - 1) * kRowHeight);
@@ -53,56 +76,12 @@ SpringProblem::SpringProblem(const Network& network, std::vector<double>* u)
                                   static_cast<int>(dimension));
     }
   }
-  int64_t next_spring_cost = 0;
-  int64_t next_fixed_end_cost = 0;
-  for (int64_t s = 0; three_d && s < network.num_springs(); ++s) {
-    const int64_t a = network.spring_a[s];
-    const int64_t b = network.spring_b[s];
-    const bool a_free = !network.node_fixed[a];
-    const bool b_free = !network.node_fixed[b];
-    double dx, dy, dz;
-    ReferenceBondVector(network.spring_direction[s], &dx, &dy, &dz);
-    ReferencedEnergyLoss* loss = &references_[blocks_.size()];
-    if (a_free && b_free) {
-      SpringCost3d* cost = &spring_costs_3d_[next_spring_cost++];
-      cost->Set(dx, dy, dz, network.rest_length[s], network.stiffness[s]);
-      problem_->AddResidualBlock(cost, loss, displacement + 3 * a,
-                                 displacement + 3 * b);
-      blocks_.push_back({cost, {displacement + 3 * a, displacement + 3 * b}});
-    } else if (a_free || b_free) {
-      const double sign = b_free ? 1.0 : -1.0;
-      double* free_end = displacement + 3 * (b_free ? b : a);
-      FixedEndSpringCost3d* cost = &fixed_end_costs_3d_[next_fixed_end_cost++];
-      cost->Set(sign * dx, sign * dy, sign * dz, network.rest_length[s],
-                network.stiffness[s]);
-      problem_->AddResidualBlock(cost, loss, free_end);
-      blocks_.push_back({cost, {free_end, nullptr}});
-    }
-  }
-  for (int64_t s = 0; !three_d && s < network.num_springs(); ++s) {
-    const int64_t a = network.spring_a[s];
-    const int64_t b = network.spring_b[s];
-    const bool a_free = !network.node_fixed[a];
-    const bool b_free = !network.node_fixed[b];
-    double dx, dy;
-    ReferenceBondVector(network.spring_direction[s], &dx, &dy);
-    ReferencedEnergyLoss* loss = &references_[blocks_.size()];
-    if (a_free && b_free) {
-      SpringCost* cost = &spring_costs_[next_spring_cost++];
-      cost->Set(dx, dy, network.rest_length[s], network.stiffness[s]);
-      problem_->AddResidualBlock(cost, loss, displacement + 2 * a,
-                                 displacement + 2 * b);
-      blocks_.push_back({cost, {displacement + 2 * a, displacement + 2 * b}});
-    } else if (a_free || b_free) {
-      // Orient the reference vector from the fixed end to the free one.
-      const double sign = b_free ? 1.0 : -1.0;
-      double* free_end = displacement + 2 * (b_free ? b : a);
-      FixedEndSpringCost* cost = &fixed_end_costs_[next_fixed_end_cost++];
-      cost->Set(sign * dx, sign * dy, network.rest_length[s],
-                network.stiffness[s]);
-      problem_->AddResidualBlock(cost, loss, free_end);
-      blocks_.push_back({cost, {free_end, nullptr}});
-    }
+  if (three_d) {
+    AddSpringBlocks<3>(spring_costs_3d_.get(), fixed_end_costs_3d_.get(),
+                       displacement);
+  } else {
+    AddSpringBlocks<2>(spring_costs_.get(), fixed_end_costs_.get(),
+                       displacement);
   }
   num_spring_blocks_ = blocks_.size();
   const double margin = WeightMargin(network);
@@ -134,6 +113,45 @@ void SpringProblem::FinishSegment(SegmentResult* result) {
   }
   keeper_->iterate().clear();
   result->weight_floor_reached = weight_floor_reached_.exchange(false);
+}
+
+template <int kDimension>
+void SpringProblem::AddSpringBlocks(
+    BasicSpringCost<kDimension>* spring_costs,
+    BasicFixedEndSpringCost<kDimension>* fixed_end_costs,
+    double* displacement) {
+  const Network& network = network_;
+  int64_t next_spring_cost = 0;
+  int64_t next_fixed_end_cost = 0;
+  for (int64_t s = 0; s < network.num_springs(); ++s) {
+    const int64_t a = network.spring_a[s];
+    const int64_t b = network.spring_b[s];
+    const bool a_free = !network.node_fixed[a];
+    const bool b_free = !network.node_fixed[b];
+    double d[kDimension];
+    ReferenceBond<kDimension>(network.spring_direction[s], d);
+    ReferencedEnergyLoss* loss = &references_[blocks_.size()];
+    if (a_free && b_free) {
+      BasicSpringCost<kDimension>* cost = &spring_costs[next_spring_cost++];
+      SetSpringCost(cost, 1.0, d, network.rest_length[s], network.stiffness[s],
+                    std::make_index_sequence<kDimension>());
+      problem_->AddResidualBlock(cost, loss, displacement + kDimension * a,
+                                 displacement + kDimension * b);
+      blocks_.push_back(
+          {cost,
+           {displacement + kDimension * a, displacement + kDimension * b}});
+    } else if (a_free || b_free) {
+      // Orient the reference vector from the fixed end to the free one.
+      const double sign = b_free ? 1.0 : -1.0;
+      double* free_end = displacement + kDimension * (b_free ? b : a);
+      BasicFixedEndSpringCost<kDimension>* cost =
+          &fixed_end_costs[next_fixed_end_cost++];
+      SetSpringCost(cost, sign, d, network.rest_length[s], network.stiffness[s],
+                    std::make_index_sequence<kDimension>());
+      problem_->AddResidualBlock(cost, loss, free_end);
+      blocks_.push_back({cost, {free_end, nullptr}});
+    }
+  }
 }
 
 double SpringProblem::ResetReference() {

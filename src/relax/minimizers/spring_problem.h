@@ -79,6 +79,14 @@ class SpringProblem {
     const ceres::CostFunction* cost;
     const double* parameters[2];
   };
+  // Adds a residual block per spring with a free end, in spring order, for
+  // a network of kDimension (2 or 3) coordinates per node: the costs are
+  // taken in order from `spring_costs` (two free ends) and
+  // `fixed_end_costs` (one).
+  template <int kDimension>
+  void AddSpringBlocks(BasicSpringCost<kDimension>* spring_costs,
+                       BasicFixedEndSpringCost<kDimension>* fixed_end_costs,
+                       double* displacement);
   const Network& network_;
   std::unique_ptr<SpringCost[]> spring_costs_;
   std::unique_ptr<FixedEndSpringCost[]> fixed_end_costs_;
