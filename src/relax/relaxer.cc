@@ -247,9 +247,10 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
                    const IterationObserver& observer) {
   std::string error;
   if (!requested.IsValid(&error)) throw std::invalid_argument(error);
-  // 3D (network.dimension 3): only the Ceres residual path, whose costs
-  // and energy kernels are written for both dimensions; gelnet's own
-  // kernels (fused energy, Hessian assembly, preconditioner) are 2D.
+  // 3D (network.dimension 3): only lbfgs, Ceres' line search over the
+  // spring residuals, whose costs and energy kernels are written for both
+  // dimensions; gelnet's own kernels (fused energy, Hessian assembly,
+  // preconditioner) are 2D, and Ceres' trust region is not offered in 3D.
   if (network.dimension == 3 && requested.minimizer != MinimizerType::kLbfgs) {
     throw std::invalid_argument(
         std::string("relax.minimizer ") +
