@@ -275,9 +275,12 @@ TEST(Config, RefusesAThreeDimensionalKeyIn2d) {
   ExpectError(ErrorOf("network:\n  lx: 8\n  lz: 4\n"), 3, "network.lz",
               "3D model only, not allowed with network.dimension 2 (the "
               "default); the keys of the other dimension are "
-              "network.periodic_y, network.gravity, analysis.samples_per_unit");
+              "network.periodic_y, network.gravity, analysis.samples_per_unit, "
+              "analysis.remove_jumps_threshold");
   ExpectError(ErrorOf("network:\n  dimension: 2\n  lz: 4\n"), 3, "network.lz",
               "network.dimension 2 (test.yaml:2)");
+  ExpectError(ErrorOf("analysis:\n  samples_per_unit_3d: 32\n"), 2,
+              "analysis.samples_per_unit_3d", "3D model only");
 }
 
 TEST(Config, RefusesATwoDimensionalKeyIn3d) {
@@ -285,13 +288,16 @@ TEST(Config, RefusesATwoDimensionalKeyIn3d) {
   ExpectError(ErrorOf(three_d + "  periodic_y: true\n"), 3,
               "network.periodic_y",
               "2D model only, not allowed with network.dimension 3 "
-              "(test.yaml:2); the keys of the other dimension are network.lz");
+              "(test.yaml:2); the keys of the other dimension are network.lz, "
+              "analysis.samples_per_unit_3d");
   ExpectError(ErrorOf(three_d + "  periodic_y: false\n"), 3,
               "network.periodic_y", "2D model only");
   ExpectError(ErrorOf(three_d + "  gravity: 0.01\n"), 3, "network.gravity",
               "2D model only");
   ExpectError(ErrorOf(three_d + "analysis:\n  samples_per_unit: 32\n"), 4,
               "analysis.samples_per_unit", "2D model only");
+  ExpectError(ErrorOf(three_d + "analysis:\n  remove_jumps_threshold: 0.5\n"),
+              4, "analysis.remove_jumps_threshold", "2D model only");
   // Given on the command line, the key is blamed there.
   const ConfigError error = ErrorOf(three_d, {"network.gravity=0.5"});
   EXPECT_EQ(error.key(), "network.gravity");
@@ -1371,9 +1377,11 @@ TEST(ConfigOptions, OrderConstraintsNameKeysOfTheTable) {
 // keys (docs/model.md, "The three-dimensional model").
 bool WrittenInDimension(const std::string& key, int dimension) {
   const std::set<std::string> three_d_only = {
-      "network.dimension", "network.lz", "network.rest_length_distribution"};
+      "network.dimension", "network.lz", "network.rest_length_distribution",
+      "analysis.samples_per_unit_3d"};
   const std::set<std::string> two_d_only = {
-      "network.periodic_y", "network.gravity", "analysis.samples_per_unit"};
+      "network.periodic_y", "network.gravity", "analysis.samples_per_unit",
+      "analysis.remove_jumps_threshold"};
   return dimension == 3 ? two_d_only.count(key) == 0
                         : three_d_only.count(key) == 0;
 }

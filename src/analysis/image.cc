@@ -394,4 +394,49 @@ ImageAnalysis AnalyzeImage(const HeightImage& image,
   return analysis;
 }
 
+HeightImage TransposeImage(const HeightImage& image) {
+  ThrowIfInvalid(image, "TransposeImage");
+  HeightImage transposed;
+  transposed.nx = image.ny;
+  transposed.ny = image.nx;
+  transposed.dx = image.dy;
+  transposed.dy = image.dx;
+  transposed.z.resize(image.z.size());
+  for (int iy = 0; iy < image.ny; ++iy) {
+    for (int ix = 0; ix < image.nx; ++ix) {
+      transposed.z[static_cast<size_t>(ix) * image.ny + iy] = image.at(ix, iy);
+    }
+  }
+  return transposed;
+}
+
+HeightImage ScanModelSurface(const HeightImage& surface, const TipOptions& tip) {
+  std::string error;
+  if (!tip.IsValid(&error)) throw std::invalid_argument(error);
+  switch (tip.shape) {
+    case TipShape::kNone:
+      return surface;
+    case TipShape::kRunningAverage:
+      return RowRunningAverage(surface, tip.width);
+    case TipShape::kParaboloid:
+    case TipShape::kCone:
+    case TipShape::kFile:
+      return DilateImage(surface, tip);
+  }
+  return surface;
+}
+
+SurfaceImageAnalysis AnalyzeSurfaceImage(const HeightImage& surface,
+                                         const AnalysisOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  const HeightImage scan = ScanModelSurface(surface, options.tip);
+  AnalysisOptions image_options = options;
+  image_options.tip = TipOptions();
+  SurfaceImageAnalysis analysis;
+  analysis.x = AnalyzeImage(scan, image_options);
+  analysis.y = AnalyzeImage(TransposeImage(scan), image_options);
+  return analysis;
+}
+
 }  // namespace gelnet

@@ -14,6 +14,7 @@
 
 #include "analysis/profile.h"
 #include "analysis/scaling.h"
+#include "analysis/tip.h"
 #include "util/option_table.h"
 
 namespace gelnet {
@@ -123,6 +124,33 @@ struct ImageAnalysis {
 // ny >= 1. Throws std::invalid_argument for invalid options or image.
 ImageAnalysis AnalyzeImage(const HeightImage& image,
                            const AnalysisOptions& options);
+
+// The image with rows and columns exchanged: out(iy, ix) = in(ix, iy), nx
+// and ny, dx and dy swapped, so that its rows are the columns of `image`.
+// Throws std::invalid_argument for an inconsistent image.
+HeightImage TransposeImage(const HeightImage& image);
+
+// What a scan of a model surface records through `tip` (AnalysisOptions::tip,
+// as the 2D model surfaces are seen through it, ApplyTip): the surface
+// itself for none, RowRunningAverage for running_average, and for
+// paraboloid, cone and file the dilation DilateImage(surface, tip). Throws
+// std::invalid_argument for invalid tip options.
+HeightImage ScanModelSurface(const HeightImage& surface, const TipOptions& tip);
+
+// A model surface h(x, y) (a 3D network's, ExtractSurface3d) analysed as a
+// measured image of it: scanned through options.tip (ScanModelSurface), then
+// AnalyzeImage with the tip none (the scan is what is analysed, not a
+// reconstruction of the surface) along its rows (x) and along its columns
+// (y, the rows of TransposeImage of the scan; levelled per column there).
+struct SurfaceImageAnalysis {
+  ImageAnalysis x;
+  ImageAnalysis y;
+};
+
+// Throws std::invalid_argument for invalid options or an image with fewer
+// than 2 pixels along an axis.
+SurfaceImageAnalysis AnalyzeSurfaceImage(const HeightImage& surface,
+                                         const AnalysisOptions& options);
 
 }  // namespace gelnet
 

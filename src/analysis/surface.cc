@@ -122,6 +122,12 @@ const std::vector<OptionDescriptor<SurfaceOptions>>& SurfaceOptionTable() {
           MultipleOf(16, 16),
           "surface samples per lattice unit, dx = 1/value (dx must divide 1/16 "
           "for Table I's L = 2^-3.5)"),
+      Option<O>(
+          "samples_per_unit_3d",
+          [](auto& o) -> auto& { return o.samples_per_unit_3d; },
+          MultipleOf(16, 16),
+          "3D only: samples per lattice unit of the surface h(x, y) in x and "
+          "y, d = 1/value (a multiple of 16, as samples_per_unit)"),
   };
   return *kTable;
 }

@@ -17,6 +17,11 @@ struct SurfaceOptions {
   // dx = 1 / samples_per_unit. Must be a positive multiple of 16 so that dx
   // divides 1/16 (Table I's L = 2^-3.5 is the midpoint of 1/16 and 1/8).
   int samples_per_unit = 64;
+  // 3D (network.dimension 3): the sampling of h(x, y), d = 1 / value in x
+  // and y (ExtractSurface3d). A positive multiple of 16, as above; fewer
+  // than in 2D by default, since the image has value^2 samples per unit
+  // area.
+  int samples_per_unit_3d = 16;
 
   // samples_per_unit within its bounds (SurfaceOptionTable()).
   bool IsValid(std::string* error) const;

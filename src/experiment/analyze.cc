@@ -164,6 +164,50 @@ std::string ImageRecordYaml(const std::string& path, const ImageFile& file,
   return yaml;
 }
 
+void WriteImageAnalysis(const std::string& out_dir,
+                        const ImageAnalysis& analysis,
+                        const std::vector<double>& q,
+                        double vacancy_concentration) {
+  MakeDirectories(out_dir);
+  ConcentrationSummary row;
+  row.vacancy_concentration = vacancy_concentration;
+  EnsembleAnalysis& ensemble = row.ensemble;
+  ensemble.realizations = analysis.rows;
+  ensemble.correlations = analysis.correlations;
+  ensemble.hurst = analysis.hurst;
+  ensemble.width = analysis.width;
+  ensemble.saturation = analysis.saturation;
+  ensemble.crossover = analysis.crossover;
+  ensemble.width_saturation = analysis.width_saturation;
+  ensemble.width_saturation_error = analysis.width_saturation_error;
+  ensemble.saturation_error = analysis.saturation_error;
+  ensemble.crossover_error = analysis.crossover_error;
+  WriteEnsembleAnalysis(out_dir, ensemble);
+  WriteTopLevelTables(out_dir, q, {row});
+  WriteFileAtomically(JoinPath(out_dir, "correlation_2d.csv"),
+                      HeightCorrelation2DCsv(analysis.height_correlation));
+  const HeightImage& seen = analysis.analysed;
+  std::string surface = "x,h\n";
+  for (int ix = 0; ix < seen.nx; ++ix) {
+    surface += CsvNumber(ix * seen.dx) + "," + CsvNumber(seen.at(ix, 0)) + "\n";
+  }
+  WriteFileAtomically(JoinPath(out_dir, "surface.csv"), surface);
+  WriteNpy(JoinPath(out_dir, "levelled.npy"), seen);
+  if (!analysis.certainty.empty()) {
+    WriteNpyMask(JoinPath(out_dir, "certainty.npy"), seen.nx, seen.ny,
+                 analysis.certainty);
+  }
+}
+
+void WriteSurfaceImageAnalysis(const std::string& directory,
+                               const SurfaceImageAnalysis& analysis,
+                               const std::vector<double>& q,
+                               double vacancy_concentration) {
+  WriteImageAnalysis(directory, analysis.x, q, vacancy_concentration);
+  WriteImageAnalysis(JoinPath(directory, "y"), analysis.y, q,
+                     vacancy_concentration);
+}
+
 ImageFileAnalysis AnalyzeImageFile(const std::string& path,
                                    const std::string& out_dir,
                                    const AnalysisOptions& options,
@@ -188,35 +232,8 @@ ImageFileAnalysis AnalyzeImageFile(const std::string& path,
   const ImageAnalysis& analysis = result.analysis;
 
   // Everything is known: only now the directory and the files.
-  MakeDirectories(out_dir);
-  ConcentrationSummary row;
-  row.vacancy_concentration = std::numeric_limits<double>::quiet_NaN();
-  EnsembleAnalysis& ensemble = row.ensemble;
-  ensemble.realizations = analysis.rows;
-  ensemble.correlations = analysis.correlations;
-  ensemble.hurst = analysis.hurst;
-  ensemble.width = analysis.width;
-  ensemble.saturation = analysis.saturation;
-  ensemble.crossover = analysis.crossover;
-  ensemble.width_saturation = analysis.width_saturation;
-  ensemble.width_saturation_error = analysis.width_saturation_error;
-  ensemble.saturation_error = analysis.saturation_error;
-  ensemble.crossover_error = analysis.crossover_error;
-  WriteEnsembleAnalysis(out_dir, ensemble);
-  WriteTopLevelTables(out_dir, options.scaling.q, {row});
-  WriteFileAtomically(JoinPath(out_dir, "correlation_2d.csv"),
-                      HeightCorrelation2DCsv(analysis.height_correlation));
-  const HeightImage& seen = analysis.analysed;
-  std::string surface = "x,h\n";
-  for (int ix = 0; ix < seen.nx; ++ix) {
-    surface += CsvNumber(ix * seen.dx) + "," + CsvNumber(seen.at(ix, 0)) + "\n";
-  }
-  WriteFileAtomically(JoinPath(out_dir, "surface.csv"), surface);
-  WriteNpy(JoinPath(out_dir, "levelled.npy"), seen);
-  if (!analysis.certainty.empty()) {
-    WriteNpyMask(JoinPath(out_dir, "certainty.npy"), seen.nx, seen.ny,
-                 analysis.certainty);
-  }
+  WriteImageAnalysis(out_dir, analysis, options.scaling.q,
+                     std::numeric_limits<double>::quiet_NaN());
   WriteFileAtomically(
       JoinPath(out_dir, "image.yaml"),
       ImageRecordYaml(path, result.file, options, analysis, overrides));

@@ -80,6 +80,26 @@ ImageFileAnalysis AnalyzeImageFile(const std::string& path,
                                    int channel,
                                    const std::vector<std::string>& overrides);
 
+// The files of an analysed image in out_dir, each atomically, as
+// AnalyzeImageFile writes them (all but image.yaml): width.csv,
+// correlation.csv and hurst.csv of the row ensemble, hurst_table.csv,
+// saturation.csv and crossover.csv (one row, vacancy_concentration as
+// given, realizations = rows), correlation_2d.csv, surface.csv (the first
+// row analysed), levelled.npy and, where the analysis has one,
+// certainty.npy. Creates out_dir.
+void WriteImageAnalysis(const std::string& out_dir,
+                        const ImageAnalysis& analysis,
+                        const std::vector<double>& q,
+                        double vacancy_concentration);
+
+// A model surface h(x, y) analysed along both axes (AnalyzeSurfaceImage):
+// WriteImageAnalysis of the x analysis into `directory` and of the y
+// analysis into directory/y/.
+void WriteSurfaceImageAnalysis(const std::string& directory,
+                               const SurfaceImageAnalysis& analysis,
+                               const std::vector<double>& q,
+                               double vacancy_concentration);
+
 // image.yaml: the source file, its format, channel and title, nx, ny, dx,
 // dy, where the pixel size came from, the units when known, the levelling,
 // tip and scaling settings, the fraction of certain pixels (nan without a

@@ -1,5 +1,6 @@
 #include "experiment/collect.h"
 
+#include <cmath>
 #include <utility>
 
 #include "analysis/analysis.h"
@@ -15,9 +16,21 @@ std::string SharedFilesLockPath(const std::string& out_dir) {
 }
 
 SurfaceGrid NetworkSurfaceGrid(const ExperimentConfig& config) {
+  const int samples_per_unit = config.network.dimension == 3
+                                   ? config.analysis.surface.samples_per_unit_3d
+                                   : config.analysis.surface.samples_per_unit;
   SurfaceGrid grid;
-  grid.dx = 1.0 / config.analysis.surface.samples_per_unit;
-  grid.samples = config.network.lx * config.analysis.surface.samples_per_unit;
+  grid.dx = 1.0 / samples_per_unit;
+  grid.samples = config.network.lx * samples_per_unit;
+  return grid;
+}
+
+SurfaceGrid NetworkSurfaceGridY(const ExperimentConfig& config) {
+  const int samples_per_unit = config.analysis.surface.samples_per_unit_3d;
+  SurfaceGrid grid;
+  grid.dx = 1.0 / samples_per_unit;
+  grid.samples = static_cast<int>(
+      std::floor(config.network.ly * kRowHeight * samples_per_unit));
   return grid;
 }
 
@@ -58,6 +71,30 @@ CollectReport CollectExperiment(const ExperimentConfig& config,
 
   // The surface's sampling, for tasks whose surface.csv was not kept.
   const SurfaceGrid grid = NetworkSurfaceGrid(config);
+  if (config.network.dimension == 3) {
+    // Each task's analysis along x, and along y in its y/.
+    const SurfaceGrid grid_y = NetworkSurfaceGridY(config);
+    auto read_axis = [&](int task, const std::string& axis,
+                         const SurfaceGrid* axis_grid) {
+      NetworkAnalysis analysis;
+      analysis.surface = ReadProfileAnalysis(
+          JoinPath(JoinPath(out_dir, tasks[task].directory), axis), axis_grid);
+      return analysis;
+    };
+    const std::vector<ConcentrationSummary> rows_x = WriteEnsembles(
+        config, out_dir, complete_by_concentration,
+        [&](int task) { return read_axis(task, "", &grid); });
+    const std::vector<ConcentrationSummary> rows_y =
+        WriteEnsembles(config, JoinPath(out_dir, "y"), complete_by_concentration,
+                       [&](int task) { return read_axis(task, "y", &grid_y); });
+    if (!rows_x.empty()) {
+      WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows_x);
+      WriteTopLevelTables(JoinPath(out_dir, "y"), config.analysis.scaling.q,
+                          rows_y);
+    }
+    CollectTipSweep(config, out_dir, out_dir, tasks, complete_by_concentration);
+    return report;
+  }
   const std::vector<ConcentrationSummary> rows =
       WriteEnsembles(config, out_dir, complete_by_concentration, [&](int task) {
         return ReadNetworkAnalysis(JoinPath(out_dir, tasks[task].directory),

@@ -40,15 +40,26 @@ struct CollectReport {
 std::string SharedFilesLockPath(const std::string& out_dir);
 
 // The sampling of every network surface of `config`: lx samples_per_unit
-// points 1 / samples_per_unit apart (analysis/surface.h).
+// points 1 / samples_per_unit apart (analysis/surface.h); in 3D that of a
+// row of h(x, y), lx samples_per_unit_3d points 1 / samples_per_unit_3d
+// apart.
 SurfaceGrid NetworkSurfaceGrid(const ExperimentConfig& config);
+
+// 3D: the sampling of a column of h(x, y), floor(ly sqrt(3)/2
+// samples_per_unit_3d) points 1 / samples_per_unit_3d apart
+// (SurfaceFromTriangles).
+SurfaceGrid NetworkSurfaceGridY(const ExperimentConfig& config);
 
 // Writes, under the lock of SharedFilesLockPath and each file atomically:
 // OUT/runs.csv (one row per complete task, in index order) and, for
 // kEverything with config.analysis.enabled, OUT/cC/ensemble/ of every
 // concentration with at least one complete task and the top-level tables
 // over those concentrations (their `realizations` column counts the tasks
-// used). Throws std::runtime_error naming a file that cannot be read.
+// used). In 3D (network.dimension 3) each task's x analysis
+// (TASK/width.csv, correlation.csv: the mean over its rows) is one
+// realisation of OUT/cC/ensemble/ and the top-level tables, and its y
+// analysis (TASK/y/) one of OUT/y/cC/ensemble/ and OUT/y/'s tables. Throws
+// std::runtime_error naming a file that cannot be read.
 CollectReport CollectExperiment(const ExperimentConfig& config,
                                 const std::string& out_dir, CollectScope scope);
 

@@ -382,14 +382,17 @@ constexpr char kTipsKey[] = "analysis.tips";
 
 // The keys only one dimension knows (network.dimension): refused, where they
 // were set, with the other dimension. The 2D ones: the periodic bulk, the
-// weight in -y and the sampling of the 2D surface h(x).
+// weight in -y, the sampling of the 2D surface h(x) and the splicing of its
+// jumps; the 3D ones: the layers and the sampling of h(x, y).
 const std::vector<std::string>& TwoDimensionalKeys() {
   static const auto* const kKeys = new std::vector<std::string>{
-      "network.periodic_y", "network.gravity", "analysis.samples_per_unit"};
+      "network.periodic_y", "network.gravity", "analysis.samples_per_unit",
+      "analysis.remove_jumps_threshold"};
   return *kKeys;
 }
 const std::vector<std::string>& ThreeDimensionalKeys() {
-  static const auto* const kKeys = new std::vector<std::string>{"network.lz"};
+  static const auto* const kKeys = new std::vector<std::string>{
+      "network.lz", "analysis.samples_per_unit_3d"};
   return *kKeys;
 }
 
@@ -1311,8 +1314,10 @@ bool IsWrittenInDimension(const std::string& path, int dimension) {
     const std::vector<std::string>& refused = TwoDimensionalKeys();
     return std::find(refused.begin(), refused.end(), path) == refused.end();
   }
-  return path != "network.dimension" && path != "network.lz" &&
-         path != "network.rest_length_distribution";
+  const std::vector<std::string>& three_d = ThreeDimensionalKeys();
+  return path != "network.dimension" &&
+         path != "network.rest_length_distribution" &&
+         std::find(three_d.begin(), three_d.end(), path) == three_d.end();
 }
 
 void EmitSection(const std::string& section, const ExperimentConfig& config,

@@ -8,11 +8,14 @@
 #include <utility>
 
 #include "analysis/analysis.h"
+#include "experiment/analyze.h"
 #include "experiment/collect.h"
 #include "experiment/tip_sweep.h"
 #include "io/analysis_files.h"
 #include "io/checkpoint_file.h"
 #include "io/files.h"
+#include "io/gwyddion.h"
+#include "io/image_file.h"
 #include "io/network_file.h"
 #include "network/network.h"
 #include "relax/kernels/energy.h"
@@ -115,6 +118,15 @@ class TaskCheckpoint {
 
 std::vector<double> RelaxedPositions(const Network& network,
                                      const std::vector<double>& u) {
+  if (network.dimension == 3) {
+    std::vector<double> position(3 * network.num_nodes());
+    for (int64_t n = 0; n < network.num_nodes(); ++n) {
+      position[3 * n] = network.ReferenceX(n) + u[3 * n];
+      position[3 * n + 1] = network.ReferenceY(n) + u[3 * n + 1];
+      position[3 * n + 2] = network.ReferenceZ(n) + u[3 * n + 2];
+    }
+    return position;
+  }
   std::vector<double> position(2 * network.num_nodes());
   for (int64_t n = 0; n < network.num_nodes(); ++n) {
     NodePosition(network, n, u.data(), &position[2 * n], &position[2 * n + 1]);
@@ -124,13 +136,6 @@ std::vector<double> RelaxedPositions(const Network& network,
 
 void PrepareRunDirectory(const ExperimentConfig& config,
                          const std::string& out_dir, bool overwrite) {
-  if (config.network.dimension == 3) {
-    throw RunSetupError(
-        "network.dimension 3: the 3D network is built (BuildNetwork) and "
-        "relaxed by lbfgs (Relax), but an experiment cannot yet analyse and "
-        "write it (issue 28: the surface h(x, y) and the 3D outputs are "
-        "still to come); nothing was written");
-  }
   for (size_t i = 0; i < config.vacancy_concentrations.size(); ++i) {
     for (size_t k = 0; k < i; ++k) {
       if (ConcentrationDirectory(config.vacancy_concentrations[i]) ==
@@ -185,6 +190,8 @@ RealizationResult DescribeTask(const ExperimentConfig& config,
   result.realization = task.realization;
   result.lx = config.network.lx;
   result.ly = config.network.ly;
+  result.dimension = config.network.dimension;
+  result.lz = config.network.dimension == 3 ? config.network.lz : 1;
   result.threads = config.relax.threads;
   result.lbfgs_rank = config.relax.line_search.lbfgs_rank;
   return result;
@@ -228,7 +235,9 @@ std::vector<double> RelaxTask(const ExperimentConfig& config,
                               TaskCheckpoint* checkpoint,
                               const IterationObserver& observer) {
   const RelaxCheckpoint* resume = checkpoint->Resume(
-      config.relax.minimizer, 2 * static_cast<size_t>(network.num_nodes()),
+      config.relax.minimizer,
+      static_cast<size_t>(network.dimension) *
+          static_cast<size_t>(network.num_nodes()),
       overwrite);
   const ProgressSink progress = [log](const std::string& line) {
     Log(log, line);
@@ -245,6 +254,51 @@ std::vector<double> RelaxTask(const ExperimentConfig& config,
                          "; the task is left unfinished");
   }
   return displacement;
+}
+
+// Stages 3 and 4 of a 3D network: network.h5, trace.csv, the surface h(x, y)
+// (surface.npy, surface.gwy), its image analysis along x and y
+// (WriteSurfaceImageAnalysis) and tip sweep, and summary.yaml last.
+void AnalyzeAndWriteTask3d(const ExperimentConfig& config,
+                           const Network& network,
+                           const std::vector<double>& displacement,
+                           const std::string& task_dir,
+                           const std::string& summary_path,
+                           const RealizationResult& result,
+                           const std::string& header, std::ostream* log) {
+  if (config.output.network) {
+    WriteNetworkFile(JoinPath(task_dir, "network.h5"), network, displacement);
+  }
+  WriteFileAtomically(JoinPath(task_dir, "trace.csv"),
+                      TraceCsv(result.relax.trace));
+  const auto start = Clock::now();
+  const HeightImage surface =
+      ExtractSurface3d(network, RelaxedPositions(network, displacement),
+                       config.analysis.surface.samples_per_unit_3d);
+  WriteNpy(JoinPath(task_dir, "surface.npy"), surface);
+  // In lattice units: no SI unit.
+  WriteGwyddionFile(JoinPath(task_dir, "surface.gwy"), surface,
+                    "gelnet h(x, y)", "", "");
+  if (config.analysis.enabled) {
+    const SurfaceImageAnalysis analysis =
+        AnalyzeSurfaceImage(surface, config.analysis);
+    WriteSurfaceImageAnalysis(task_dir, analysis, config.analysis.scaling.q,
+                              result.vacancy_concentration);
+    WriteTaskTipSweepImage(task_dir, surface, config,
+                           result.vacancy_concentration);
+    const int q2 = QIndex(config, 2.0);
+    char line[200];
+    std::snprintf(
+        line, sizeof(line),
+        "%s: surface %d x %d, analysed in %.2f s, w_sat %.4g, H_2(2^-3.5) "
+        "x %.4f y %.4f",
+        header.c_str(), surface.nx, surface.ny, SecondsSince(start),
+        analysis.x.width_saturation,
+        q2 >= 0 ? HurstAt(analysis.x.hurst, q2, kTableLength) : std::nan(""),
+        q2 >= 0 ? HurstAt(analysis.y.hurst, q2, kTableLength) : std::nan(""));
+    Log(log, line);
+  }
+  WriteFileAtomically(summary_path, SummaryYaml(result));
 }
 
 // Stages 3 and 4, the analysis (analysis layer) and the files (io layer):
@@ -388,8 +442,13 @@ RunReport RunExperiment(const ExperimentConfig& config,
     const std::vector<double> displacement =
         RelaxTask(config, network, options.overwrite, &result, header,
                   options.log, &checkpoint, options.observer);
-    AnalyzeAndWriteTask(config, network, displacement, task_dir, summary_path,
-                        result, header, options.log);
+    if (network.dimension == 3) {
+      AnalyzeAndWriteTask3d(config, network, displacement, task_dir,
+                            summary_path, result, header, options.log);
+    } else {
+      AnalyzeAndWriteTask(config, network, displacement, task_dir,
+                          summary_path, result, header, options.log);
+    }
     checkpoint.Remove();  // the task is complete
     report.converged += result.relax.converged ? 1 : 0;
     report.results.push_back(result);

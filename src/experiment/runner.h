@@ -57,7 +57,8 @@ struct RunReport {
   std::vector<RealizationResult> results;
 };
 
-// Relaxed x, y of every node (2 per node): reference plus displacement u.
+// Relaxed x, y of every node (2 per node; 3D: x, y, z, 3 per node):
+// reference plus displacement u.
 std::vector<double> RelaxedPositions(const Network& network,
                                      const std::vector<double>& u);
 

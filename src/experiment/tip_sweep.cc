@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "experiment/analyze.h"
 #include "experiment/collect.h"
 #include "io/analysis_files.h"
 #include "io/files.h"
@@ -89,6 +90,20 @@ void WriteTaskTipSweep(const std::string& task_dir,
         TipsDirectory(task_dir, config.tips[i], static_cast<int>(i));
     MakeDirectories(directory);
     WriteProfileAnalysis(directory, analysis);
+  }
+}
+
+void WriteTaskTipSweepImage(const std::string& task_dir,
+                            const HeightImage& surface,
+                            const ExperimentConfig& config,
+                            double vacancy_concentration) {
+  for (size_t i = 0; i < config.tips.size(); ++i) {
+    AnalysisOptions options = config.analysis;
+    options.tip = config.tips[i];
+    WriteSurfaceImageAnalysis(
+        TipsDirectory(task_dir, config.tips[i], static_cast<int>(i)),
+        AnalyzeSurfaceImage(surface, options), config.analysis.scaling.q,
+        vacancy_concentration);
   }
 }
 

@@ -27,6 +27,14 @@ void WriteTaskTipSweep(const std::string& task_dir,
                        const HeightProfile& extracted_surface,
                        const ExperimentConfig& config);
 
+// The same for the surface h(x, y) of a 3D task: AnalyzeSurfaceImage with
+// config.analysis and each tip, written by WriteSurfaceImageAnalysis to
+// task_dir/tips/NN_LABEL/ (its y/ the analysis along y).
+void WriteTaskTipSweepImage(const std::string& task_dir,
+                            const HeightImage& surface,
+                            const ExperimentConfig& config,
+                            double vacancy_concentration);
+
 // For every tip of config.tips: the ensemble of each concentration over the
 // tasks in `complete_by_concentration` (task indices into `tasks`), written
 // to OUT/tips/NN_LABEL/cC/ensemble/, the tables hurst_table.csv,
@@ -34,7 +42,8 @@ void WriteTaskTipSweep(const std::string& task_dir,
 // one row per (tip, concentration) with columns tip, shape, radius,
 // half_angle, width, then those of the three tables. `task_root` is where
 // the tasks' directories are (the run's output directory). Throws
-// std::runtime_error naming a file that cannot be read.
+// std::runtime_error naming a file that cannot be read. In 3D the ensembles
+// are those along x (the files of task_dir/tips/NN_LABEL/ itself).
 void CollectTipSweep(
     const ExperimentConfig& config, const std::string& out_dir,
     const std::string& task_root, const std::vector<ExperimentTask>& tasks,

@@ -87,6 +87,159 @@ T ReadAttribute(const H5::H5File& file, const char* name) {
   return value;
 }
 
+// Writes a string attribute.
+void WriteStringAttribute(H5::H5File& file, const char* name,
+                          const std::string& value) {
+  H5::StrType string_type(H5::PredType::C_S1, value.size() + 1);
+  H5::Attribute attribute =
+      file.createAttribute(name, string_type, H5::DataSpace(H5S_SCALAR));
+  attribute.write(string_type, value.c_str());
+}
+
+std::string ReadStringAttribute(const H5::H5File& file, const char* name) {
+  H5::Attribute attribute = file.openAttribute(name);
+  H5::StrType type = attribute.getStrType();
+  std::string value;
+  attribute.read(type, value);
+  return value;
+}
+
+// The HDF5 content of a 3D network (WriteNetworkFile with dimension 3).
+void WriteNetwork3d(H5::H5File& file, const Network& network,
+                    const std::vector<double>& u) {
+  const int64_t n_nodes = network.num_nodes();
+  const int64_t n_springs = network.num_springs();
+  WriteAttribute<int32_t>(file, "dimension", 3);
+  WriteAttribute<int32_t>(file, "lx", network.lx);
+  WriteAttribute<int32_t>(file, "ly", network.ly);
+  WriteAttribute<int32_t>(file, "lz", network.lz);
+  WriteAttribute<uint64_t>(file, "seed", network.seed);
+  WriteAttribute<double>(file, "vacancy_concentration",
+                         network.vacancy_concentration);
+  WriteAttribute<double>(file, "gamma", network.gamma);
+  WriteStringAttribute(
+      file, "rest_length_distribution",
+      RestLengthDistributionToString(network.rest_length_distribution));
+  WriteAttribute<int64_t>(file, "vacancies", network.vacancies);
+  WriteAttribute<int64_t>(file, "discarded_nodes", network.discarded_nodes);
+  WriteStringAttribute(file, "format", kFormat);
+  std::vector<double> position(3 * n_nodes), reference(3 * n_nodes);
+  std::vector<int32_t> lattice_index(3 * n_nodes);
+  const FccLattice lattice = network.fcc_lattice();
+  for (int64_t n = 0; n < n_nodes; ++n) {
+    const int32_t site = network.node_site[n];
+    reference[3 * n] = lattice.ReferenceX(site);
+    reference[3 * n + 1] = lattice.ReferenceY(site);
+    reference[3 * n + 2] = lattice.ReferenceZ(site);
+    for (int k = 0; k < 3; ++k) {
+      position[3 * n + k] = reference[3 * n + k] + u[3 * n + k];
+    }
+    lattice_index[3 * n] = lattice.Column(site);
+    lattice_index[3 * n + 1] = lattice.Row(site);
+    lattice_index[3 * n + 2] = lattice.Layer(site);
+  }
+  H5::Group nodes = file.createGroup("/nodes");
+  WriteDataset(nodes, "position", position, 3);
+  WriteDataset(nodes, "reference_position", reference, 3);
+  WriteDataset(nodes, "displacement", u, 3);
+  WriteDataset(nodes, "lattice_index", lattice_index, 3);
+  WriteDataset(nodes, "fixed", network.node_fixed, 1);
+  std::vector<int32_t> ends(2 * n_springs);
+  std::vector<uint8_t> direction(n_springs);
+  for (int64_t s = 0; s < n_springs; ++s) {
+    ends[2 * s] = network.spring_a[s];
+    ends[2 * s + 1] = network.spring_b[s];
+    direction[s] = static_cast<uint8_t>(network.spring_direction[s]);
+  }
+  H5::Group springs = file.createGroup("/springs");
+  WriteDataset(springs, "nodes", ends, 2);
+  WriteDataset(springs, "image_shift", network.spring_image_shift, 1);
+  WriteDataset(springs, "image_shift_y", network.spring_image_shift_y, 1);
+  WriteDataset(springs, "direction", direction, 1);
+  WriteDataset(springs, "rest_length", network.rest_length, 1);
+  WriteDataset(springs, "stiffness", network.stiffness, 1);
+}
+
+// Reads what WriteNetwork3d wrote.
+void ReadNetwork3d(const H5::H5File& file, Network* network,
+                   std::vector<double>* u) {
+  Network result;
+  result.dimension = 3;
+  result.lx = ReadAttribute<int32_t>(file, "lx");
+  result.ly = ReadAttribute<int32_t>(file, "ly");
+  result.lz = ReadAttribute<int32_t>(file, "lz");
+  result.seed = ReadAttribute<uint64_t>(file, "seed");
+  result.vacancy_concentration =
+      ReadAttribute<double>(file, "vacancy_concentration");
+  result.gamma = ReadAttribute<double>(file, "gamma");
+  const std::string law = ReadStringAttribute(file, "rest_length_distribution");
+  if (!StringToRestLengthDistribution(law, &result.rest_length_distribution)) {
+    throw std::runtime_error("unknown rest_length_distribution '" + law + "'");
+  }
+  result.vacancies = ReadAttribute<int64_t>(file, "vacancies");
+  result.discarded_nodes = ReadAttribute<int64_t>(file, "discarded_nodes");
+  const FccLattice lattice = result.fcc_lattice();
+  H5::Group nodes = file.openGroup("/nodes");
+  const std::vector<int32_t> lattice_index =
+      ReadDataset<int32_t>(nodes, "lattice_index", 3);
+  result.node_fixed = ReadDataset<uint8_t>(nodes, "fixed", 1);
+  std::vector<double> displacement =
+      ReadDataset<double>(nodes, "displacement", 3);
+  const int64_t n_nodes = static_cast<int64_t>(lattice_index.size() / 3);
+  if (static_cast<int64_t>(result.node_fixed.size()) != n_nodes ||
+      static_cast<int64_t>(displacement.size()) != 3 * n_nodes) {
+    throw std::runtime_error("/nodes datasets disagree in length");
+  }
+  result.node_site.resize(n_nodes);
+  for (int64_t n = 0; n < n_nodes; ++n) {
+    const int i = lattice_index[3 * n];
+    const int j = lattice_index[3 * n + 1];
+    const int k = lattice_index[3 * n + 2];
+    if (i < 0 || i >= result.lx || j < 0 || j >= result.ly || k < 0 ||
+        k >= result.lz) {
+      throw std::runtime_error("/nodes/lattice_index row " +
+                               std::to_string(n) + " is outside the lattice");
+    }
+    result.node_site[n] = lattice.Site(i, j, k);
+  }
+  H5::Group springs = file.openGroup("/springs");
+  const std::vector<int32_t> ends = ReadDataset<int32_t>(springs, "nodes", 2);
+  result.spring_image_shift = ReadDataset<int8_t>(springs, "image_shift", 1);
+  result.spring_image_shift_y =
+      ReadDataset<int8_t>(springs, "image_shift_y", 1);
+  const std::vector<uint8_t> direction =
+      ReadDataset<uint8_t>(springs, "direction", 1);
+  result.rest_length = ReadDataset<double>(springs, "rest_length", 1);
+  result.stiffness = ReadDataset<double>(springs, "stiffness", 1);
+  const size_t n_springs = ends.size() / 2;
+  if (result.spring_image_shift.size() != n_springs ||
+      result.spring_image_shift_y.size() != n_springs ||
+      direction.size() != n_springs || result.rest_length.size() != n_springs ||
+      result.stiffness.size() != n_springs) {
+    throw std::runtime_error("/springs datasets disagree in length");
+  }
+  result.spring_a.resize(n_springs);
+  result.spring_b.resize(n_springs);
+  result.spring_direction.resize(n_springs);
+  for (size_t s = 0; s < n_springs; ++s) {
+    const int32_t a = ends[2 * s];
+    const int32_t b = ends[2 * s + 1];
+    if (a < 0 || a >= n_nodes || b < 0 || b >= n_nodes) {
+      throw std::runtime_error("/springs/nodes row " + std::to_string(s) +
+                               " points outside /nodes");
+    }
+    if (direction[s] >= NumBondDirections(3)) {
+      throw std::runtime_error("/springs/direction row " + std::to_string(s) +
+                               " is not an FCC bond orientation");
+    }
+    result.spring_a[s] = a;
+    result.spring_b[s] = b;
+    result.spring_direction[s] = static_cast<BondDirection>(direction[s]);
+  }
+  *network = std::move(result);
+  *u = std::move(displacement);
+}
+
 }  // namespace
 
 void WriteNetworkFile(const std::string& path, const Network& network,
@@ -97,6 +250,9 @@ void WriteNetworkFile(const std::string& path, const Network& network,
   try {
     H5::Exception::dontPrint();
     H5::H5File file(temporary, H5F_ACC_TRUNC);
+    if (network.dimension == 3) {
+      WriteNetwork3d(file, network, u);
+    } else {
     WriteAttribute<int32_t>(file, "lx", network.lx);
     WriteAttribute<int32_t>(file, "ly", network.ly);
     WriteAttribute<uint8_t>(file, "periodic_y", network.periodic_y ? 1 : 0);
@@ -146,6 +302,7 @@ void WriteNetworkFile(const std::string& path, const Network& network,
     WriteDataset(springs, "image_shift_y", shift_y, 1);
     WriteDataset(springs, "rest_length", network.rest_length, 1);
     WriteDataset(springs, "stiffness", network.stiffness, 1);
+    }
   } catch (const H5::Exception& e) {
     std::remove(temporary.c_str());
     // HDF5 does not say why a write failed; a full disk is the usual cause.
@@ -173,6 +330,12 @@ void ReadNetworkFile(const std::string& path, Network* network,
   try {
     H5::Exception::dontPrint();
     H5::H5File file(path, H5F_ACC_RDONLY);
+    // Files without a dimension attribute are 2D (every 2D file).
+    if (file.attrExists("dimension") &&
+        ReadAttribute<int32_t>(file, "dimension") == 3) {
+      ReadNetwork3d(file, network, u);
+      return;
+    }
     Network result;
     result.lx = ReadAttribute<int32_t>(file, "lx");
     result.ly = ReadAttribute<int32_t>(file, "ly");

@@ -20,6 +20,16 @@
 //   format 1 as an optional attribute: files written before it lack it and
 //   read as gravity 0, which is what they were relaxed with, so the format
 //   name did not change.
+//
+// A 3D network (network.dimension 3) has the root attribute dimension
+// (int32, 3; a file without it is 2D, so 2D files are unchanged) and lz, and
+// rest_length_distribution (string, "maxwell" or "rayleigh"); no periodic_y
+// or gravity attribute. Its /nodes/position, reference_position and
+// displacement are N x 3 (x, y, z; z the height), /nodes/lattice_index N x 3
+// (i, j, k; k the layer, 0 fixed), /springs/image_shift_y holds t of
+// r_b - r_a + (s lx, t ly sqrt(3)/2, 0) for every spring, and
+// /springs/direction (uint8, S) the orientation (BondDirection: 0..2 in the
+// layer, 3..5 to the layer above).
 #ifndef GELNET_IO_NETWORK_FILE_H_
 #define GELNET_IO_NETWORK_FILE_H_
 
@@ -30,7 +40,7 @@
 
 namespace gelnet {
 
-// Writes the network with displacements u (2 per node) to `path`, through a
+// Writes the network with displacements u (2 per node; 3 in 3D) to `path`, through a
 // temporary file. Throws std::runtime_error on failure.
 void WriteNetworkFile(const std::string& path, const Network& network,
                       const std::vector<double>& u);

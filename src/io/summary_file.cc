@@ -49,6 +49,11 @@ std::string SummaryYaml(const RealizationResult& result) {
   out << YAML::Key << "realization" << YAML::Value << result.realization;
   out << YAML::Key << "lx" << YAML::Value << result.lx;
   out << YAML::Key << "ly" << YAML::Value << result.ly;
+  // Only in 3D: a 2D summary is exactly what it was before the 3D model.
+  if (result.dimension == 3) {
+    out << YAML::Key << "dimension" << YAML::Value << result.dimension;
+    out << YAML::Key << "lz" << YAML::Value << result.lz;
+  }
   out << YAML::Key << "vacancies" << YAML::Value << result.vacancies;
   out << YAML::Key << "discarded_nodes" << YAML::Value
       << result.discarded_nodes;
@@ -190,6 +195,10 @@ RealizationResult ParseSummaryYaml(const std::string& text,
   result.realization = Field<int>(root, "realization", source);
   result.lx = Field<int>(root, "lx", source);
   result.ly = Field<int>(root, "ly", source);
+  if (root["dimension"]) {
+    result.dimension = Field<int>(root, "dimension", source);
+    result.lz = Field<int>(root, "lz", source);
+  }
   result.vacancies = Field<int64_t>(root, "vacancies", source);
   result.discarded_nodes = Field<int64_t>(root, "discarded_nodes", source);
   result.nodes = Field<int64_t>(root, "nodes", source);

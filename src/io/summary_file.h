@@ -20,6 +20,9 @@ struct RealizationResult {
   int realization = 0;
   int lx = 0;
   int ly = 0;
+  // network.dimension (2 or 3) and, in 3D, network.lz (1 in 2D).
+  int dimension = 2;
+  int lz = 1;
   int64_t vacancies = 0;
   int64_t discarded_nodes = 0;
   int64_t nodes = 0;
@@ -39,6 +42,8 @@ struct RealizationResult {
 // split under `timing:`. With gravity also `gravity` (g) and
 // `gravity_energy` (the part g sum_free y of `energy`), which a summary
 // without them (gravity 0, or written before gravity existed) reads as 0.
+// A 3D network adds `dimension: 3` and `lz` after ly; a summary without them
+// is 2D (2D summaries are exactly what they were before the 3D model).
 std::string SummaryYaml(const RealizationResult& result);
 
 // Reads summary.yaml back (for resumed runs). Throws std::runtime_error naming
