@@ -109,6 +109,61 @@ TEST(NetworkFile, RoundTripsAPeriodicBulkWithItsYImageShifts) {
   EXPECT_GT(seam, 0);
 }
 
+TEST(NetworkFile, RoundTripsAThreeDimensionalNetworkWithItsZ) {
+  NetworkOptions options;
+  options.dimension = 3;
+  options.lx = 6;
+  options.ly = 4;
+  options.lz = 3;
+  options.vacancy_concentration = 0.2;
+  const Network network = BuildNetwork(options, 2828);
+  ASSERT_EQ(network.dimension, 3);
+  std::vector<double> u(3 * network.num_nodes());
+  for (size_t i = 0; i < u.size(); ++i) {
+    u[i] = network.node_fixed[i / 3] ? 0.0 : 0.01 * std::cos(0.3 * i);
+  }
+  const std::string path = FreshDirectory("three_d.h5");
+  WriteNetworkFile(path, network, u);
+  Network read;
+  std::vector<double> read_u;
+  ReadNetworkFile(path, &read, &read_u);
+  EXPECT_EQ(read.dimension, 3);
+  EXPECT_EQ(read.lx, 6);
+  EXPECT_EQ(read.ly, 4);
+  EXPECT_EQ(read.lz, 3);
+  EXPECT_FALSE(read.periodic_y);
+  EXPECT_TRUE(read.has_period_y());
+  EXPECT_EQ(read.rest_length_distribution, network.rest_length_distribution);
+  EXPECT_EQ(read.rest_length_distribution, RestLengthDistribution::kMaxwell);
+  EXPECT_EQ(read.seed, network.seed);
+  EXPECT_EQ(read.gamma, network.gamma);
+  EXPECT_EQ(read.vacancy_concentration, network.vacancy_concentration);
+  EXPECT_EQ(read.vacancies, network.vacancies);
+  EXPECT_EQ(read.discarded_nodes, network.discarded_nodes);
+  EXPECT_EQ(read.node_site, network.node_site);
+  EXPECT_EQ(read.node_fixed, network.node_fixed);
+  EXPECT_EQ(read.spring_a, network.spring_a);
+  EXPECT_EQ(read.spring_b, network.spring_b);
+  EXPECT_EQ(read.spring_image_shift, network.spring_image_shift);
+  EXPECT_EQ(read.spring_image_shift_y, network.spring_image_shift_y);
+  EXPECT_EQ(read.spring_direction, network.spring_direction);
+  EXPECT_EQ(read.rest_length, network.rest_length);
+  EXPECT_EQ(read.stiffness, network.stiffness);
+  EXPECT_EQ(read_u, u);
+  // The network read back is the one written: the same energy and surface.
+  EXPECT_EQ(NetworkEnergy(read, read_u, nullptr),
+            NetworkEnergy(network, u, nullptr));
+  EXPECT_EQ(ExtractSurface3d(read, RelaxedPositions(read, read_u), 16).z,
+            ExtractSurface3d(network, RelaxedPositions(network, u), 16).z);
+  // Layers above the substrate exist, so z is not lost.
+  int top = 0;
+  const FccLattice lattice = read.fcc_lattice();
+  for (const int32_t site : read.node_site) {
+    top = std::max(top, lattice.Layer(site));
+  }
+  EXPECT_EQ(top, 2);
+}
+
 TEST(NetworkFile, AFileWrittenBeforeThePeriodicBulkReadsAsNotPeriodic) {
   // Stored by commit 5b7a3e4, before periodic_y and /springs/image_shift_y.
   const std::string path =

@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -21,7 +23,10 @@
 #include "gtest/gtest.h"
 #include "io/analysis_files.h"
 #include "io/files.h"
+#include "io/image_file.h"
 #include "io/network_file.h"
+#include "io/summary_file.h"
+#include "relax/kernels/energy.h"
 #include "test_files.h"
 
 namespace gelnet {
@@ -399,24 +404,220 @@ TEST(Runner, RejectsATaskThatDoesNotExistBeforeWritingAnything) {
   EXPECT_FALSE(Exists(options.out_dir));
 }
 
-TEST(Runner, RefusesAThreeDimensionalExperimentBeforeWritingAnything) {
-  // The 3D network is built and relaxed, but an experiment's outputs are not
-  // yet written for it (docs/model.md, "The three-dimensional model").
-  const ExperimentConfig config = ParseExperimentConfig(
-      "network: {dimension: 3, lx: 4, ly: 4, lz: 2}\n"
-      "relax: {minimizer: lbfgs, quiet: true, threads: 1}\n",
+// A small 3D experiment: two concentrations, two realisations each.
+ExperimentConfig ThreeDConfig() {
+  return ParseExperimentConfig(
+      "name: three_d\n"
+      "seed: 28\n"
+      "network: {dimension: 3, lx: 8, ly: 8, lz: 4, "
+      "vacancy_concentrations: [0.0, 0.2], realizations: 2}\n"
+      "relax: {minimizer: lbfgs, quiet: true, threads: 1}\n"
+      "analysis: {samples_per_unit_3d: 16}\n",
       "three_d.yaml");
+}
+
+// The H_2 column of a hurst.csv.
+std::vector<double> HurstColumn(const std::string& path,
+                                const std::string& column) {
+  const CsvTable table = ReadCsv(path);
+  const int c = table.Column(column);
+  EXPECT_GE(c, 0) << path << " has no " << column;
+  std::vector<double> values;
+  for (const auto& row : table.rows) values.push_back(row[c]);
+  return values;
+}
+
+TEST(Runner, ThreeDimensionalExperimentWritesTheSurfaceItsAnalysisAndEnsembles) {
+  const ExperimentConfig config = ThreeDConfig();
   RunOptions options;
   options.out_dir = FreshDirectory("three_d");
-  try {
-    RunExperiment(config, options);
-    ADD_FAILURE() << "a 3D experiment ran";
-  } catch (const RunSetupError& e) {
-    EXPECT_NE(std::string(e.what()).find("network.dimension 3"),
-              std::string::npos)
-        << e.what();
+  const RunReport report = RunExperiment(config, options);
+  EXPECT_EQ(report.tasks, 4);
+  EXPECT_EQ(report.converged, 4);
+
+  // The grid: lx 16 columns, floor(ly sqrt(3)/2 16) rows, d = 1/16.
+  const int nx = 8 * 16;
+  const int ny = static_cast<int>(std::floor(8 * std::sqrt(3.0) / 2 * 16));
+  for (const ExperimentTask& task : ExperimentTasks(config)) {
+    SCOPED_TRACE(task.directory);
+    const std::string dir = options.out_dir + "/" + task.directory;
+    // summary.yaml records the dimension and the layers.
+    const RealizationResult summary = ParseSummaryYaml(
+        ReadFile(dir + "/summary.yaml"), dir + "/summary.yaml");
+    EXPECT_EQ(summary.dimension, 3);
+    EXPECT_EQ(summary.lz, 4);
+    EXPECT_TRUE(summary.relax.converged);
+
+    // network.h5 reads back as the 3D network with its displacements: the
+    // same energy as the relaxation reported.
+    Network network;
+    std::vector<double> u;
+    ReadNetworkFile(dir + "/network.h5", &network, &u);
+    ASSERT_EQ(network.dimension, 3);
+    EXPECT_EQ(network.lz, 4);
+    EXPECT_EQ(network.num_nodes(), summary.nodes);
+    EXPECT_EQ(network.num_springs(), summary.springs);
+    ASSERT_EQ(u.size(), 3 * static_cast<size_t>(network.num_nodes()));
+    EXPECT_NEAR(NetworkEnergy(network, u, nullptr), summary.relax.energy,
+                1e-9 * summary.relax.energy);
+
+    // surface.npy is the surface of that network, sample for sample.
+    const HeightImage surface =
+        ReadHeightImage(dir + "/surface.npy", 1.0 / 16).image;
+    ASSERT_EQ(surface.nx, nx);
+    ASSERT_EQ(surface.ny, ny);
+    const HeightImage expected =
+        ExtractSurface3d(network, RelaxedPositions(network, u), 16);
+    ASSERT_EQ(expected.z.size(), surface.z.size());
+    EXPECT_EQ(surface.z, expected.z);
+    // It is a rough surface above the substrate, below the unrelaxed top
+    // layer plus a few layers.
+    const auto [low, high] =
+        std::minmax_element(surface.z.begin(), surface.z.end());
+    EXPECT_GT(*high - *low, 0.1);
+    // surface.gwy holds the same heights and pixel size.
+    const HeightImage gwy = ReadHeightImage(dir + "/surface.gwy").image;
+    EXPECT_EQ(gwy.nx, nx);
+    EXPECT_EQ(gwy.ny, ny);
+    EXPECT_DOUBLE_EQ(gwy.dx, 1.0 / 16);
+    EXPECT_EQ(gwy.z, surface.z);
+
+    // The image analysis along x (the task directory) and y (y/) is that
+    // of the surface.
+    const SurfaceImageAnalysis analysis =
+        AnalyzeSurfaceImage(surface, config.analysis);
+    EXPECT_EQ(analysis.x.rows, ny);
+    EXPECT_EQ(analysis.y.rows, nx);
+    const std::vector<double> h2_x = HurstColumn(dir + "/hurst.csv", "H_2");
+    const std::vector<double> h2_y = HurstColumn(dir + "/y/hurst.csv", "H_2");
+    ASSERT_FALSE(h2_x.empty());
+    ASSERT_FALSE(h2_y.empty());
+    ASSERT_EQ(h2_x.size(), analysis.x.hurst.length.size());
+    ASSERT_EQ(h2_y.size(), analysis.y.hurst.length.size());
+    const int q2 = 3;  // q = 0.5, 1, 1.5, 2, 2.5
+    ASSERT_EQ(config.analysis.scaling.q[q2], 2.0);
+    for (size_t i = 0; i < h2_x.size(); ++i) {
+      EXPECT_DOUBLE_EQ(h2_x[i], analysis.x.hurst.value[q2][i]);
+    }
+    for (size_t i = 0; i < h2_y.size(); ++i) {
+      EXPECT_DOUBLE_EQ(h2_y[i], analysis.y.hurst.value[q2][i]);
+    }
+    // The columns are ny long, the rows nx: their longest lags differ.
+    EXPECT_LT(HurstColumn(dir + "/y/hurst.csv", "L").back(),
+              HurstColumn(dir + "/hurst.csv", "L").back());
+    for (const char* file : {"width.csv", "correlation.csv", "hurst_table.csv",
+                             "saturation.csv", "crossover.csv",
+                             "correlation_2d.csv", "surface.csv",
+                             "levelled.npy"}) {
+      EXPECT_TRUE(Exists(dir + "/" + file)) << file;
+      EXPECT_TRUE(Exists(dir + "/y/" + file)) << "y/" << file;
+    }
   }
-  EXPECT_FALSE(Exists(options.out_dir));
+
+  // The ensembles: the mean C_q over the two realisations; with two, the
+  // jackknife error of H_2 at 2^-3.5 is half the difference of the two
+  // realisations' own values (each leaves the other).
+  for (const std::string axis : {"", "y/"}) {
+    SCOPED_TRACE("axis " + axis);
+    const CsvTable table =
+        ReadCsv(options.out_dir + "/" + axis + "hurst_table.csv");
+    ASSERT_EQ(table.rows.size(), 2u);
+    for (size_t ci = 0; ci < 2; ++ci) {
+      const std::string c_dir =
+          options.out_dir + "/" + (ci == 0 ? "c0.000" : "c0.200");
+      const double h0 =
+          ReadCsv(c_dir + "/r000/" + axis + "hurst_table.csv").rows[0][5];
+      const double h1 =
+          ReadCsv(c_dir + "/r001/" + axis + "hurst_table.csv").rows[0][5];
+      const std::vector<double>& row = table.rows[ci];
+      EXPECT_EQ(row[table.Column("realizations")], 2.0);
+      const double error = row[table.Column("err_H_2")];
+      EXPECT_GT(error, 0.0);
+      EXPECT_NEAR(error, std::abs(h0 - h1) / 2, 1e-12);
+      // The ensemble value lies between the two.
+      const double h = row[table.Column("H_2")];
+      EXPECT_GE(h, std::min(h0, h1) - 1e-12);
+      EXPECT_LE(h, std::max(h0, h1) + 1e-12);
+    }
+    EXPECT_TRUE(Exists(options.out_dir + "/" + axis + "c0.200/ensemble/hurst.csv"));
+  }
+  // The vacancies roughen the surface: w_sat grows with c.
+  const CsvTable saturation = ReadCsv(options.out_dir + "/saturation.csv");
+  EXPECT_LT(saturation.rows[0][saturation.Column("w_sat")],
+            saturation.rows[1][saturation.Column("w_sat")]);
+
+  // collect rebuilds the ensembles and tables from the task files alone.
+  const std::vector<std::string> shared = {
+      "hurst_table.csv",          "saturation.csv",
+      "crossover.csv",            "c0.000/ensemble/hurst.csv",
+      "c0.200/ensemble/width.csv", "y/hurst_table.csv",
+      "y/c0.200/ensemble/correlation.csv"};
+  std::vector<std::string> before;
+  for (const std::string& file : shared) {
+    before.push_back(ReadFile(options.out_dir + "/" + file));
+    std::remove((options.out_dir + "/" + file).c_str());
+  }
+  CollectExperiment(config, options.out_dir, CollectScope::kEverything);
+  for (size_t i = 0; i < shared.size(); ++i) {
+    EXPECT_EQ(ReadFile(options.out_dir + "/" + shared[i]), before[i])
+        << shared[i];
+  }
+}
+
+TEST(Runner, ThreeDimensionalTipSweepIsCollectedPerTip) {
+  ExperimentConfig config = ParseExperimentConfig(
+      "network: {dimension: 3, lx: 8, ly: 4, lz: 3, realizations: 2}\n"
+      "relax: {minimizer: lbfgs, quiet: true, threads: 1}\n"
+      "analysis:\n"
+      "  tips: [{shape: none}, {shape: paraboloid, radius: 2}]\n",
+      "tips.yaml");
+  RunOptions options;
+  options.out_dir = FreshDirectory("three_d_tips");
+  RunExperiment(config, options);
+  const std::string task = options.out_dir + "/c0.000/r000";
+  // The tip none sees the surface as it is: the task's own analysis.
+  EXPECT_EQ(ReadFile(task + "/tips/00_none/hurst.csv"),
+            ReadFile(task + "/hurst.csv"));
+  EXPECT_EQ(ReadFile(task + "/tips/00_none/y/hurst.csv"),
+            ReadFile(task + "/y/hurst.csv"));
+  // A paraboloid smooths it: C_2 at the smallest lag falls.
+  const CsvTable bare = ReadCsv(task + "/correlation.csv");
+  const CsvTable tip = ReadCsv(task + "/tips/01_paraboloid_r2/correlation.csv");
+  EXPECT_LT(tip.rows[0][tip.Column("C_2")], bare.rows[0][bare.Column("C_2")]);
+  // One row per tip (one concentration) after the header.
+  const std::string sweep = ReadFile(options.out_dir + "/tip_sweep.csv");
+  EXPECT_EQ(std::count(sweep.begin(), sweep.end(), '\n'), 3) << sweep;
+  EXPECT_TRUE(Exists(options.out_dir +
+                     "/tips/01_paraboloid_r2/c0.000/ensemble/hurst.csv"));
+}
+
+TEST(Runner, ThreeDimensionalRunRefusesTheTwoDimensionalKeys) {
+  const std::string three_d = "network:\n  dimension: 3\n  ly: 4\n  lz: 3\n";
+  struct Case {
+    std::string yaml;
+    int line;
+    std::string key;
+  };
+  for (const Case& bad :
+       {Case{three_d + "  periodic_y: true\n", 5, "network.periodic_y"},
+        Case{three_d + "analysis:\n  samples_per_unit: 32\n", 6,
+             "analysis.samples_per_unit"},
+        Case{three_d + "analysis:\n  remove_jumps_threshold: 0.5\n", 6,
+             "analysis.remove_jumps_threshold"}}) {
+    try {
+      ParseExperimentConfig(bad.yaml, "bad.yaml");
+      ADD_FAILURE() << bad.key << " was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.line(), bad.line) << e.what();
+      EXPECT_EQ(e.key(), bad.key) << e.what();
+      EXPECT_NE(e.problem().find("2D model only, not allowed with "
+                                 "network.dimension 3 (bad.yaml:2); the keys "
+                                 "of the other dimension are network.lz, "
+                                 "analysis.samples_per_unit_3d"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(Tasks, CsvListsEveryTaskWithItsState) {
