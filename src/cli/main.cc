@@ -127,8 +127,12 @@ int Run(const std::string& config_path, std::string out_dir,
   options.log = &std::cout;
   options.tasks = selected;
   std::cout << "gelnet run " << config_path << " -> " << out_dir << " ("
-            << config.network.lx << " x " << config.network.ly << ", "
-            << config.vacancy_concentrations.size() << " concentrations, "
+            << config.network.lx << " x " << config.network.ly
+            << (config.network.dimension == 3
+                    ? " x " + std::to_string(config.network.lz)
+                    : std::string())
+            << ", " << config.vacancy_concentrations.size()
+            << " concentrations, "
             << config.NumTasks() << " networks, minimizer "
             << gelnet::MinimizerTypeToString(config.relax.minimizer) << ")";
   if (!selected.empty()) {

@@ -1,6 +1,7 @@
 #include "experiment/analyze.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <string>
 #include <system_error>
 
+#include "experiment/collect.h"
 #include "experiment/config.h"
 #include "experiment/runner.h"
 #include "experiment/tasks.h"
@@ -274,6 +276,31 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
       Network network;
       std::vector<double> displacement;
       ReadNetworkFile(network_path, &network, &displacement);
+      if (config.network.dimension == 3) {
+        // The surface h(x, y) and its image analysis, as the run wrote them.
+        const auto start = std::chrono::steady_clock::now();
+        const HeightImage surface = ExtractSurface3d(
+            network, RelaxedPositions(network, displacement),
+            config.analysis.surface.samples_per_unit_3d);
+        const std::string task_out = JoinPath(out_dir, task);
+        MakeDirectories(task_out);
+        WriteSurfaceImageAnalysis(task_out,
+                                  AnalyzeSurfaceImage(surface, config.analysis),
+                                  config.analysis.scaling.q, c);
+        WriteTaskTipSweepImage(task_out, surface, config, c);
+        analysed_by_concentration[ci].push_back(task_index);
+        ++analysed;
+        if (log) {
+          char line[160];
+          std::snprintf(
+              line, sizeof(line), "%s: analysed in %.2f s", task.c_str(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                            start)
+                  .count());
+          *log << line << std::endl;
+        }
+        continue;
+      }
       const NetworkAnalysis analysis = AnalyzeNetwork(
           network, RelaxedPositions(network, displacement), config.analysis);
       const std::string task_out = JoinPath(out_dir, task);
@@ -292,7 +319,7 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
         *log << line << std::endl;
       }
     }
-    if (analyses.empty()) continue;
+    if (analyses.empty()) continue;  // and always in 3D
     ConcentrationSummary row;
     row.vacancy_concentration = c;
     row.ensemble = AnalyzeEnsemble(analyses, config.analysis.scaling);
@@ -305,7 +332,12 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
   if (analysed == 0) {
     throw AnalyzeInputError(run_dir + ": no network.h5 files to analyse");
   }
-  WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
+  if (config.network.dimension == 3) {
+    WriteSurfaceImageEnsembles(config, out_dir, tasks,
+                               analysed_by_concentration);
+  } else {
+    WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
+  }
   CollectTipSweep(config, out_dir, out_dir, tasks, analysed_by_concentration);
   if (!SameDirectory(run_dir, out_dir)) {
     // A run directory of its own: the config with the analysis settings

@@ -72,26 +72,8 @@ CollectReport CollectExperiment(const ExperimentConfig& config,
   // The surface's sampling, for tasks whose surface.csv was not kept.
   const SurfaceGrid grid = NetworkSurfaceGrid(config);
   if (config.network.dimension == 3) {
-    // Each task's analysis along x, and along y in its y/.
-    const SurfaceGrid grid_y = NetworkSurfaceGridY(config);
-    auto read_axis = [&](int task, const std::string& axis,
-                         const SurfaceGrid* axis_grid) {
-      NetworkAnalysis analysis;
-      analysis.surface = ReadProfileAnalysis(
-          JoinPath(JoinPath(out_dir, tasks[task].directory), axis), axis_grid);
-      return analysis;
-    };
-    const std::vector<ConcentrationSummary> rows_x = WriteEnsembles(
-        config, out_dir, complete_by_concentration,
-        [&](int task) { return read_axis(task, "", &grid); });
-    const std::vector<ConcentrationSummary> rows_y =
-        WriteEnsembles(config, JoinPath(out_dir, "y"), complete_by_concentration,
-                       [&](int task) { return read_axis(task, "y", &grid_y); });
-    if (!rows_x.empty()) {
-      WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows_x);
-      WriteTopLevelTables(JoinPath(out_dir, "y"), config.analysis.scaling.q,
-                          rows_y);
-    }
+    WriteSurfaceImageEnsembles(config, out_dir, tasks,
+                               complete_by_concentration);
     CollectTipSweep(config, out_dir, out_dir, tasks, complete_by_concentration);
     return report;
   }
@@ -107,6 +89,32 @@ CollectReport CollectExperiment(const ExperimentConfig& config,
   }
   CollectTipSweep(config, out_dir, out_dir, tasks, complete_by_concentration);
   return report;
+}
+
+void WriteSurfaceImageEnsembles(
+    const ExperimentConfig& config, const std::string& out_dir,
+    const std::vector<ExperimentTask>& tasks,
+    const std::vector<std::vector<int>>& complete_by_concentration) {
+  const SurfaceGrid grid_x = NetworkSurfaceGrid(config);
+  const SurfaceGrid grid_y = NetworkSurfaceGridY(config);
+  // Each task's analysis along x (its directory), and along y (its y/).
+  auto read_axis = [&](int task, const std::string& axis,
+                       const SurfaceGrid* grid) {
+    NetworkAnalysis analysis;
+    analysis.surface = ReadProfileAnalysis(
+        JoinPath(JoinPath(out_dir, tasks[task].directory), axis), grid);
+    return analysis;
+  };
+  const std::vector<ConcentrationSummary> rows_x = WriteEnsembles(
+      config, out_dir, complete_by_concentration,
+      [&](int task) { return read_axis(task, "", &grid_x); });
+  const std::vector<ConcentrationSummary> rows_y =
+      WriteEnsembles(config, JoinPath(out_dir, "y"), complete_by_concentration,
+                     [&](int task) { return read_axis(task, "y", &grid_y); });
+  if (rows_x.empty()) return;
+  WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows_x);
+  WriteTopLevelTables(JoinPath(out_dir, "y"), config.analysis.scaling.q,
+                      rows_y);
 }
 
 std::vector<ConcentrationSummary> WriteEnsembles(

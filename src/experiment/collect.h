@@ -72,6 +72,16 @@ std::vector<ConcentrationSummary> WriteEnsembles(
     const std::vector<std::vector<int>>& complete_by_concentration,
     const std::function<NetworkAnalysis(int task)>& read);
 
+// 3D: the ensembles of the surface h(x, y) of the tasks in
+// complete_by_concentration, from their files under out_dir: along x
+// (TASK/width.csv, correlation.csv, surface.csv) to OUT/cC/ensemble/ and
+// OUT/'s top-level tables, along y (TASK/y/) to OUT/y/cC/ensemble/ and
+// OUT/y/'s tables.
+void WriteSurfaceImageEnsembles(
+    const ExperimentConfig& config, const std::string& out_dir,
+    const std::vector<ExperimentTask>& tasks,
+    const std::vector<std::vector<int>>& complete_by_concentration);
+
 }  // namespace gelnet
 
 #endif  // GELNET_EXPERIMENT_COLLECT_H_
