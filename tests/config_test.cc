@@ -239,9 +239,26 @@ TEST(Config, ReadsTheThreeDimensionalKeysAndWritesThemOnlyIn3d) {
                        "network:\n  dimension: 3\n  lx: 8\n  ly: 6\n  lz: 5\n"
                        "  rest_length_distribution: by_dimension\n  gamma: "));
   EXPECT_FALSE(Contains(ResolvedConfigYaml(c), "periodic_y"));
-  EXPECT_FALSE(Contains(ResolvedConfigYaml(c), "samples_per_unit"));
+  EXPECT_FALSE(Contains(ResolvedConfigYaml(c), "samples_per_unit:"));
+  EXPECT_FALSE(Contains(ResolvedConfigYaml(c), "remove_jumps_threshold"));
+  EXPECT_TRUE(Contains(ResolvedConfigYaml(c), "  samples_per_unit_3d: 16\n"));
+  EXPECT_FALSE(Contains(ResolvedConfigYaml(flat), "samples_per_unit_3d"));
   EXPECT_EQ(ParseExperimentConfig(ResolvedConfigYaml(c), kSource).network.lz,
             5);
+  // 3D relaxes with lbfgs unless told otherwise, and only with lbfgs.
+  EXPECT_EQ(c.relax.minimizer, MinimizerType::kLbfgs);
+  EXPECT_TRUE(Contains(ResolvedConfigYaml(c), "minimizer: lbfgs\n"));
+  EXPECT_EQ(ParseExperimentConfig(ResolvedConfigYaml(c), kSource)
+                .relax.minimizer,
+            MinimizerType::kLbfgs);
+  EXPECT_EQ(flat.relax.minimizer, RelaxOptions().minimizer);
+  ExpectError(ErrorOf("network:\n  dimension: 3\nrelax:\n  minimizer: fire\n"),
+              4, "relax.minimizer",
+              "fire relaxes 2D networks only, not allowed with "
+              "network.dimension 3 (test.yaml:2); allowed: lbfgs");
+  ExpectError(ErrorOf("network:\n  dimension: 3\nrelax:\n"
+                      "  minimizer: [lbfgs, newton]\n"),
+              4, "relax.minimizer", "newton relaxes 2D networks only");
   const ExperimentConfig rayleigh = ParseExperimentConfig(
       "network:\n  dimension: 3\n  rest_length_distribution: rayleigh\n",
       kSource);

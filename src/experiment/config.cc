@@ -1047,6 +1047,13 @@ class ConfigBuilder {
                             FormatDouble(larger));
     }
 
+    // 3D relaxes with lbfgs unless relax.minimizer names another (then
+    // refused by ValidateDimension).
+    if (config_->network.dimension == 3 &&
+        FindAssignment(kMinimizerKey) == nullptr) {
+      config_->relax.minimizer = MinimizerType::kLbfgs;
+      config_->minimizers.clear();
+    }
     ValidateDimension();
     if (config_->network.periodic_y) ValidatePeriodicBulk();
 
@@ -1188,6 +1195,24 @@ class ConfigBuilder {
               JoinNames(dimension == 3 ? ThreeDimensionalKeys()
                                        : TwoDimensionalKeys()) +
               " (docs/model.md, \"The three-dimensional model\")");
+    }
+    if (dimension == 3) {
+      // Only lbfgs relaxes a 3D network (Ceres' 3D spring costs; the
+      // default in 3D); every other minimiser runs gelnet's 2D kernels.
+      // Refused here, before a run writes anything, rather than by the
+      // relaxation.
+      std::vector<MinimizerType> minimizers = config_->minimizers;
+      if (minimizers.empty()) minimizers = {config_->relax.minimizer};
+      for (const MinimizerType type : minimizers) {
+        if (type == MinimizerType::kLbfgs) continue;
+        const Assignment* set = FindAssignment(kMinimizerKey);
+        throw ConfigError(
+            set ? set->source : source_, set ? set->line : 0, kMinimizerKey,
+            std::string(MinimizerTypeToString(type)) +
+                (set == nullptr ? " (the default)" : "") +
+                " relaxes 2D networks only, not allowed with " +
+                dimension_text + "; allowed: lbfgs");
+      }
     }
     const RestLengthDistribution law =
         config_->network.rest_length_distribution;
