@@ -54,6 +54,15 @@ add_test(NAME cli.end_to_end
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES LABELS "cli" TIMEOUT 600)
 
+# A 3D experiment (config/three_d.yaml) end to end: surface.npy and
+# surface.gwy, network.h5 with z, the analysis along x and y, the jackknife
+# ensembles, collect and analyze, and the refused 2D keys and minimisers.
+# About half a minute.
+add_test(NAME cli.three_d
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/three_d_test.sh $<TARGET_FILE:gelnet>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.three_d PROPERTIES LABELS "cli" TIMEOUT 600)
+
 # The Slurm job scripts (scripts/slurm/) on a real one-node Slurm started on
 # localhost (installed from Debian when missing; needs root): an array sweep
 # plus collect equals a local run bit for bit, and an element cancelled and
