@@ -248,9 +248,9 @@ TEST(Config, ReadsTheThreeDimensionalKeysAndWritesThemOnlyIn3d) {
   // 3D relaxes with lbfgs unless told otherwise, and only with lbfgs.
   EXPECT_EQ(c.relax.minimizer, MinimizerType::kLbfgs);
   EXPECT_TRUE(Contains(ResolvedConfigYaml(c), "minimizer: lbfgs\n"));
-  EXPECT_EQ(ParseExperimentConfig(ResolvedConfigYaml(c), kSource)
-                .relax.minimizer,
-            MinimizerType::kLbfgs);
+  EXPECT_EQ(
+      ParseExperimentConfig(ResolvedConfigYaml(c), kSource).relax.minimizer,
+      MinimizerType::kLbfgs);
   EXPECT_EQ(flat.relax.minimizer, RelaxOptions().minimizer);
   ExpectError(ErrorOf("network:\n  dimension: 3\nrelax:\n  minimizer: fire\n"),
               4, "relax.minimizer",

@@ -427,10 +427,11 @@ std::vector<double> HurstColumn(const std::string& path,
   return values;
 }
 
-TEST(Runner, ThreeDimensionalExperimentWritesTheSurfaceItsAnalysisAndEnsembles) {
+TEST(Runner,
+     ThreeDimensionalExperimentWritesTheSurfaceItsAnalysisAndEnsembles) {
   const ExperimentConfig config = ThreeDConfig();
   RunOptions options;
-  options.out_dir = FreshDirectory("three_d");
+  options.out_dir = FreshDirectory("three_d_experiment");
   const RunReport report = RunExperiment(config, options);
   EXPECT_EQ(report.tasks, 4);
   EXPECT_EQ(report.converged, 4);
@@ -505,10 +506,10 @@ TEST(Runner, ThreeDimensionalExperimentWritesTheSurfaceItsAnalysisAndEnsembles) 
     // The columns are ny long, the rows nx: their longest lags differ.
     EXPECT_LT(HurstColumn(dir + "/y/hurst.csv", "L").back(),
               HurstColumn(dir + "/hurst.csv", "L").back());
-    for (const char* file : {"width.csv", "correlation.csv", "hurst_table.csv",
-                             "saturation.csv", "crossover.csv",
-                             "correlation_2d.csv", "surface.csv",
-                             "levelled.npy"}) {
+    for (const char* file :
+         {"width.csv", "correlation.csv", "hurst_table.csv", "saturation.csv",
+          "crossover.csv", "correlation_2d.csv", "surface.csv",
+          "levelled.npy"}) {
       EXPECT_TRUE(Exists(dir + "/" + file)) << file;
       EXPECT_TRUE(Exists(dir + "/y/" + file)) << "y/" << file;
     }
@@ -539,7 +540,8 @@ TEST(Runner, ThreeDimensionalExperimentWritesTheSurfaceItsAnalysisAndEnsembles) 
       EXPECT_GE(h, std::min(h0, h1) - 1e-12);
       EXPECT_LE(h, std::max(h0, h1) + 1e-12);
     }
-    EXPECT_TRUE(Exists(options.out_dir + "/" + axis + "c0.200/ensemble/hurst.csv"));
+    EXPECT_TRUE(
+        Exists(options.out_dir + "/" + axis + "c0.200/ensemble/hurst.csv"));
   }
   // The vacancies roughen the surface: w_sat grows with c.
   const CsvTable saturation = ReadCsv(options.out_dir + "/saturation.csv");
@@ -547,11 +549,13 @@ TEST(Runner, ThreeDimensionalExperimentWritesTheSurfaceItsAnalysisAndEnsembles) 
             saturation.rows[1][saturation.Column("w_sat")]);
 
   // collect rebuilds the ensembles and tables from the task files alone.
-  const std::vector<std::string> shared = {
-      "hurst_table.csv",          "saturation.csv",
-      "crossover.csv",            "c0.000/ensemble/hurst.csv",
-      "c0.200/ensemble/width.csv", "y/hurst_table.csv",
-      "y/c0.200/ensemble/correlation.csv"};
+  const std::vector<std::string> shared = {"hurst_table.csv",
+                                           "saturation.csv",
+                                           "crossover.csv",
+                                           "c0.000/ensemble/hurst.csv",
+                                           "c0.200/ensemble/width.csv",
+                                           "y/hurst_table.csv",
+                                           "y/c0.200/ensemble/correlation.csv"};
   std::vector<std::string> before;
   for (const std::string& file : shared) {
     before.push_back(ReadFile(options.out_dir + "/" + file));

@@ -410,7 +410,8 @@ HeightImage TransposeImage(const HeightImage& image) {
   return transposed;
 }
 
-HeightImage ScanModelSurface(const HeightImage& surface, const TipOptions& tip) {
+HeightImage ScanModelSurface(const HeightImage& surface,
+                             const TipOptions& tip) {
   std::string error;
   if (!tip.IsValid(&error)) throw std::invalid_argument(error);
   switch (tip.shape) {

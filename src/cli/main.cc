@@ -132,8 +132,8 @@ int Run(const std::string& config_path, std::string out_dir,
                     ? " x " + std::to_string(config.network.lz)
                     : std::string())
             << ", " << config.vacancy_concentrations.size()
-            << " concentrations, "
-            << config.NumTasks() << " networks, minimizer "
+            << " concentrations, " << config.NumTasks()
+            << " networks, minimizer "
             << gelnet::MinimizerTypeToString(config.relax.minimizer) << ")";
   if (!selected.empty()) {
     std::cout << ", tasks " << task_list << " (" << selected.size() << ")";

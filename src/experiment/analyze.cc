@@ -279,9 +279,9 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
       if (config.network.dimension == 3) {
         // The surface h(x, y) and its image analysis, as the run wrote them.
         const auto start = std::chrono::steady_clock::now();
-        const HeightImage surface = ExtractSurface3d(
-            network, RelaxedPositions(network, displacement),
-            config.analysis.surface.samples_per_unit_3d);
+        const HeightImage surface =
+            ExtractSurface3d(network, RelaxedPositions(network, displacement),
+                             config.analysis.surface.samples_per_unit_3d);
         const std::string task_out = JoinPath(out_dir, task);
         MakeDirectories(task_out);
         WriteSurfaceImageAnalysis(task_out,
@@ -292,11 +292,11 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
         ++analysed;
         if (log) {
           char line[160];
-          std::snprintf(
-              line, sizeof(line), "%s: analysed in %.2f s", task.c_str(),
-              std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                            start)
-                  .count());
+          std::snprintf(line, sizeof(line), "%s: analysed in %.2f s",
+                        task.c_str(),
+                        std::chrono::duration<double>(
+                            std::chrono::steady_clock::now() - start)
+                            .count());
           *log << line << std::endl;
         }
         continue;

@@ -105,9 +105,9 @@ void WriteSurfaceImageEnsembles(
         JoinPath(JoinPath(out_dir, tasks[task].directory), axis), grid);
     return analysis;
   };
-  const std::vector<ConcentrationSummary> rows_x = WriteEnsembles(
-      config, out_dir, complete_by_concentration,
-      [&](int task) { return read_axis(task, "", &grid_x); });
+  const std::vector<ConcentrationSummary> rows_x =
+      WriteEnsembles(config, out_dir, complete_by_concentration,
+                     [&](int task) { return read_axis(task, "", &grid_x); });
   const std::vector<ConcentrationSummary> rows_y =
       WriteEnsembles(config, JoinPath(out_dir, "y"), complete_by_concentration,
                      [&](int task) { return read_axis(task, "y", &grid_y); });

@@ -1206,12 +1206,11 @@ class ConfigBuilder {
       for (const MinimizerType type : minimizers) {
         if (type == MinimizerType::kLbfgs) continue;
         const Assignment* set = FindAssignment(kMinimizerKey);
-        throw ConfigError(
-            set ? set->source : source_, set ? set->line : 0, kMinimizerKey,
-            std::string(MinimizerTypeToString(type)) +
-                (set == nullptr ? " (the default)" : "") +
-                " relaxes 2D networks only, not allowed with " +
-                dimension_text + "; allowed: lbfgs");
+        throw ConfigError(set ? set->source : source_, set ? set->line : 0,
+                          kMinimizerKey,
+                          std::string(MinimizerTypeToString(type)) +
+                              " relaxes 2D networks only, not allowed with " +
+                              dimension_text + "; allowed: lbfgs");
       }
     }
     const RestLengthDistribution law =

@@ -234,11 +234,11 @@ std::vector<double> RelaxTask(const ExperimentConfig& config,
                               const std::string& header, std::ostream* log,
                               TaskCheckpoint* checkpoint,
                               const IterationObserver& observer) {
-  const RelaxCheckpoint* resume = checkpoint->Resume(
-      config.relax.minimizer,
-      static_cast<size_t>(network.dimension) *
-          static_cast<size_t>(network.num_nodes()),
-      overwrite);
+  const RelaxCheckpoint* resume =
+      checkpoint->Resume(config.relax.minimizer,
+                         static_cast<size_t>(network.dimension) *
+                             static_cast<size_t>(network.num_nodes()),
+                         overwrite);
   const ProgressSink progress = [log](const std::string& line) {
     Log(log, line);
   };
@@ -446,8 +446,8 @@ RunReport RunExperiment(const ExperimentConfig& config,
       AnalyzeAndWriteTask3d(config, network, displacement, task_dir,
                             summary_path, result, header, options.log);
     } else {
-      AnalyzeAndWriteTask(config, network, displacement, task_dir,
-                          summary_path, result, header, options.log);
+      AnalyzeAndWriteTask(config, network, displacement, task_dir, summary_path,
+                          result, header, options.log);
     }
     checkpoint.Remove();  // the task is complete
     report.converged += result.relax.converged ? 1 : 0;

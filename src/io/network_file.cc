@@ -197,8 +197,8 @@ void ReadNetwork3d(const H5::H5File& file, Network* network,
     const int k = lattice_index[3 * n + 2];
     if (i < 0 || i >= result.lx || j < 0 || j >= result.ly || k < 0 ||
         k >= result.lz) {
-      throw std::runtime_error("/nodes/lattice_index row " +
-                               std::to_string(n) + " is outside the lattice");
+      throw std::runtime_error("/nodes/lattice_index row " + std::to_string(n) +
+                               " is outside the lattice");
     }
     result.node_site[n] = lattice.Site(i, j, k);
   }
@@ -253,55 +253,56 @@ void WriteNetworkFile(const std::string& path, const Network& network,
     if (network.dimension == 3) {
       WriteNetwork3d(file, network, u);
     } else {
-    WriteAttribute<int32_t>(file, "lx", network.lx);
-    WriteAttribute<int32_t>(file, "ly", network.ly);
-    WriteAttribute<uint8_t>(file, "periodic_y", network.periodic_y ? 1 : 0);
-    WriteAttribute<uint64_t>(file, "seed", network.seed);
-    WriteAttribute<double>(file, "vacancy_concentration",
-                           network.vacancy_concentration);
-    WriteAttribute<double>(file, "gamma", network.gamma);
-    WriteAttribute<double>(file, "gravity", network.gravity);
-    WriteAttribute<int64_t>(file, "vacancies", network.vacancies);
-    WriteAttribute<int64_t>(file, "discarded_nodes", network.discarded_nodes);
-    {
-      H5::StrType string_type(H5::PredType::C_S1, sizeof(kFormat));
-      H5::Attribute format = file.createAttribute("format", string_type,
-                                                  H5::DataSpace(H5S_SCALAR));
-      format.write(string_type, kFormat);
-    }
+      WriteAttribute<int32_t>(file, "lx", network.lx);
+      WriteAttribute<int32_t>(file, "ly", network.ly);
+      WriteAttribute<uint8_t>(file, "periodic_y", network.periodic_y ? 1 : 0);
+      WriteAttribute<uint64_t>(file, "seed", network.seed);
+      WriteAttribute<double>(file, "vacancy_concentration",
+                             network.vacancy_concentration);
+      WriteAttribute<double>(file, "gamma", network.gamma);
+      WriteAttribute<double>(file, "gravity", network.gravity);
+      WriteAttribute<int64_t>(file, "vacancies", network.vacancies);
+      WriteAttribute<int64_t>(file, "discarded_nodes", network.discarded_nodes);
+      {
+        H5::StrType string_type(H5::PredType::C_S1, sizeof(kFormat));
+        H5::Attribute format = file.createAttribute("format", string_type,
+                                                    H5::DataSpace(H5S_SCALAR));
+        format.write(string_type, kFormat);
+      }
 
-    std::vector<double> position(2 * n_nodes), reference(2 * n_nodes);
-    std::vector<int32_t> lattice_index(2 * n_nodes);
-    const TriangularLattice lattice = network.lattice();
-    for (int64_t n = 0; n < n_nodes; ++n) {
-      NodePosition(network, n, u.data(), &position[2 * n],
-                   &position[2 * n + 1]);
-      reference[2 * n] = network.ReferenceX(n);
-      reference[2 * n + 1] = network.ReferenceY(n);
-      lattice_index[2 * n] = lattice.Column(network.node_site[n]);
-      lattice_index[2 * n + 1] = lattice.Row(network.node_site[n]);
-    }
-    H5::Group nodes = file.createGroup("/nodes");
-    WriteDataset(nodes, "position", position, 2);
-    WriteDataset(nodes, "reference_position", reference, 2);
-    WriteDataset(nodes, "displacement", u, 2);
-    WriteDataset(nodes, "lattice_index", lattice_index, 2);
-    WriteDataset(nodes, "fixed", network.node_fixed, 1);
+      std::vector<double> position(2 * n_nodes), reference(2 * n_nodes);
+      std::vector<int32_t> lattice_index(2 * n_nodes);
+      const TriangularLattice lattice = network.lattice();
+      for (int64_t n = 0; n < n_nodes; ++n) {
+        NodePosition(network, n, u.data(), &position[2 * n],
+                     &position[2 * n + 1]);
+        reference[2 * n] = network.ReferenceX(n);
+        reference[2 * n + 1] = network.ReferenceY(n);
+        lattice_index[2 * n] = lattice.Column(network.node_site[n]);
+        lattice_index[2 * n + 1] = lattice.Row(network.node_site[n]);
+      }
+      H5::Group nodes = file.createGroup("/nodes");
+      WriteDataset(nodes, "position", position, 2);
+      WriteDataset(nodes, "reference_position", reference, 2);
+      WriteDataset(nodes, "displacement", u, 2);
+      WriteDataset(nodes, "lattice_index", lattice_index, 2);
+      WriteDataset(nodes, "fixed", network.node_fixed, 1);
 
-    std::vector<int32_t> ends(2 * n_springs);
-    for (int64_t s = 0; s < n_springs; ++s) {
-      ends[2 * s] = network.spring_a[s];
-      ends[2 * s + 1] = network.spring_b[s];
-    }
-    H5::Group springs = file.createGroup("/springs");
-    WriteDataset(springs, "nodes", ends, 2);
-    WriteDataset(springs, "image_shift", network.spring_image_shift, 1);
-    // t of r_b - r_a + (s lx, t ly sqrt(3)/2): zeros unless periodic in y.
-    std::vector<int8_t> shift_y(n_springs);
-    for (int64_t s = 0; s < n_springs; ++s) shift_y[s] = network.ImageShiftY(s);
-    WriteDataset(springs, "image_shift_y", shift_y, 1);
-    WriteDataset(springs, "rest_length", network.rest_length, 1);
-    WriteDataset(springs, "stiffness", network.stiffness, 1);
+      std::vector<int32_t> ends(2 * n_springs);
+      for (int64_t s = 0; s < n_springs; ++s) {
+        ends[2 * s] = network.spring_a[s];
+        ends[2 * s + 1] = network.spring_b[s];
+      }
+      H5::Group springs = file.createGroup("/springs");
+      WriteDataset(springs, "nodes", ends, 2);
+      WriteDataset(springs, "image_shift", network.spring_image_shift, 1);
+      // t of r_b - r_a + (s lx, t ly sqrt(3)/2): zeros unless periodic in y.
+      std::vector<int8_t> shift_y(n_springs);
+      for (int64_t s = 0; s < n_springs; ++s)
+        shift_y[s] = network.ImageShiftY(s);
+      WriteDataset(springs, "image_shift_y", shift_y, 1);
+      WriteDataset(springs, "rest_length", network.rest_length, 1);
+      WriteDataset(springs, "stiffness", network.stiffness, 1);
     }
   } catch (const H5::Exception& e) {
     std::remove(temporary.c_str());

@@ -40,8 +40,8 @@
 
 namespace gelnet {
 
-// Writes the network with displacements u (2 per node; 3 in 3D) to `path`, through a
-// temporary file. Throws std::runtime_error on failure.
+// Writes the network with displacements u (2 per node; 3 in 3D) to `path`,
+// through a temporary file. Throws std::runtime_error on failure.
 void WriteNetworkFile(const std::string& path, const Network& network,
                       const std::vector<double>& u);
 
