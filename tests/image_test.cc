@@ -488,6 +488,61 @@ TEST(Image, AnalyzeImageReconstructsThroughAMorphologicalTip) {
   EXPECT_TRUE(smoothed.certainty.empty());
 }
 
+TEST(Image, TransposeExchangesRowsAndColumns) {
+  const HeightImage image = RandomImage(5, 3, 0.5, 0.25, 9);
+  const HeightImage transposed = TransposeImage(image);
+  EXPECT_EQ(transposed.nx, 3);
+  EXPECT_EQ(transposed.ny, 5);
+  EXPECT_EQ(transposed.dx, 0.25);
+  EXPECT_EQ(transposed.dy, 0.5);
+  for (int iy = 0; iy < image.ny; ++iy) {
+    for (int ix = 0; ix < image.nx; ++ix) {
+      EXPECT_EQ(transposed.at(iy, ix), image.at(ix, iy));
+    }
+  }
+  EXPECT_EQ(TransposeImage(transposed).z, image.z);
+}
+
+// A model surface is scanned through the tip (dilated, as the 2D profile is
+// by ApplyTip), then analysed as an image without a tip, along x and y.
+TEST(Image, AnalyzeSurfaceImageScansThroughTheTipAndAnalysesBothAxes) {
+  HeightImage surface = RandomImage(40, 24, 0.25, 0.25, 10);
+  AnalysisOptions options;
+  const SurfaceImageAnalysis bare = AnalyzeSurfaceImage(surface, options);
+  const ImageAnalysis x = AnalyzeImage(surface, options);
+  const ImageAnalysis y = AnalyzeImage(TransposeImage(surface), options);
+  EXPECT_EQ(bare.x.rows, 24);
+  EXPECT_EQ(bare.y.rows, 40);
+  EXPECT_EQ(bare.x.correlations.mean.value, x.correlations.mean.value);
+  EXPECT_EQ(bare.x.hurst.value, x.hurst.value);
+  EXPECT_EQ(bare.y.correlations.mean.value, y.correlations.mean.value);
+  EXPECT_EQ(bare.y.hurst.value, y.hurst.value);
+  EXPECT_NE(bare.x.correlations.mean.value, bare.y.correlations.mean.value);
+
+  options.tip.shape = TipShape::kParaboloid;
+  options.tip.radius = 1.0;
+  const HeightImage scan = DilateImage(surface, options.tip);
+  EXPECT_EQ(ScanModelSurface(surface, options.tip).z, scan.z);
+  const SurfaceImageAnalysis tipped = AnalyzeSurfaceImage(surface, options);
+  AnalysisOptions untipped = options;
+  untipped.tip = TipOptions();
+  const ImageAnalysis scan_x = AnalyzeImage(scan, untipped);
+  EXPECT_EQ(tipped.x.analysed.z, scan_x.analysed.z);
+  EXPECT_EQ(tipped.x.hurst.value, scan_x.hurst.value);
+  EXPECT_TRUE(tipped.x.certainty.empty());  // no reconstruction
+  EXPECT_EQ(tipped.y.hurst.value,
+            AnalyzeImage(TransposeImage(scan), untipped).hurst.value);
+  // The dilation smooths: C_2 at the smallest lag falls.
+  EXPECT_LT(tipped.x.correlations.mean.value[3][0],
+            bare.x.correlations.mean.value[3][0]);
+
+  options.tip.shape = TipShape::kRunningAverage;
+  options.tip.width = 1.0;
+  EXPECT_EQ(ScanModelSurface(surface, options.tip).z,
+            RowRunningAverage(surface, 1.0).z);
+  EXPECT_EQ(ScanModelSurface(surface, TipOptions()).z, surface.z);
+}
+
 // Known exponents recovered: fractional Brownian surfaces (Fourier
 // filtering) with H = 0.3, 0.5, 0.8, eight independent 128 x 128 images
 // each, analysed without levelling. The mean over images of H_q at the
