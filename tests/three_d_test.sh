@@ -121,6 +121,23 @@ rm -r "$work/collected/y" "$work/collected"/c0.*/ensemble "$work/collected"/hurs
   && pass "analyze of a 3D run recomputes its analysis identically from network.h5" \
   || { fail "analyze of a 3D run"; cat "$work/reanalyse.log"; }
 
+# scripts/three_d_figures.py draws the surface and H_q(L) of the run (PNG
+# files, one path per line) and refuses a run that is not 3D.
+$py "$source_dir/scripts/three_d_figures.py" "$work/out" --out "$work/figures" > "$work/figures.log" 2>&1 \
+  && [ "$(cat "$work/figures.log")" = "$work/figures/three_d_surfaces.png
+$work/figures/three_d_hurst.png" ] \
+  && [ "$(head -c 8 "$work/figures/three_d_surfaces.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] \
+  && [ "$(head -c 8 "$work/figures/three_d_hurst.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] \
+  && pass "three_d_figures.py draws the surfaces and H_q(L) as PNG" \
+  || { fail "three_d_figures.py"; cat "$work/figures.log"; }
+sed 's/dimension: 3/dimension: 2/' "$work/out/config.yaml" > "$work/out2d_config.yaml"
+mkdir -p "$work/not3d" && cp "$work/out2d_config.yaml" "$work/not3d/config.yaml"
+$py "$source_dir/scripts/three_d_figures.py" "$work/not3d" > "$work/figures.log" 2>&1
+status=$?
+[ $status -eq 1 ] && grep -q "not3d/config.yaml: not a 3D run" "$work/figures.log" && [ ! -e "$work/not3d/figures" ] \
+  && pass "three_d_figures.py refuses a 2D run naming its config.yaml" \
+  || { fail "three_d_figures.py on a 2D run ($status)"; cat "$work/figures.log"; }
+
 # Bad 3D configurations: exit 2, file:line, key, what is allowed, nothing
 # written.
 sed 's/^  lz: 12$/  lz: 12\n  periodic_y: true/' "$config" > "$work/bad.yaml"
