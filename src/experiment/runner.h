@@ -76,7 +76,11 @@ void PrepareRunDirectory(const ExperimentConfig& config,
 // task OUT/runs.csv (CollectExperiment, kRunsTable); a full run (no
 // options.tasks) also writes, after each concentration, OUT/cC/ensemble/ and
 // the top-level tables (kEverything), while a run of selected tasks leaves
-// those to `gelnet collect`. A task whose summary.yaml exists is skipped
+// those to `gelnet collect`. A 3D network (network.dimension 3) writes, in
+// place of the 2D analysis, surface.npy and surface.gwy (h(x, y),
+// ExtractSurface3d) and, with analysis enabled, its image analysis along x
+// in the task directory and along y in its y/ (WriteSurfaceImageAnalysis;
+// docs/outputs.md, "3D runs"). A task whose summary.yaml exists is skipped
 // (resume) unless options.overwrite; a task whose lock another process holds
 // is skipped as busy. Processes may run tasks of one OUT at once: each task
 // writes only its own directory under its lock, and the shared files are
