@@ -362,6 +362,31 @@ TEST(SummaryFile, RecordsGravityOnlyWhenThereIsSome) {
   EXPECT_EQ(read.relax.energy, weighted.relax.energy);
 }
 
+TEST(SummaryFile, RecordsTheDimensionAndLayersOnlyIn3d) {
+  // A 2D summary has neither key (it is what it was before the 3D model)
+  // and reads back as 2D.
+  const RealizationResult plain = SampleResult();
+  const std::string plain_text = SummaryYaml(plain);
+  EXPECT_EQ(plain_text.find("dimension"), std::string::npos);
+  EXPECT_EQ(plain_text.find("lz"), std::string::npos);
+  const RealizationResult plain_read =
+      ParseSummaryYaml(plain_text, "summary.yaml");
+  EXPECT_EQ(plain_read.dimension, 2);
+  EXPECT_EQ(plain_read.lz, 1);
+  RealizationResult layered = SampleResult();
+  layered.dimension = 3;
+  layered.lz = 12;
+  const std::string text = SummaryYaml(layered);
+  EXPECT_NE(text.find("\nly: " + std::to_string(layered.ly) +
+                      "\ndimension: 3\nlz: 12\n"),
+            std::string::npos)
+      << text;
+  const RealizationResult read = ParseSummaryYaml(text, "summary.yaml");
+  EXPECT_EQ(read.dimension, 3);
+  EXPECT_EQ(read.lz, 12);
+  EXPECT_EQ(read.relax.energy, layered.relax.energy);
+}
+
 TEST(SummaryFile, RecordsTheCheckpointFields) {
   RealizationResult result = SampleResult();
   result.relax.resumed = true;
