@@ -1,6 +1,7 @@
 #include "experiment/analyze.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <string>
 #include <system_error>
 
+#include "experiment/collect.h"
 #include "experiment/config.h"
 #include "experiment/runner.h"
 #include "experiment/tasks.h"
@@ -164,6 +166,50 @@ std::string ImageRecordYaml(const std::string& path, const ImageFile& file,
   return yaml;
 }
 
+void WriteImageAnalysis(const std::string& out_dir,
+                        const ImageAnalysis& analysis,
+                        const std::vector<double>& q,
+                        double vacancy_concentration) {
+  MakeDirectories(out_dir);
+  ConcentrationSummary row;
+  row.vacancy_concentration = vacancy_concentration;
+  EnsembleAnalysis& ensemble = row.ensemble;
+  ensemble.realizations = analysis.rows;
+  ensemble.correlations = analysis.correlations;
+  ensemble.hurst = analysis.hurst;
+  ensemble.width = analysis.width;
+  ensemble.saturation = analysis.saturation;
+  ensemble.crossover = analysis.crossover;
+  ensemble.width_saturation = analysis.width_saturation;
+  ensemble.width_saturation_error = analysis.width_saturation_error;
+  ensemble.saturation_error = analysis.saturation_error;
+  ensemble.crossover_error = analysis.crossover_error;
+  WriteEnsembleAnalysis(out_dir, ensemble);
+  WriteTopLevelTables(out_dir, q, {row});
+  WriteFileAtomically(JoinPath(out_dir, "correlation_2d.csv"),
+                      HeightCorrelation2DCsv(analysis.height_correlation));
+  const HeightImage& seen = analysis.analysed;
+  std::string surface = "x,h\n";
+  for (int ix = 0; ix < seen.nx; ++ix) {
+    surface += CsvNumber(ix * seen.dx) + "," + CsvNumber(seen.at(ix, 0)) + "\n";
+  }
+  WriteFileAtomically(JoinPath(out_dir, "surface.csv"), surface);
+  WriteNpy(JoinPath(out_dir, "levelled.npy"), seen);
+  if (!analysis.certainty.empty()) {
+    WriteNpyMask(JoinPath(out_dir, "certainty.npy"), seen.nx, seen.ny,
+                 analysis.certainty);
+  }
+}
+
+void WriteSurfaceImageAnalysis(const std::string& directory,
+                               const SurfaceImageAnalysis& analysis,
+                               const std::vector<double>& q,
+                               double vacancy_concentration) {
+  WriteImageAnalysis(directory, analysis.x, q, vacancy_concentration);
+  WriteImageAnalysis(JoinPath(directory, "y"), analysis.y, q,
+                     vacancy_concentration);
+}
+
 ImageFileAnalysis AnalyzeImageFile(const std::string& path,
                                    const std::string& out_dir,
                                    const AnalysisOptions& options,
@@ -188,35 +234,8 @@ ImageFileAnalysis AnalyzeImageFile(const std::string& path,
   const ImageAnalysis& analysis = result.analysis;
 
   // Everything is known: only now the directory and the files.
-  MakeDirectories(out_dir);
-  ConcentrationSummary row;
-  row.vacancy_concentration = std::numeric_limits<double>::quiet_NaN();
-  EnsembleAnalysis& ensemble = row.ensemble;
-  ensemble.realizations = analysis.rows;
-  ensemble.correlations = analysis.correlations;
-  ensemble.hurst = analysis.hurst;
-  ensemble.width = analysis.width;
-  ensemble.saturation = analysis.saturation;
-  ensemble.crossover = analysis.crossover;
-  ensemble.width_saturation = analysis.width_saturation;
-  ensemble.width_saturation_error = analysis.width_saturation_error;
-  ensemble.saturation_error = analysis.saturation_error;
-  ensemble.crossover_error = analysis.crossover_error;
-  WriteEnsembleAnalysis(out_dir, ensemble);
-  WriteTopLevelTables(out_dir, options.scaling.q, {row});
-  WriteFileAtomically(JoinPath(out_dir, "correlation_2d.csv"),
-                      HeightCorrelation2DCsv(analysis.height_correlation));
-  const HeightImage& seen = analysis.analysed;
-  std::string surface = "x,h\n";
-  for (int ix = 0; ix < seen.nx; ++ix) {
-    surface += CsvNumber(ix * seen.dx) + "," + CsvNumber(seen.at(ix, 0)) + "\n";
-  }
-  WriteFileAtomically(JoinPath(out_dir, "surface.csv"), surface);
-  WriteNpy(JoinPath(out_dir, "levelled.npy"), seen);
-  if (!analysis.certainty.empty()) {
-    WriteNpyMask(JoinPath(out_dir, "certainty.npy"), seen.nx, seen.ny,
-                 analysis.certainty);
-  }
+  WriteImageAnalysis(out_dir, analysis, options.scaling.q,
+                     std::numeric_limits<double>::quiet_NaN());
   WriteFileAtomically(
       JoinPath(out_dir, "image.yaml"),
       ImageRecordYaml(path, result.file, options, analysis, overrides));
@@ -257,6 +276,31 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
       Network network;
       std::vector<double> displacement;
       ReadNetworkFile(network_path, &network, &displacement);
+      if (config.network.dimension == 3) {
+        // The surface h(x, y) and its image analysis, as the run wrote them.
+        const auto start = std::chrono::steady_clock::now();
+        const HeightImage surface =
+            ExtractSurface3d(network, RelaxedPositions(network, displacement),
+                             config.analysis.surface.samples_per_unit_3d);
+        const std::string task_out = JoinPath(out_dir, task);
+        MakeDirectories(task_out);
+        WriteSurfaceImageAnalysis(task_out,
+                                  AnalyzeSurfaceImage(surface, config.analysis),
+                                  config.analysis.scaling.q, c);
+        WriteTaskTipSweepImage(task_out, surface, config, c);
+        analysed_by_concentration[ci].push_back(task_index);
+        ++analysed;
+        if (log) {
+          char line[160];
+          std::snprintf(line, sizeof(line), "%s: analysed in %.2f s",
+                        task.c_str(),
+                        std::chrono::duration<double>(
+                            std::chrono::steady_clock::now() - start)
+                            .count());
+          *log << line << std::endl;
+        }
+        continue;
+      }
       const NetworkAnalysis analysis = AnalyzeNetwork(
           network, RelaxedPositions(network, displacement), config.analysis);
       const std::string task_out = JoinPath(out_dir, task);
@@ -275,7 +319,7 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
         *log << line << std::endl;
       }
     }
-    if (analyses.empty()) continue;
+    if (analyses.empty()) continue;  // and always in 3D
     ConcentrationSummary row;
     row.vacancy_concentration = c;
     row.ensemble = AnalyzeEnsemble(analyses, config.analysis.scaling);
@@ -288,7 +332,12 @@ int AnalyzeRunDirectory(const std::string& run_dir, std::string out_dir,
   if (analysed == 0) {
     throw AnalyzeInputError(run_dir + ": no network.h5 files to analyse");
   }
-  WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
+  if (config.network.dimension == 3) {
+    WriteSurfaceImageEnsembles(config, out_dir, tasks,
+                               analysed_by_concentration);
+  } else {
+    WriteTopLevelTables(out_dir, config.analysis.scaling.q, rows);
+  }
   CollectTipSweep(config, out_dir, out_dir, tasks, analysed_by_concentration);
   if (!SameDirectory(run_dir, out_dir)) {
     // A run directory of its own: the config with the analysis settings

@@ -382,14 +382,17 @@ constexpr char kTipsKey[] = "analysis.tips";
 
 // The keys only one dimension knows (network.dimension): refused, where they
 // were set, with the other dimension. The 2D ones: the periodic bulk, the
-// weight in -y and the sampling of the 2D surface h(x).
+// weight in -y, the sampling of the 2D surface h(x) and the splicing of its
+// jumps; the 3D ones: the layers and the sampling of h(x, y).
 const std::vector<std::string>& TwoDimensionalKeys() {
   static const auto* const kKeys = new std::vector<std::string>{
-      "network.periodic_y", "network.gravity", "analysis.samples_per_unit"};
+      "network.periodic_y", "network.gravity", "analysis.samples_per_unit",
+      "analysis.remove_jumps_threshold"};
   return *kKeys;
 }
 const std::vector<std::string>& ThreeDimensionalKeys() {
-  static const auto* const kKeys = new std::vector<std::string>{"network.lz"};
+  static const auto* const kKeys = new std::vector<std::string>{
+      "network.lz", "analysis.samples_per_unit_3d"};
   return *kKeys;
 }
 
@@ -1044,6 +1047,13 @@ class ConfigBuilder {
                             FormatDouble(larger));
     }
 
+    // 3D relaxes with lbfgs unless relax.minimizer names another (then
+    // refused by ValidateDimension).
+    if (config_->network.dimension == 3 &&
+        FindAssignment(kMinimizerKey) == nullptr) {
+      config_->relax.minimizer = MinimizerType::kLbfgs;
+      config_->minimizers.clear();
+    }
     ValidateDimension();
     if (config_->network.periodic_y) ValidatePeriodicBulk();
 
@@ -1186,6 +1196,23 @@ class ConfigBuilder {
                                        : TwoDimensionalKeys()) +
               " (docs/model.md, \"The three-dimensional model\")");
     }
+    if (dimension == 3) {
+      // Only lbfgs relaxes a 3D network (Ceres' 3D spring costs; the
+      // default in 3D); every other minimiser runs gelnet's 2D kernels.
+      // Refused here, before a run writes anything, rather than by the
+      // relaxation.
+      std::vector<MinimizerType> minimizers = config_->minimizers;
+      if (minimizers.empty()) minimizers = {config_->relax.minimizer};
+      for (const MinimizerType type : minimizers) {
+        if (type == MinimizerType::kLbfgs) continue;
+        const Assignment* set = FindAssignment(kMinimizerKey);
+        throw ConfigError(set ? set->source : source_, set ? set->line : 0,
+                          kMinimizerKey,
+                          std::string(MinimizerTypeToString(type)) +
+                              " relaxes 2D networks only, not allowed with " +
+                              dimension_text + "; allowed: lbfgs");
+      }
+    }
     const RestLengthDistribution law =
         config_->network.rest_length_distribution;
     if (dimension == 2 && law == RestLengthDistribution::kMaxwell) {
@@ -1311,8 +1338,10 @@ bool IsWrittenInDimension(const std::string& path, int dimension) {
     const std::vector<std::string>& refused = TwoDimensionalKeys();
     return std::find(refused.begin(), refused.end(), path) == refused.end();
   }
-  return path != "network.dimension" && path != "network.lz" &&
-         path != "network.rest_length_distribution";
+  const std::vector<std::string>& three_d = ThreeDimensionalKeys();
+  return path != "network.dimension" &&
+         path != "network.rest_length_distribution" &&
+         std::find(three_d.begin(), three_d.end(), path) == three_d.end();
 }
 
 void EmitSection(const std::string& section, const ExperimentConfig& config,
