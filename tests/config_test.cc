@@ -293,7 +293,9 @@ TEST(Config, RefusesAThreeDimensionalKeyIn2d) {
               "3D model only, not allowed with network.dimension 2 (the "
               "default); the keys of the other dimension are "
               "network.periodic_y, network.gravity, analysis.samples_per_unit, "
-              "analysis.remove_jumps_threshold");
+              "analysis.remove_jumps_threshold, analysis.bulk_band_bottom, "
+              "analysis.bulk_band_top, analysis.bulk_min_box, "
+              "analysis.bulk_max_box, analysis.bulk_boxes_per_octave");
   ExpectError(ErrorOf("network:\n  dimension: 2\n  lz: 4\n"), 3, "network.lz",
               "network.dimension 2 (test.yaml:2)");
   ExpectError(ErrorOf("analysis:\n  samples_per_unit_3d: 32\n"), 2,
@@ -315,6 +317,8 @@ TEST(Config, RefusesATwoDimensionalKeyIn3d) {
               "analysis.samples_per_unit", "2D model only");
   ExpectError(ErrorOf(three_d + "analysis:\n  remove_jumps_threshold: 0.5\n"),
               4, "analysis.remove_jumps_threshold", "2D model only");
+  ExpectError(ErrorOf(three_d + "analysis:\n  bulk_max_box: 5\n"), 4,
+              "analysis.bulk_max_box", "2D model only");
   // Given on the command line, the key is blamed there.
   const ConfigError error = ErrorOf(three_d, {"network.gravity=0.5"});
   EXPECT_EQ(error.key(), "network.gravity");
@@ -1397,8 +1401,11 @@ bool WrittenInDimension(const std::string& key, int dimension) {
       "network.dimension", "network.lz", "network.rest_length_distribution",
       "analysis.samples_per_unit_3d"};
   const std::set<std::string> two_d_only = {
-      "network.periodic_y", "network.gravity", "analysis.samples_per_unit",
-      "analysis.remove_jumps_threshold"};
+      "network.periodic_y",        "network.gravity",
+      "analysis.samples_per_unit", "analysis.remove_jumps_threshold",
+      "analysis.bulk_band_bottom", "analysis.bulk_band_top",
+      "analysis.bulk_min_box",     "analysis.bulk_max_box",
+      "analysis.bulk_boxes_per_octave"};
   return dimension == 3 ? two_d_only.count(key) == 0
                         : three_d_only.count(key) == 0;
 }

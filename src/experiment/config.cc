@@ -383,11 +383,15 @@ constexpr char kTipsKey[] = "analysis.tips";
 // The keys only one dimension knows (network.dimension): refused, where they
 // were set, with the other dimension. The 2D ones: the periodic bulk, the
 // weight in -y, the sampling of the 2D surface h(x) and the splicing of its
-// jumps; the 3D ones: the layers and the sampling of h(x, y).
+// jumps, and the bulk band and boxes of R(L) (no 3D bulk analysis yet); the
+// 3D ones: the layers and the sampling of h(x, y).
 const std::vector<std::string>& TwoDimensionalKeys() {
   static const auto* const kKeys = new std::vector<std::string>{
-      "network.periodic_y", "network.gravity", "analysis.samples_per_unit",
-      "analysis.remove_jumps_threshold"};
+      "network.periodic_y",          "network.gravity",
+      "analysis.samples_per_unit",   "analysis.remove_jumps_threshold",
+      "analysis.bulk_band_bottom",   "analysis.bulk_band_top",
+      "analysis.bulk_min_box",       "analysis.bulk_max_box",
+      "analysis.bulk_boxes_per_octave"};
   return *kKeys;
 }
 const std::vector<std::string>& ThreeDimensionalKeys() {

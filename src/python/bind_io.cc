@@ -93,6 +93,7 @@ void RegisterIo(py::module_& m) {
           ReadNetworkFile(path, &holder->network, &u);
           return 0;
         });
+        RequireTwoDimensional(holder->network.dimension, path);
         const auto nodes = static_cast<py::ssize_t>(holder->network.num_nodes());
         return py::make_tuple(holder, Owned(std::move(u), {nodes, 2}));
       },

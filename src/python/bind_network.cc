@@ -33,6 +33,15 @@ std::vector<double> DisplacementArg(const Network& network, py::handle value,
   return u;
 }
 
+void RequireTwoDimensional(int dimension, const std::string& what) {
+  if (dimension != 3) return;
+  throw py::value_error(
+      what + " is a 3D network (network.dimension 3), and the Python package "
+             "handles 2D networks only so far; a 3D run's files load with "
+             "numpy and h5py (surface.npy; network.h5's /nodes/position is "
+             "N x 3, docs/outputs.md)");
+}
+
 namespace {
 
 // The occupation of every lattice site after the vacancies alone (before
@@ -81,6 +90,7 @@ std::shared_ptr<PyNetwork> BuildFromKeywords(const py::kwargs& kwargs) {
   const int realization = spec[2].cast<int>();
   NetworkOptions options = config.network;
   options.vacancy_concentration = concentration;
+  RequireTwoDimensional(options.dimension, "gelnet.Network(dimension=3)");
   auto holder = std::make_shared<PyNetwork>();
   uint64_t seed = 0;
   if (spec[3].is_none()) {

@@ -145,6 +145,10 @@ struct PyNetwork {
 std::vector<double> DisplacementArg(const Network& network, py::handle value,
                                     const std::string& name = "displacement");
 
+// Raises ValueError naming `what` if its `dimension` is 3 (network.dimension 3):
+// the package's networks, displacements and positions are 2D (N x 2) so far.
+void RequireTwoDimensional(int dimension, const std::string& what);
+
 // Registration, one per bind_*.cc, called from module.cc in this order.
 void RegisterOptions(py::module_& m);
 void RegisterNetwork(py::module_& m);

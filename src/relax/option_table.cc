@@ -14,7 +14,7 @@ namespace gelnet {
 const std::vector<OptionDescriptor<RelaxOptions>>& RelaxOptionTable() {
   using O = RelaxOptions;
   static const auto* const kTable = new std::vector<OptionDescriptor<O>>{
-    Option<O>("minimizer", [](auto& o) -> auto& { return o.minimizer; }, "see docs/minimizers.md and docs/performance.md"),
+    Option<O>("minimizer", [](auto& o) -> auto& { return o.minimizer; }, "see docs/minimizers.md and docs/performance.md; 3D (network.dimension 3): lbfgs only, its default there"),
     Option<O>("force_tolerance", [](auto& o) -> auto& { return o.force_tolerance; }, GreaterThan(0), "converged when max over free coordinates of abs(dE/dx) is below this"),
     Option<O>("max_iterations", [](auto& o) -> auto& { return o.max_iterations; }, AtLeast(0), "Ceres `max_num_iterations` (total over restarts)"),
     Option<O>("max_wall_seconds", [](auto& o) -> auto& { return o.max_wall_seconds; }, GreaterThan(0), "Ceres `max_solver_time_in_seconds` (per session of a resumed run)"),

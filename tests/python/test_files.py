@@ -4,10 +4,12 @@ file is an OSError naming it."""
 
 import os
 
+import h5py
 import numpy as np
 import pytest
 
 import gelnet
+from conftest import REGRESSION, cli
 
 
 def test_read_run_directory(cli_run):
@@ -183,3 +185,21 @@ def test_every_yaml_of_a_run_loads_with_safe_load_numbers_as_numbers(cli_run):
             raise AssertionError(f"{path}: {key} = {text!r} loads as a string")
     summary = yaml.safe_load(open(paths[[p.endswith("summary.yaml") for p in paths].index(True)]))
     assert isinstance(summary["force_tolerance"], float)
+
+
+def test_a_3d_network_is_refused_with_what_to_use_instead(tmp_path):
+    # The package's networks are 2D (positions N x 2): a 3D network.h5 must
+    # not be read as one, nor a 3D network built.
+    out = str(tmp_path / "three_d")
+    source = os.path.join(os.path.dirname(REGRESSION), "three_d.yaml")
+    cli("run", source, "--out", out, "-q", "--set", "network.vacancy_concentrations=[0.0]",
+        "--set", "network.realizations=1", "--set", "network.lx=8", "--set", "network.ly=8",
+        "--set", "network.lz=4")
+    path = os.path.join(out, "c0.000", "r000", "network.h5")
+    with h5py.File(path, "r") as f:
+        assert f["/nodes/position"].shape[1] == 3
+    with pytest.raises(ValueError, match="3D network .* h5py"):
+        gelnet.read_network(path)
+    with pytest.raises(ValueError, match="3D network"):
+        gelnet.Network(dimension=3, lx=8, ly=8, lz=4)
+    assert np.load(os.path.join(out, "c0.000", "r000", "surface.npy")).ndim == 2
