@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "Eigen/Eigenvalues"
 #include "gtest/gtest.h"
 #include "network/network.h"
 #include "network/rigidity.h"
@@ -221,6 +222,166 @@ TEST(SpringHessian, AShiftMaskShiftsOnlyTheFlaggedNodes) {
   EXPECT_NEAR(a[2][2], 2.0 + 0.01625, 1e-15);
   EXPECT_NEAR(a[3][3], 1.0 + 0.01625, 1e-15);
   EXPECT_NEAR(a[0][2], -2.0, 1e-15);
+}
+
+// Per-node displacements u (3 per node, zeros at fixed nodes) of the free
+// parameters x (3 per free node, in node order) of a 3D network, and back.
+std::vector<double> NodeDisplacements3d(const Network& network,
+                                        const std::vector<double>& x) {
+  std::vector<double> u(3 * network.num_nodes(), 0.0);
+  int64_t p = 0;
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.node_fixed[n]) continue;
+    for (int c = 0; c < 3; ++c) u[3 * n + c] = x[3 * p + c];
+    ++p;
+  }
+  return u;
+}
+
+std::vector<double> FreeGradient3d(const Network& network,
+                                   const std::vector<double>& gradient) {
+  std::vector<double> g;
+  for (int64_t n = 0; n < network.num_nodes(); ++n) {
+    if (network.node_fixed[n]) continue;
+    for (int c = 0; c < 3; ++c) g.push_back(gradient[3 * n + c]);
+  }
+  return g;
+}
+
+double SmallestEigenvalue(const std::vector<std::vector<double>>& a) {
+  const int64_t n = static_cast<int64_t>(a.size());
+  Eigen::MatrixXd dense(n, n);
+  for (int64_t i = 0; i < n; ++i) {
+    for (int64_t j = 0; j < n; ++j) dense(i, j) = a[i][j];
+  }
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense,
+                                                        Eigen::EigenvaluesOnly)
+      .eigenvalues()
+      .minCoeff();
+}
+
+TEST(SpringHessian, ThreeDimensionalPatternHasThreeByThreeBlocks) {
+  const Network network = MakeFccNetwork(4, 4, 3, 0.2, 7);
+  SpringHessian hessian(network);
+  EXPECT_EQ(hessian.dimension(), 3);
+  EXPECT_EQ(hessian.size(), 3 * network.num_free_nodes());
+  // Column 3n + c holds 3 rows per lower neighbour and then rows 3n .. 3n+c,
+  // ascending, the diagonal last.
+  for (int64_t j = 0; j < hessian.size(); ++j) {
+    const int64_t begin = hessian.column_begin()[j];
+    const int64_t end = hessian.column_begin()[j + 1];
+    ASSERT_GE(end - begin, j % 3 + 1);
+    EXPECT_EQ((end - begin - (j % 3 + 1)) % 3, 0) << "column " << j;
+    EXPECT_EQ(hessian.row_index()[end - 1], j);
+    for (int64_t p = begin + 1; p < end; ++p) {
+      EXPECT_LT(hessian.row_index()[p - 1], hessian.row_index()[p]);
+    }
+  }
+}
+
+TEST(SpringHessian, ThreeDimensionalProductIsTheFiniteDifferenceOfTheGradient) {
+  // H v by Multiply() on the kFull values against the central difference
+  // (g(x + h v) - g(x - h v)) / 2h of NetworkEnergy's 3D gradient, at a
+  // strained point (displacements up to 0.2: compressed and stretched
+  // springs, H indefinite) of an FCC network with vacancies. The difference
+  // errs by h^2 |d3g/dx3| |v|^3 / 6 (about 1e-10 for h = 1e-5, springs of
+  // length >= 0.5 and |v_i| <= 1) plus eps |g| / h (about 1e-11): 1e-7
+  // leaves a wide margin and still catches a wrong entry (order 1).
+  const Network network = MakeFccNetwork(5, 4, 4, 0.2, 3);
+  SpringHessian hessian(network);
+  const int64_t n = hessian.size();
+  ASSERT_EQ(n, 3 * network.num_free_nodes());
+  const std::vector<double> x = RandomVector(n, 0.2, 5);
+  const std::vector<double> v = RandomVector(n, 1.0, 6);
+  hessian.Assemble(x.data(), HessianKind::kFull, 0.0);
+  std::vector<double> hv(n);
+  hessian.Multiply(v.data(), hv.data());
+  const double h = 1e-5;
+  std::vector<double> xp(n), xm(n), gp, gm;
+  for (int64_t i = 0; i < n; ++i) {
+    xp[i] = x[i] + h * v[i];
+    xm[i] = x[i] - h * v[i];
+  }
+  NetworkEnergy(network, NodeDisplacements3d(network, xp), &gp);
+  NetworkEnergy(network, NodeDisplacements3d(network, xm), &gm);
+  gp = FreeGradient3d(network, gp);
+  gm = FreeGradient3d(network, gm);
+  double largest = 0.0;
+  for (int64_t i = 0; i < n; ++i) {
+    const double fd = (gp[i] - gm[i]) / (2 * h);
+    largest = std::max(largest, std::fabs(hv[i]));
+    EXPECT_NEAR(hv[i], fd, 1e-7 * (1.0 + std::fabs(fd))) << "coordinate " << i;
+  }
+  EXPECT_GT(largest, 1.0);  // a product that is there to check
+}
+
+TEST(SpringHessian,
+     ThreeDimensionalClippedIsSemiDefiniteAndFullWhereStretched) {
+  Network network = MakeFccNetwork(4, 4, 3, 0.2, 11);
+  SpringHessian hessian(network);
+  const int64_t n = hessian.size();
+  // Strained: some springs compressed, kFull indefinite, kClipped not.
+  const std::vector<double> x = RandomVector(n, 0.25, 12);
+  hessian.Assemble(x.data(), HessianKind::kFull, 0.0);
+  EXPECT_LT(SmallestEigenvalue(Dense(hessian)), -1e-3);
+  hessian.Assemble(x.data(), HessianKind::kClipped, 0.0);
+  EXPECT_GE(SmallestEigenvalue(Dense(hessian)), -1e-12);
+  // Rest lengths 0.7 and displacements below 0.05: every spring is
+  // stretched (l >= 1 - 2 sqrt(3) 0.05 > 0.8), nothing is clipped and the
+  // two kinds are the same numbers.
+  for (double& l0 : network.rest_length) l0 = 0.7;
+  SpringHessian stretched(network);
+  const std::vector<double> y = RandomVector(n, 0.05, 13);
+  stretched.Assemble(y.data(), HessianKind::kFull, 0.0);
+  const std::vector<double> full = stretched.values();
+  stretched.Assemble(y.data(), HessianKind::kClipped, 0.0);
+  EXPECT_EQ(stretched.values(), full);
+}
+
+TEST(SpringHessian, OneFreeNodeOnOneFccSpringIsTheHandComputedBlock) {
+  // Node 0 fixed, node 1 free, one spring from 0 to 1 along kAboveRight,
+  // n = (1/2, sqrt3/6, sqrt(2/3)) (unit), l = 1, l0 = 2, k = 1/2: geometric
+  // factor g = 1 - 2 = -1. kFull K = k [g I + (1 - g) n n'] = k (2 n n' - I);
+  // kClipped (g -> 0) K = k n n'.
+  Network network;
+  network.dimension = 3;
+  network.lx = 2;
+  network.ly = 4;
+  network.lz = 2;
+  network.node_site = {0, 8};
+  network.node_fixed = {1, 0};
+  network.spring_a = {0};
+  network.spring_b = {1};
+  network.spring_image_shift = {0};
+  network.spring_direction = {BondDirection::kAboveRight};
+  network.rest_length = {2.0};
+  network.stiffness = {0.5};
+  SpringHessian hessian(network);
+  ASSERT_EQ(hessian.size(), 3);
+  ASSERT_EQ(hessian.nonzeros(), 6);
+  const double unit[3] = {0.5, std::sqrt(3.0) / 6.0, std::sqrt(2.0 / 3.0)};
+  const std::vector<double> x(3, 0.0);
+  hessian.Assemble(x.data(), HessianKind::kFull, 0.0);
+  auto a = Dense(hessian);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double expected = 0.5 * (2.0 * unit[i] * unit[j] - (i == j));
+      EXPECT_NEAR(a[i][j], expected, 1e-15) << i << ", " << j;
+    }
+  }
+  hessian.Assemble(x.data(), HessianKind::kClipped, 0.0);
+  a = Dense(hessian);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(a[i][j], 0.5 * unit[i] * unit[j], 1e-15) << i << ", " << j;
+    }
+  }
+  // The mean diagonal is the trace over 3 (k |n|^2 / 3 = 1/6), and a
+  // relative shift adds its fraction to each of the three diagonals.
+  hessian.Assemble(x.data(), HessianKind::kClipped, 0.5);
+  EXPECT_NEAR(hessian.mean_diagonal(), 0.5 / 3.0, 1e-15);
+  a = Dense(hessian);
+  EXPECT_NEAR(a[2][2], 0.5 * 2.0 / 3.0 + 0.5 / 6.0, 1e-15);
 }
 
 double RelativeDifference(const std::vector<double>& a,

@@ -3,8 +3,44 @@
 #include <algorithm>
 
 namespace gelnet {
+namespace {
 
-SpringHessian::SpringHessian(const Network& network) {
+// The spring law's D x D block K = d2E/dd2 at bond vector d (spring_law.h),
+// as the upper triangle k[r][c], r <= c.
+template <int D>
+void SpringBlock(const double* d, double rest_length, double stiffness,
+                 HessianKind kind, double transverse_floor, double k[3][3]);
+
+template <>
+void SpringBlock<2>(const double* d, double rest_length, double stiffness,
+                    HessianKind kind, double transverse_floor, double k[3][3]) {
+  const SpringHessianBlock block =
+      SpringHessianOf(d[0], d[1], SpringLength(d[0], d[1]), rest_length,
+                      stiffness, kind, transverse_floor);
+  k[0][0] = block.xx;
+  k[0][1] = block.xy;
+  k[1][1] = block.yy;
+}
+
+template <>
+void SpringBlock<3>(const double* d, double rest_length, double stiffness,
+                    HessianKind kind, double transverse_floor, double k[3][3]) {
+  const SpringHessianBlock3d block =
+      SpringHessian3dOf(d[0], d[1], d[2], SpringLength(d[0], d[1], d[2]),
+                        rest_length, stiffness, kind, transverse_floor);
+  k[0][0] = block.xx;
+  k[0][1] = block.xy;
+  k[0][2] = block.xz;
+  k[1][1] = block.yy;
+  k[1][2] = block.yz;
+  k[2][2] = block.zz;
+}
+
+}  // namespace
+
+SpringHessian::SpringHessian(const Network& network)
+    : dimension_(network.dimension == 3 ? 3 : 2) {
+  const int64_t dim = dimension_;
   std::vector<int32_t> free_index(network.num_nodes(), -1);
   for (int64_t n = 0; n < network.num_nodes(); ++n) {
     if (!network.node_fixed[n])
@@ -17,7 +53,14 @@ SpringHessian::SpringHessian(const Network& network) {
     spring.a = free_index[network.spring_a[s]];
     spring.b = free_index[network.spring_b[s]];
     if (spring.a < 0 && spring.b < 0) continue;  // no free end: constant
-    ReferenceBondVector(network.spring_direction[s], &spring.dx, &spring.dy);
+    if (dim == 3) {
+      ReferenceBondVector(network.spring_direction[s], &spring.d[0],
+                          &spring.d[1], &spring.d[2]);
+    } else {
+      ReferenceBondVector(network.spring_direction[s], &spring.d[0],
+                          &spring.d[1]);
+      spring.d[2] = 0.0;
+    }
     spring.rest_length = network.rest_length[s];
     spring.stiffness = network.stiffness[s];
     spring.offdiagonal = -1;
@@ -32,32 +75,26 @@ SpringHessian::SpringHessian(const Network& network) {
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
   }
-  // Column 2n: rows 2m, 2m+1 of every lower neighbour m, then 2n.
-  // Column 2n+1: the same rows, then 2n and 2n+1.
-  column_begin_.assign(2 * num_free_ + 1, 0);
-  column_length_.assign(num_free_, 0);
-  diagonal00_.assign(num_free_, 0);
-  diagonal01_.assign(num_free_, 0);
+  // Column D n + c (c = 0 .. D-1): rows D m .. D m + D-1 of every lower
+  // neighbour m, then D n .. D n + c.
+  column_begin_.assign(dim * num_free_ + 1, 0);
   for (int64_t n = 0; n < num_free_; ++n) {
     const int64_t degree = static_cast<int64_t>(lower[n].size());
-    column_length_[n] = 2 * degree + 1;
-    column_begin_[2 * n + 1] = column_begin_[2 * n] + 2 * degree + 1;
-    column_begin_[2 * n + 2] = column_begin_[2 * n + 1] + 2 * degree + 2;
+    for (int64_t c = 0; c < dim; ++c) {
+      column_begin_[dim * n + c + 1] =
+          column_begin_[dim * n + c] + dim * degree + c + 1;
+    }
   }
   row_index_.resize(column_begin_.back());
   values_.assign(column_begin_.back(), 0.0);
   for (int64_t n = 0; n < num_free_; ++n) {
-    for (int e = 0; e < 2; ++e) {
-      int64_t p = column_begin_[2 * n + e];
+    for (int64_t c = 0; c < dim; ++c) {
+      int64_t p = column_begin_[dim * n + c];
       for (const int32_t m : lower[n]) {
-        row_index_[p++] = 2 * int64_t{m};
-        row_index_[p++] = 2 * int64_t{m} + 1;
+        for (int64_t r = 0; r < dim; ++r) row_index_[p++] = dim * m + r;
       }
-      row_index_[p++] = 2 * n;
-      if (e == 1) row_index_[p++] = 2 * n + 1;
+      for (int64_t r = 0; r <= c; ++r) row_index_[p++] = dim * n + r;
     }
-    diagonal00_[n] = column_begin_[2 * n + 1] - 1;
-    diagonal01_[n] = column_begin_[2 * n + 2] - 2;
   }
   for (Spring& spring : springs_) {
     if (spring.a < 0 || spring.b < 0 || spring.a == spring.b) continue;
@@ -66,7 +103,47 @@ SpringHessian::SpringHessian(const Network& network) {
     const auto& list = lower[high];
     const int64_t rank =
         std::lower_bound(list.begin(), list.end(), low) - list.begin();
-    spring.offdiagonal = column_begin_[2 * int64_t{high}] + 2 * rank;
+    spring.offdiagonal = column_begin_[dim * high] + dim * rank;
+  }
+}
+
+// Every spring adds K to the diagonal blocks of its free ends and -K to
+// their off-diagonal block (spring_law.h):
+//   d2E/dx_a2 += K,  d2E/dx_b2 += K,  d2E/dx_a dx_b += -K,
+// K at d = D + x_b - x_a, rounded as (D + x_b) - x_a.
+template <int D>
+void SpringHessian::AssembleSprings(const double* x, HessianKind kind,
+                                    double transverse_floor) {
+  double* v = values_.data();
+  for (const Spring& spring : springs_) {
+    double d[D];
+    for (int c = 0; c < D; ++c) d[c] = spring.d[c];
+    if (spring.b >= 0) {
+      for (int c = 0; c < D; ++c) d[c] += x[D * int64_t{spring.b} + c];
+    }
+    if (spring.a >= 0) {
+      for (int c = 0; c < D; ++c) d[c] -= x[D * int64_t{spring.a} + c];
+    }
+    double k[3][3];
+    SpringBlock<D>(d, spring.rest_length, spring.stiffness, kind,
+                   transverse_floor, k);
+    for (const int32_t node : {spring.a, spring.b}) {
+      if (node < 0) continue;
+      for (int c = 0; c < D; ++c) {
+        for (int r = 0; r <= c; ++r) v[DiagonalEntry(node, r, c)] += k[r][c];
+      }
+    }
+    if (spring.offdiagonal >= 0) {
+      // Rows of the lower node, columns of the higher: the block is -K.
+      const int64_t first = D * int64_t{std::max(spring.a, spring.b)};
+      for (int c = 0; c < D; ++c) {
+        const int64_t p = spring.offdiagonal + column_begin_[first + c] -
+                          column_begin_[first];
+        for (int r = 0; r < D; ++r) {
+          v[p + r] -= r <= c ? k[r][c] : k[c][r];
+        }
+      }
+    }
   }
 }
 
@@ -75,51 +152,28 @@ void SpringHessian::Assemble(const double* x, HessianKind kind,
                              const std::vector<uint8_t>* shifted,
                              double unshifted_relative_shift) {
   std::fill(values_.begin(), values_.end(), 0.0);
-  double* v = values_.data();
-  for (const Spring& spring : springs_) {
-    double dx = spring.dx, dy = spring.dy;
-    if (spring.b >= 0) {
-      dx += x[2 * int64_t{spring.b}];
-      dy += x[2 * int64_t{spring.b} + 1];
-    }
-    if (spring.a >= 0) {
-      dx -= x[2 * int64_t{spring.a}];
-      dy -= x[2 * int64_t{spring.a} + 1];
-    }
-    const double length = SpringLength(dx, dy);
-    const SpringHessianBlock block =
-        SpringHessianOf(dx, dy, length, spring.rest_length, spring.stiffness,
-                        kind, transverse_floor);
-    const double kxx = block.xx, kxy = block.xy, kyy = block.yy;
-    for (const int32_t node : {spring.a, spring.b}) {
-      if (node < 0) continue;
-      v[diagonal00_[node]] += kxx;
-      v[diagonal01_[node]] += kxy;
-      v[diagonal01_[node] + 1] += kyy;
-    }
-    if (spring.offdiagonal >= 0) {
-      // Rows of the lower node, columns of the higher: the block is -K.
-      const int64_t p = spring.offdiagonal;
-      const int64_t q = p + column_length_[std::max(spring.a, spring.b)];
-      v[p] -= kxx;
-      v[p + 1] -= kxy;
-      v[q] -= kxy;
-      v[q + 1] -= kyy;
-    }
+  if (dimension_ == 3) {
+    AssembleSprings<3>(x, kind, transverse_floor);
+  } else {
+    AssembleSprings<2>(x, kind, transverse_floor);
   }
+  double* v = values_.data();
+  // The trace summed node by node, each node's diagonal first.
   double trace = 0.0;
   for (int64_t n = 0; n < num_free_; ++n) {
-    trace += v[diagonal00_[n]] + v[diagonal01_[n] + 1];
+    double node_trace = v[DiagonalEntry(n, 0, 0)];
+    for (int c = 1; c < dimension_; ++c)
+      node_trace += v[DiagonalEntry(n, c, c)];
+    trace += node_trace;
   }
-  mean_diagonal_ = num_free_ > 0 ? trace / (2.0 * num_free_) : 0.0;
+  mean_diagonal_ = num_free_ > 0 ? trace / static_cast<double>(size()) : 0.0;
   const double shift = relative_shift * mean_diagonal_;
   const double unshifted = unshifted_relative_shift * mean_diagonal_;
   if (shift != 0.0 || (shifted != nullptr && unshifted != 0.0)) {
     for (int64_t n = 0; n < num_free_; ++n) {
       const double s =
           shifted == nullptr || (*shifted)[n] != 0 ? shift : unshifted;
-      v[diagonal00_[n]] += s;
-      v[diagonal01_[n] + 1] += s;
+      for (int c = 0; c < dimension_; ++c) v[DiagonalEntry(n, c, c)] += s;
     }
   }
 }
@@ -146,8 +200,9 @@ void SpringHessian::Multiply(const double* v, double* y) const {
 
 void SpringHessian::AddToDiagonal(double shift) {
   for (int64_t n = 0; n < num_free_; ++n) {
-    values_[diagonal00_[n]] += shift;
-    values_[diagonal01_[n] + 1] += shift;
+    for (int c = 0; c < dimension_; ++c) {
+      values_[DiagonalEntry(n, c, c)] += shift;
+    }
   }
 }
 

@@ -13,13 +13,14 @@
 namespace gelnet {
 
 // The upper triangle of the Hessian in compressed-column form over the
-// parameters of FusedEnergy (2 per free node, in node order), with a
-// pattern fixed by the network: one 2 x 2 block per free node and one per
-// pair of free nodes joined by a spring. Assemble() refills the values only,
-// so a symbolic factorisation of the pattern stays valid.
+// parameters of FusedEnergy (D = network.dimension, 2 or 3, per free node, in
+// node order), with a pattern fixed by the network: one D x D block per free
+// node and one per pair of free nodes joined by a spring. Assemble() refills
+// the values only, so a symbolic factorisation of the pattern stays valid.
 //
-// Every spring contributes its 2 x 2 block K of the spring law
-// (spring_law.h, SpringHessianOf): d2E/dx_a2 = d2E/dx_b2 = K and
+// Every spring contributes its D x D block K of the spring law
+// (spring_law.h, SpringHessianOf, SpringHessian3dOf):
+// d2E/dx_a2 = d2E/dx_b2 = K and
 // d2E/dx_a dx_b = -K, with HessianKind kFull (indefinite in general: Newton)
 // or kClipped (geometric stiffness clipped at 0, positive semi-definite: the
 // preconditioner); K = k I at l = 0 in both.
@@ -27,7 +28,8 @@ class SpringHessian {
  public:
   explicit SpringHessian(const Network& network);
 
-  int64_t size() const { return 2 * num_free_; }
+  int dimension() const { return dimension_; }
+  int64_t size() const { return dimension_ * num_free_; }
   int64_t nonzeros() const { return static_cast<int64_t>(values_.size()); }
   // Column pointers (size() + 1), row indices and values of the upper
   // triangle, rows ascending within a column.
@@ -60,22 +62,31 @@ class SpringHessian {
 
  private:
   struct Spring {
-    int32_t a, b;   // parameter-node indices, -1 for a fixed end
-    double dx, dy;  // reference bond vector from a to b
+    int32_t a, b;  // parameter-node indices, -1 for a fixed end
+    double d[3];   // reference bond vector from a to b (d[2] = 0 in 2D)
     double rest_length, stiffness;
-    int64_t offdiagonal;  // value index of the (a, b) block's (0, 0) entry
+    // Value index of the (0, 0) entry of the off-diagonal block (rows of the
+    // lower node, columns of the higher), -1 without one; its (r, c) entry
+    // lies at offdiagonal + (column_begin_[D high + c] - column_begin_[D
+    // high]) + r.
+    int64_t offdiagonal;
   };
 
+  template <int D>
+  void AssembleSprings(const double* x, HessianKind kind,
+                       double transverse_floor);
+  // The value index of entry (r, c), r <= c, of free node n's diagonal
+  // block: the diagonal (c, c) closes column D n + c.
+  int64_t DiagonalEntry(int64_t n, int r, int c) const {
+    return column_begin_[dimension_ * n + c + 1] - 1 - (c - r);
+  }
+
+  int dimension_ = 2;
   int64_t num_free_ = 0;
   std::vector<Spring> springs_;
   std::vector<int64_t> column_begin_;
   std::vector<int64_t> row_index_;
   std::vector<double> values_;
-  // Value indices of each free node's diagonal block: (0,0), (0,1), (1,1).
-  std::vector<int64_t> diagonal00_, diagonal01_;
-  // Per column the value index of the (0,1) entry of an off-diagonal block
-  // lies at offdiagonal + (entries in column 2m), recorded here per node.
-  std::vector<int64_t> column_length_;
   double mean_diagonal_ = 0.0;
 };
 
