@@ -1241,5 +1241,69 @@ TEST(SpringCost, ThreeDimensionalJacobiansAgreeWithCentralDifferences) {
   }
 }
 
+TEST(FusedEnergy, ThreeDimensionalAgreesWithNetworkEnergyToRounding) {
+  // The fused loop against NetworkEnergy's 3D evaluation: the same spring
+  // law, summed in another order (blocks, threads, fixed-end springs
+  // apart) and with d rounded as (D + u_b) - u_a rather than D + (u_b -
+  // u_a): the energies agree to a few roundings of their sum, the gradients
+  // to a few roundings of the largest component. 8 x 6 x 5 so that three
+  // threads get node ranges of their own and overlap buffers.
+  for (const double c : {0.0, 0.3}) {
+    const Network network = MakeFccNetwork(8, 6, 5, c, 31);
+    const std::vector<double> u = RandomDisplacement3d(network, 0.3, 37);
+    std::vector<double> gradient;
+    const double energy = NetworkEnergy(network, u, &gradient);
+    for (const int threads : {1, 2, 3}) {
+      const FusedEnergy fused(network, threads);
+      EXPECT_EQ(fused.dimension(), 3);
+      ASSERT_EQ(fused.num_parameters(), 3 * network.num_free_nodes());
+      std::vector<double> x(fused.num_parameters()), fused_gradient(x.size());
+      fused.ToParameters(u, x.data());
+      const double fused_energy =
+          fused.Evaluate(x.data(), fused_gradient.data()).Result();
+      EXPECT_NEAR(fused_energy, energy, 1e-12 * energy)
+          << "c " << c << " threads " << threads;
+      std::vector<double> mapped;
+      fused.FromParameters(fused_gradient.data(), &mapped);
+      ASSERT_EQ(mapped.size(), gradient.size());
+      double scale = 0.0;
+      for (double g : gradient) scale = std::max(scale, std::fabs(g));
+      for (size_t i = 0; i < gradient.size(); ++i) {
+        EXPECT_NEAR(mapped[i], gradient[i], 1e-12 * scale)
+            << "c " << c << " threads " << threads << " coordinate " << i;
+      }
+      EXPECT_EQ(fused.Evaluate(x.data(), nullptr).Result(), fused_energy);
+      std::vector<double> round_trip;
+      fused.FromParameters(x.data(), &round_trip);
+      EXPECT_EQ(round_trip, u);
+    }
+  }
+}
+
+TEST(FusedEnergy, ThreeDimensionalGradientAgreesWithCentralDifferences) {
+  // Central differences of the fused energy itself: error h^2 |E'''| / 6 +
+  // eps E / h, about 1e-12 + 1e-10 for h = 1e-6 and E of order 10.
+  const Network network = SmallFccNetwork(0.3, 41);
+  const std::vector<double> u = RandomDisplacement3d(network, 0.3, 43);
+  const FusedEnergy fused(network, 2);
+  std::vector<double> x(fused.num_parameters()), gradient(x.size());
+  fused.ToParameters(u, x.data());
+  fused.Evaluate(x.data(), gradient.data());
+  const double h = 1e-6;
+  double worst = 0.0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double saved = x[i];
+    x[i] = saved + h;
+    const double plus = fused.Evaluate(x.data(), nullptr).Result();
+    x[i] = saved - h;
+    const double minus = fused.Evaluate(x.data(), nullptr).Result();
+    x[i] = saved;
+    EXPECT_NEAR(gradient[i], (plus - minus) / (2 * h), 1e-6)
+        << "parameter " << i;
+    worst = std::max(worst, std::fabs(gradient[i]));
+  }
+  EXPECT_GT(worst, 0.1);  // a gradient that is there to check
+}
+
 }  // namespace
 }  // namespace gelnet
