@@ -255,10 +255,42 @@ TEST(Config, ReadsTheThreeDimensionalKeysAndWritesThemOnlyIn3d) {
   ExpectError(ErrorOf("network:\n  dimension: 3\nrelax:\n  minimizer: fire\n"),
               4, "relax.minimizer",
               "fire relaxes 2D networks only, not allowed with "
-              "network.dimension 3 (test.yaml:2); allowed: lbfgs");
+              "network.dimension 3 (test.yaml:2); allowed: lbfgs, "
+              "preconditioned_lbfgs");
   ExpectError(ErrorOf("network:\n  dimension: 3\nrelax:\n"
                       "  minimizer: [lbfgs, newton]\n"),
               4, "relax.minimizer", "newton relaxes 2D networks only");
+  ExpectError(ErrorOf("network:\n  dimension: 3\nrelax:\n"
+                      "  minimizer: [preconditioned_lbfgs, fused_lbfgs]\n"),
+              4, "relax.minimizer", "fused_lbfgs relaxes 2D networks only");
+  for (const std::string name : {"paper_lbfgs", "newton_trust_region"}) {
+    ExpectError(ErrorOf("network:\n  dimension: 3\nrelax:\n  minimizer: " +
+                        name + "\n"),
+                4, "relax.minimizer",
+                name +
+                    " relaxes 2D networks only, not allowed with "
+                    "network.dimension 3 (test.yaml:2); allowed: lbfgs, "
+                    "preconditioned_lbfgs");
+  }
+  // preconditioned_lbfgs is accepted in 3D, alone or with lbfgs, and kept
+  // (not replaced by the 3D default).
+  EXPECT_EQ(ParseExperimentConfig("network:\n  dimension: 3\nrelax:\n"
+                                  "  minimizer: preconditioned_lbfgs\n",
+                                  kSource)
+                .relax.minimizer,
+            MinimizerType::kPreconditionedLbfgs);
+  EXPECT_EQ(ParseExperimentConfig(
+                "", kSource,
+                {"network.dimension=3", "relax.minimizer=preconditioned_lbfgs"})
+                .relax.minimizer,
+            MinimizerType::kPreconditionedLbfgs);
+  EXPECT_EQ(
+      ParseExperimentConfig("network:\n  dimension: 3\nrelax:\n"
+                            "  minimizer: [lbfgs, preconditioned_lbfgs]\n",
+                            kSource)
+          .minimizers,
+      (std::vector<MinimizerType>{MinimizerType::kLbfgs,
+                                  MinimizerType::kPreconditionedLbfgs}));
   const ExperimentConfig rayleigh = ParseExperimentConfig(
       "network:\n  dimension: 3\n  rest_length_distribution: rayleigh\n",
       kSource);

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "Eigen/Eigenvalues"
 #include "glog/logging.h"
 #include "gtest/gtest.h"
 #include "network/network.h"
@@ -17,6 +18,7 @@
 #include "relax/convergence.h"
 #include "relax/kernels/energy.h"
 #include "relax/kernels/fused_energy.h"
+#include "relax/kernels/spring_hessian.h"
 #include "relax/kernels/thread_pool.h"
 #include "relax/minimizers/more_thuente.h"
 #include "relax/minimizers/paper_lbfgs_passes.h"
@@ -697,10 +699,90 @@ TEST(Relax, ThreeDimensionalNetworkConvergesWithLbfgs) {
   }
 }
 
+// The smallest eigenvalue of the full spring Hessian at the displacements u
+// (3 per node) of a 3D network, over its mean diagonal entry: >= 0 up to
+// rounding at a local minimum, negative at a saddle.
+double RelativeSmallestHessianEigenvalue3d(const Network& network,
+                                           const std::vector<double>& u) {
+  const FusedEnergy energy(network, 1);
+  std::vector<double> x(energy.num_parameters());
+  energy.ToParameters(u, x.data());
+  SpringHessian hessian(network);
+  hessian.Assemble(x.data(), HessianKind::kFull, 0.0);
+  const int64_t n = hessian.size();
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (int64_t j = 0; j < n; ++j) {
+    for (int64_t p = hessian.column_begin()[j];
+         p < hessian.column_begin()[j + 1]; ++p) {
+      const int64_t i = hessian.row_index()[p];
+      dense(i, j) = dense(j, i) = hessian.values()[p];
+    }
+  }
+  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(
+                              dense, Eigen::EigenvaluesOnly)
+                              .eigenvalues()
+                              .minCoeff();
+  return smallest / hessian.mean_diagonal();
+}
+
+TEST(Relax, ThreeDimensionalNetworkConvergesWithPreconditionedLbfgs) {
+  // preconditioned_lbfgs (the fused energy and the clipped Hessian in 3D)
+  // to max force 1e-6 on 6 x 6 x 5, against lbfgs on the same network. The
+  // network is frustrated (random rest lengths) and has many local minima:
+  // two minimisers from u = 0 need not end in the same one (in 2D the
+  // regression's minimisers spread by 3% in energy, and the preconditioned
+  // minima lie 1-2% above plain L-BFGS's: docs/minimizers.md), so what is
+  // checked is that both reach a minimum: max force < 1e-6 (the gradient
+  // criterion), a full Hessian there with no negative eigenvalue beyond
+  // rounding (1e-9 of its mean diagonal: a minimum, not a saddle), and an
+  // energy within 5% of lbfgs'. At c = 0.2 the vacancy warm-up (300 plain
+  // iterations) is switched off so that the preconditioned segments do the
+  // work, with the vacancy keys' floppy shift scope, which in 3D is the
+  // uniform shift (no 2D pebble game: floppy_nodes stays -1).
+  for (const double c : {0.0, 0.2}) {
+    SCOPED_TRACE("c = " + std::to_string(c));
+    const Network network = MakeFccNetwork(6, 6, 5, c, 42);
+    RelaxOptions options;
+    options.display.quiet = true;
+    options.threads = 2;
+    options.force_tolerance = 1e-6;
+    options.minimizer = MinimizerType::kLbfgs;
+    std::vector<double> u_lbfgs;
+    const RelaxSummary lbfgs = Relax(network, options, &u_lbfgs);
+    ASSERT_TRUE(lbfgs.converged) << lbfgs.BriefReport();
+    options.minimizer = MinimizerType::kPreconditionedLbfgs;
+    options.preconditioned.with_vacancies.warmup_iterations = 0;
+    std::vector<double> u;
+    const RelaxSummary summary = Relax(network, options, &u);
+    EXPECT_TRUE(summary.converged) << summary.BriefReport();
+    EXPECT_EQ(summary.termination, Termination::kForceTolerance);
+    EXPECT_EQ(summary.warmup_iterations, 0);
+    EXPECT_GE(summary.factorizations, 1);
+    EXPECT_GT(summary.factor_nonzeros, 0);
+    EXPECT_EQ(summary.floppy_nodes, -1);
+    ASSERT_EQ(u.size(), 3 * static_cast<size_t>(network.num_nodes()));
+    std::vector<double> gradient;
+    const double energy = NetworkEnergy(network, u, &gradient);
+    EXPECT_NEAR(summary.energy, energy, 1e-12 * energy);
+    EXPECT_LT(MaxFreeForce(network, gradient), 1e-6);
+    EXPECT_LT(energy, summary.initial_energy);
+    EXPECT_NEAR(energy, lbfgs.energy, 0.05 * lbfgs.energy);
+    EXPECT_GT(RelativeSmallestHessianEigenvalue3d(network, u), -1e-9);
+    EXPECT_GT(RelativeSmallestHessianEigenvalue3d(network, u_lbfgs), -1e-9);
+    for (int64_t n = 0; n < network.num_nodes(); ++n) {
+      if (!network.node_fixed[n]) continue;
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(u[3 * n + k], 0.0);
+    }
+  }
+}
+
 TEST(Relax, ThreeDimensionalNetworkIsRefusedByTheTwoDimensionalMinimizers) {
   const Network network = SmallFccNetwork(0.0, 1);
   for (const MinimizerEntry& entry : MinimizerTable()) {
-    if (entry.type == MinimizerType::kLbfgs) continue;
+    if (entry.type == MinimizerType::kLbfgs ||
+        entry.type == MinimizerType::kPreconditionedLbfgs) {
+      continue;
+    }
     RelaxOptions options;
     options.minimizer = entry.type;
     options.display.quiet = true;
@@ -709,7 +791,9 @@ TEST(Relax, ThreeDimensionalNetworkIsRefusedByTheTwoDimensionalMinimizers) {
       Relax(network, options, &u);
       ADD_FAILURE() << entry.name << " relaxed a 3D network";
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("relaxes 2D networks only"),
+      EXPECT_NE(std::string(e.what()).find(
+                    "relaxes 2D networks only; a 3D network (network.dimension "
+                    "3) is relaxed by lbfgs or preconditioned_lbfgs"),
                 std::string::npos)
           << e.what();
     }

@@ -167,11 +167,11 @@ status=$?
   && pass "analysis.samples_per_unit_3d not a multiple of 16 -> exit 2: $(head -1 "$work/bad.log")" \
   || { fail "analysis.samples_per_unit_3d 24 ($status)"; cat "$work/bad.log"; }
 rm -rf "$work/bad_out"
-"$gelnet" run "$config" --out "$work/bad_out" --set relax.minimizer=preconditioned_lbfgs > "$work/bad.log" 2>&1
+"$gelnet" run "$config" --out "$work/bad_out" --set relax.minimizer=fire > "$work/bad.log" 2>&1
 status=$?
-[ $status -eq 2 ] && grep -q "key 'relax.minimizer': preconditioned_lbfgs relaxes 2D networks only, not allowed with network.dimension 3 (.*three_d.yaml:9); allowed: lbfgs" "$work/bad.log" \
+[ $status -eq 2 ] && grep -q "key 'relax.minimizer': fire relaxes 2D networks only, not allowed with network.dimension 3 (.*three_d.yaml:9); allowed: lbfgs, preconditioned_lbfgs" "$work/bad.log" \
   && [ ! -e "$work/bad_out" ] \
-  && pass "a 2D minimiser with dimension 3 -> exit 2 naming lbfgs, nothing written" \
+  && pass "a 2D minimiser with dimension 3 -> exit 2 naming lbfgs and preconditioned_lbfgs, nothing written" \
   || { fail "a 2D minimiser with dimension 3 ($status)"; cat "$work/bad.log"; }
 
 echo "$passes passed, $failures failed"

@@ -1051,8 +1051,8 @@ class ConfigBuilder {
                             FormatDouble(larger));
     }
 
-    // 3D relaxes with lbfgs unless relax.minimizer names another (then
-    // refused by ValidateDimension).
+    // 3D relaxes with lbfgs unless relax.minimizer names another (checked
+    // by ValidateDimension: preconditioned_lbfgs allowed, the rest refused).
     if (config_->network.dimension == 3 &&
         FindAssignment(kMinimizerKey) == nullptr) {
       config_->relax.minimizer = MinimizerType::kLbfgs;
@@ -1201,20 +1201,24 @@ class ConfigBuilder {
               " (docs/model.md, \"The three-dimensional model\")");
     }
     if (dimension == 3) {
-      // Only lbfgs relaxes a 3D network (Ceres' 3D spring costs; the
-      // default in 3D); every other minimiser runs gelnet's 2D kernels.
-      // Refused here, before a run writes anything, rather than by the
-      // relaxation.
+      // Two minimisers relax a 3D network: lbfgs (Ceres' 3D spring costs;
+      // the default in 3D) and preconditioned_lbfgs (gelnet's fused energy
+      // and Hessian, generic in the dimension); every other one runs 2D-only
+      // code. Refused here, before a run writes anything, rather than by
+      // the relaxation.
       std::vector<MinimizerType> minimizers = config_->minimizers;
       if (minimizers.empty()) minimizers = {config_->relax.minimizer};
       for (const MinimizerType type : minimizers) {
-        if (type == MinimizerType::kLbfgs) continue;
+        if (type == MinimizerType::kLbfgs ||
+            type == MinimizerType::kPreconditionedLbfgs) {
+          continue;
+        }
         const Assignment* set = FindAssignment(kMinimizerKey);
-        throw ConfigError(set ? set->source : source_, set ? set->line : 0,
-                          kMinimizerKey,
-                          std::string(MinimizerTypeToString(type)) +
-                              " relaxes 2D networks only, not allowed with " +
-                              dimension_text + "; allowed: lbfgs");
+        throw ConfigError(
+            set ? set->source : source_, set ? set->line : 0, kMinimizerKey,
+            std::string(MinimizerTypeToString(type)) +
+                " relaxes 2D networks only, not allowed with " +
+                dimension_text + "; allowed: lbfgs, preconditioned_lbfgs");
       }
     }
     const RestLengthDistribution law =

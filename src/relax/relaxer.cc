@@ -247,16 +247,19 @@ RelaxSummary Relax(const Network& network, const RelaxOptions& requested,
                    const IterationObserver& observer) {
   std::string error;
   if (!requested.IsValid(&error)) throw std::invalid_argument(error);
-  // 3D (network.dimension 3): only lbfgs, Ceres' line search over the
-  // spring residuals, whose costs and energy kernels are written for both
-  // dimensions; gelnet's own kernels (fused energy, Hessian assembly,
-  // preconditioner) are 2D, and Ceres' trust region is not offered in 3D.
-  if (network.dimension == 3 && requested.minimizer != MinimizerType::kLbfgs) {
+  // 3D (network.dimension 3): lbfgs (Ceres' line search over the spring
+  // residuals, costs written for both dimensions) and preconditioned_lbfgs
+  // (the fused energy and the spring Hessian, generic in the dimension; the
+  // 2D pebble game of the floppy shift scope is replaced by the uniform
+  // shift). The other minimisers run 2D-only code (paper_lbfgs' passes,
+  // FIRE's and Newton's kernels, Ceres' trust region over 2D costs).
+  if (network.dimension == 3 && requested.minimizer != MinimizerType::kLbfgs &&
+      requested.minimizer != MinimizerType::kPreconditionedLbfgs) {
     throw std::invalid_argument(
         std::string("relax.minimizer ") +
         MinimizerTypeToString(requested.minimizer) +
         " relaxes 2D networks only; a 3D network (network.dimension 3) is "
-        "relaxed by lbfgs");
+        "relaxed by lbfgs or preconditioned_lbfgs");
   }
   const int64_t dimension = network.dimension == 3 ? 3 : 2;
   const size_t size =

@@ -22,10 +22,12 @@ CholeskyPreconditioner::CholeskyPreconditioner(const Network& network,
   // three rigid motions. A network periodic in y has no substrate, only one
   // pinned node, and the game knows neither the periodic images (which
   // forbid the rotation it would count as floppy) nor the torus, so there
-  // the floppy scope acts as `all`: every free node gets the shift.
+  // the floppy scope acts as `all`: every free node gets the shift. So it
+  // does in 3D: the pebble game is the 2D one (two degrees of freedom per
+  // node, Laman's count), not a 3D rigidity analysis.
   if (options.preconditioned.ForNetwork(network).shift_scope ==
           ShiftScope::kFloppy &&
-      !network.periodic_y) {
+      !network.periodic_y && network.dimension != 3) {
     const auto start = Clock::now();
     const RigidityAnalysis rigidity = AnalyzeRigidity(network);
     floppy_.reserve(network.num_free_nodes());
