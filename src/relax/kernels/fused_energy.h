@@ -81,7 +81,8 @@ class FusedEnergy {
   std::vector<double> rest_length_;
   std::vector<double> stiffness_;
   // Springs with one fixed end, as (free node, reference vector from the
-  // fixed end, l0, k): only the row 0 - row 1 springs (layer 0 - layer 1 in 3D).
+  // fixed end, l0, k): only the row 0 - row 1 springs (layer 0 - layer 1
+  // in 3D).
   std::vector<int32_t> single_node_;
   std::vector<double> single_dx_, single_dy_, single_dz_, single_rest_length_,
       single_stiffness_;
