@@ -256,6 +256,20 @@ std::vector<double> RelaxTask(const ExperimentConfig& config,
   return displacement;
 }
 
+// The first files of stage 4 in either dimension: network.h5 (if
+// output.network) and trace.csv.
+void WriteNetworkAndTrace(const ExperimentConfig& config,
+                          const Network& network,
+                          const std::vector<double>& displacement,
+                          const std::string& task_dir,
+                          const RealizationResult& result) {
+  if (config.output.network) {
+    WriteNetworkFile(JoinPath(task_dir, "network.h5"), network, displacement);
+  }
+  WriteFileAtomically(JoinPath(task_dir, "trace.csv"),
+                      TraceCsv(result.relax.trace));
+}
+
 // Stages 3 and 4 of a 3D network: network.h5, trace.csv, the surface h(x, y)
 // (surface.npy, surface.gwy), its image analysis along x and y
 // (WriteSurfaceImageAnalysis) and tip sweep, and summary.yaml last.
@@ -266,11 +280,7 @@ void AnalyzeAndWriteTask3d(const ExperimentConfig& config,
                            const std::string& summary_path,
                            const RealizationResult& result,
                            const std::string& header, std::ostream* log) {
-  if (config.output.network) {
-    WriteNetworkFile(JoinPath(task_dir, "network.h5"), network, displacement);
-  }
-  WriteFileAtomically(JoinPath(task_dir, "trace.csv"),
-                      TraceCsv(result.relax.trace));
+  WriteNetworkAndTrace(config, network, displacement, task_dir, result);
   const auto start = Clock::now();
   const HeightImage surface =
       ExtractSurface3d(network, RelaxedPositions(network, displacement),
@@ -310,11 +320,7 @@ void AnalyzeAndWriteTask(const ExperimentConfig& config, const Network& network,
                          const std::string& summary_path,
                          const RealizationResult& result,
                          const std::string& header, std::ostream* log) {
-  if (config.output.network) {
-    WriteNetworkFile(JoinPath(task_dir, "network.h5"), network, displacement);
-  }
-  WriteFileAtomically(JoinPath(task_dir, "trace.csv"),
-                      TraceCsv(result.relax.trace));
+  WriteNetworkAndTrace(config, network, displacement, task_dir, result);
   if (config.analysis.enabled) {
     const NetworkAnalysis analysis = AnalyzeNetwork(
         network, RelaxedPositions(network, displacement), config.analysis);
